@@ -1,0 +1,93 @@
+# manikin: one CMake project for the C++ core library, the Python module, the C++ tests and benchmarks.
+cmake_minimum_required(VERSION 3.18...4.5)
+project(manikin VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Occupational biomechanics engine: planar kinetics, posture and reach prediction")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+option(MANIKIN_BUILD_PYTHON "Build the Python extension module manikin._core" OFF)
+option(MANIKIN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(MANIKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
+option(MANIKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANIKIN_INSTALL "Install the C++ library, headers, data and CMake package" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(manikinDependencies)  # Eigen3::Eigen and MANIKIN_NLOPT_TARGET
+
+if(MANIKIN_SANITIZE)
+  message(STATUS "manikin: building with -fsanitize=address,undefined")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- core library ---------------------------------------------------------------------------------------
+add_library(manikin
+  cpp/src/core/error.cpp
+  cpp/src/body/segment.cpp
+  cpp/src/body/anthropometry.cpp
+  cpp/src/kinematics/planar_tree.cpp
+  cpp/src/kinematics/forward_kinematics.cpp
+  cpp/src/kinematics/jacobian.cpp
+  cpp/src/kinematics/trajectory.cpp
+)
+add_library(manikin::manikin ALIAS manikin)
+target_include_directories(manikin PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(manikin PUBLIC Eigen3::Eigen ${MANIKIN_NLOPT_TARGET})
+target_compile_features(manikin PUBLIC cxx_std_17)
+target_compile_options(manikin PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+set_target_properties(manikin PROPERTIES EXPORT_NAME manikin VERSION ${PROJECT_VERSION})
+
+# ---- Python module --------------------------------------------------------------------------------------
+if(MANIKIN_BUILD_PYTHON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core MODULE
+    python/bindings/module.cpp
+    python/bindings/bind_errors.cpp
+    python/bindings/bind_body.cpp
+    python/bindings/bind_kinematics.cpp)
+  target_link_libraries(_core PRIVATE manikin)
+  target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")
+  install(TARGETS _core LIBRARY DESTINATION manikin COMPONENT python)
+endif()
+
+# ---- tests and benchmarks -------------------------------------------------------------------------------
+if(MANIKIN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(cpp/tests)
+endif()
+if(MANIKIN_BUILD_BENCHMARKS)
+  add_subdirectory(cpp/bench)
+endif()
+
+# ---- install and package config -------------------------------------------------------------------------
+if(MANIKIN_INSTALL)
+  install(TARGETS manikin EXPORT manikinTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT cpp
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT cpp
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY cpp/include/manikin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT cpp)
+  install(DIRECTORY python/manikin/data/anthropometry DESTINATION ${CMAKE_INSTALL_DATADIR}/manikin
+          COMPONENT cpp FILES_MATCHING PATTERN "*.csv")
+  set(MANIKIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manikin)
+  install(EXPORT manikinTargets NAMESPACE manikin:: DESTINATION ${MANIKIN_CMAKE_DIR} COMPONENT cpp)
+  configure_package_config_file(cmake/manikinConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake INSTALL_DESTINATION ${MANIKIN_CMAKE_DIR})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/manikinConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/manikinConfigVersion.cmake
+                cmake/manikinDependencies.cmake
+          DESTINATION ${MANIKIN_CMAKE_DIR} COMPONENT cpp)
+endif()

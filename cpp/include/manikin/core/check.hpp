@@ -1,0 +1,46 @@
+#pragma once
+/// @file
+/// Argument checks shared by every room: each throws manikin::InvalidArgument with a message naming the
+/// argument and its bad value.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <string>
+#include <string_view>
+
+#include "manikin/core/error.hpp"
+
+namespace manikin {
+
+/// Formats a double for messages: shortest round-trip form, "nan", "inf", "-inf".
+std::string format_number(double value);
+
+/// Throws unless `value` is finite.
+void check_finite(double value, std::string_view name);
+/// Throws unless `value` is finite and > 0.
+void check_positive(double value, std::string_view name);
+/// Throws unless `value` is finite and lo <= value <= hi.
+void check_in_range(double value, double lo, double hi, std::string_view name);
+
+/// Throws unless every entry of `m` is finite; the message gives the first bad index ("theta[3, 1] is nan").
+template <typename Derived>
+void check_all_finite(const Eigen::DenseBase<Derived>& m, std::string_view name) {
+  for (Eigen::Index i = 0; i < m.rows(); ++i)
+    for (Eigen::Index j = 0; j < m.cols(); ++j)
+      if (!std::isfinite(m(i, j)))
+        throw InvalidArgument(std::string(name) + "[" + std::to_string(i) + ", " + std::to_string(j) +
+                              "] is " + format_number(m(i, j)) + "; every entry must be finite");
+}
+
+/// Throws unless `m` has the given number of rows and columns (a negative expectation is not checked).
+template <typename Derived>
+void check_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::Index cols,
+                 std::string_view name) {
+  if ((rows >= 0 && m.rows() != rows) || (cols >= 0 && m.cols() != cols))
+    throw InvalidArgument(std::string(name) + " has shape (" + std::to_string(m.rows()) + ", " +
+                          std::to_string(m.cols()) + "), expected (" +
+                          (rows >= 0 ? std::to_string(rows) : std::string("any")) + ", " +
+                          (cols >= 0 ? std::to_string(cols) : std::string("any")) + ")");
+}
+
+}  // namespace manikin

@@ -1,0 +1,34 @@
+#include <charconv>
+#include <cmath>
+
+#include "manikin/core/check.hpp"
+
+namespace manikin {
+
+std::string format_number(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[64];
+  auto result = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, result.ptr);
+}
+
+void check_finite(double value, std::string_view name) {
+  if (!std::isfinite(value))
+    throw InvalidArgument(std::string(name) + " is " + format_number(value) + "; it must be finite");
+}
+
+void check_positive(double value, std::string_view name) {
+  check_finite(value, name);
+  if (!(value > 0.0))
+    throw InvalidArgument(std::string(name) + " is " + format_number(value) + "; it must be > 0");
+}
+
+void check_in_range(double value, double lo, double hi, std::string_view name) {
+  check_finite(value, name);
+  if (value < lo || value > hi)
+    throw InvalidArgument(std::string(name) + " is " + format_number(value) + "; it must be in [" +
+                          format_number(lo) + ", " + format_number(hi) + "]");
+}
+
+}  // namespace manikin

@@ -1,0 +1,30 @@
+"""manikin: an open engine for occupational biomechanics.
+
+Units are SI everywhere (m, kg, N, N·m, rad, s); functions that take or return degrees say so in their
+names (``*_deg``). The sagittal frame has x forward, y up; segment angles are absolute, counter-clockwise
+from +x.
+
+Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables and scaling),
+:mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``).
+"""
+
+from . import anthropometry
+from ._core import InvalidArgumentError, ManikinError
+from ._core import __version__ as _core_version
+from .body import Segment
+from .kinematics import Kinematics, PlanarChain, PlanarTree
+
+__version__ = "0.1.0"
+if _core_version != __version__:  # pragma: no cover - a broken install
+    raise ImportError(f"manikin {__version__} found the native core of version {_core_version}; reinstall")
+
+__all__ = [
+    "InvalidArgumentError",
+    "Kinematics",
+    "ManikinError",
+    "PlanarChain",
+    "PlanarTree",
+    "Segment",
+    "__version__",
+    "anthropometry",
+]

@@ -1,0 +1,56 @@
+"""Argument conversion at the Python edge: dtype and shape checks with messages naming the argument."""
+
+from __future__ import annotations
+
+import numbers
+
+import numpy as np
+
+
+def real_number(value, name: str) -> float:
+    """``value`` as a float; TypeError unless it is a real number (bool excluded)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a real number, not {type(value).__name__} ({value!r})")
+    return float(value)
+
+
+def float_array(value, name: str) -> np.ndarray:
+    """``value`` as a C-contiguous float64 array; TypeError for non-numeric, boolean or complex data."""
+    try:
+        array = np.asarray(value)
+    except Exception as exc:  # ragged nested lists and the like
+        raise TypeError(f"{name} must be an array of real numbers: {exc}") from None
+    if array.dtype.kind not in "iuf":
+        raise TypeError(f"{name} must be an array of real numbers, not dtype {array.dtype}")
+    return np.ascontiguousarray(array, dtype=np.float64)
+
+
+def check_finite(array: np.ndarray, name: str) -> None:
+    """ValueError naming the first non-finite entry of ``array``."""
+    bad = ~np.isfinite(array)
+    if bad.any():
+        index = tuple(int(i) for i in np.argwhere(bad)[0])
+        where = ", ".join(str(i) for i in index)
+        raise ValueError(f"{name}[{where}] is {array[index]}; every entry must be finite")
+
+
+def frames(value, name: str, width: int, what: str = "segments") -> tuple[np.ndarray, bool]:
+    """``value`` of shape (width,) or (T, width) as a finite (T, width) float64 array.
+
+    Returns the array and whether the input had a frame axis.
+    """
+    array = float_array(value, name)
+    if array.ndim == 1:
+        batched = False
+        array = array[np.newaxis, :]
+    elif array.ndim == 2:
+        batched = True
+    else:
+        raise ValueError(f"{name} has shape {array.shape}; expected ({width},) or (T, {width})")
+    if array.shape[1] != width:
+        raise ValueError(
+            f"{name} has shape {array.shape if batched else array.shape[1:]}; expected ({width},) or "
+            f"(T, {width}) for {width} {what}"
+        )
+    check_finite(array if batched else array[0], name)
+    return array, batched
