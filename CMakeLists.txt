@@ -83,7 +83,8 @@ if(MANIKIN_INSTALL)
   set(MANIKIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manikin)
   install(EXPORT manikinTargets NAMESPACE manikin:: DESTINATION ${MANIKIN_CMAKE_DIR} COMPONENT cpp)
   configure_package_config_file(cmake/manikinConfig.cmake.in
-    ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake INSTALL_DESTINATION ${MANIKIN_CMAKE_DIR})
+    ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake INSTALL_DESTINATION ${MANIKIN_CMAKE_DIR}
+    PATH_VARS CMAKE_INSTALL_DATADIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/manikinConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake

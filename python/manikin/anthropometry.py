@@ -16,8 +16,9 @@ from __future__ import annotations
 
 import math
 import os
+from collections.abc import Mapping, Sequence
 from importlib import resources
-from typing import Mapping, Sequence, Union
+from typing import Union
 
 import numpy as np
 import pandas as pd
@@ -28,7 +29,16 @@ from .body import Segment
 
 __all__ = ["foot_geometry", "load_table", "names", "segments", "table"]
 
-COLUMNS = ["segment", "endpoints", "count", "mass_fraction", "com", "gyration", "length_m", "length_to_stature"]
+COLUMNS = [
+    "segment",
+    "endpoints",
+    "count",
+    "mass_fraction",
+    "com",
+    "gyration",
+    "length_m",
+    "length_to_stature",
+]
 TableLike = Union[str, "os.PathLike[str]", pd.DataFrame]
 
 
@@ -46,7 +56,11 @@ def names() -> list[str]:
 
 
 def _notes(text: str) -> list[str]:
-    return [ln[1:].strip()[len("note:") :].strip() for ln in text.splitlines() if ln[1:].strip().startswith("note:")]
+    return [
+        ln[1:].strip()[len("note:") :].strip()
+        for ln in text.splitlines()
+        if ln[1:].strip().startswith("note:")
+    ]
 
 
 def _frame(native, notes: Sequence[str] = ()) -> pd.DataFrame:
@@ -108,10 +122,14 @@ def load_table(path: str | os.PathLike[str]) -> pd.DataFrame:
 def _native_from_frame(df: pd.DataFrame, reference_mass, reference_stature):
     missing = [c for c in ("segment", "mass_fraction", "com") if c not in df.columns]
     if missing:
-        raise ValueError(f"table is missing the column(s) {', '.join(missing)}; columns are {', '.join(COLUMNS)}")
+        raise ValueError(
+            f"table is missing the column(s) {', '.join(missing)}; columns are {', '.join(COLUMNS)}"
+        )
     unknown = [c for c in df.columns if c not in COLUMNS]
     if unknown:
-        raise ValueError(f"table has unknown column(s) {', '.join(map(str, unknown))}; columns are {', '.join(COLUMNS)}")
+        raise ValueError(
+            f"table has unknown column(s) {', '.join(map(str, unknown))}; columns are {', '.join(COLUMNS)}"
+        )
     native = _core.AnthropometricTable()
     native.name = str(df.attrs.get("name", "") or "")
     native.source = str(df.attrs.get("source", "") or "")
@@ -168,7 +186,9 @@ def _resolve(source: TableLike, reference_mass=None, reference_stature=None):
                 raise ValueError(f"anthropometric table file {s!r} does not exist")
             native, _ = _read(Path(s), s)
         else:
-            raise ValueError(f"unknown anthropometric table {s!r}; the shipped tables are: {', '.join(names())}")
+            raise ValueError(
+                f"unknown anthropometric table {s!r}; the shipped tables are: {', '.join(names())}"
+            )
         if reference_mass is not None:
             native.reference_mass = real_number(reference_mass, "reference_mass")
         if reference_stature is not None:
@@ -211,7 +231,11 @@ def segments(
     native = _resolve(table, reference_mass, reference_stature)
     if isinstance(names, str):
         raise TypeError("names must be a sequence of segment names, not a str")
-    lengths = {} if lengths is None else {str(k): real_number(v, f"lengths[{k!r}]") for k, v in dict(lengths).items()}
+    lengths = (
+        {}
+        if lengths is None
+        else {str(k): real_number(v, f"lengths[{k!r}]") for k, v in dict(lengths).items()}
+    )
     built = _core.scale(
         native,
         None if mass is None else real_number(mass, "mass"),
@@ -227,7 +251,9 @@ def foot_geometry(name: str = "dendamrongvit2002") -> dict[str, float]:
     1986 and Kerk 1992), with the Ankle-Ball misprint fixed (see the CSV's notes)."""
     path = _data_dir() / f"{name}_foot.csv"
     if not path.is_file():
-        with_feet = sorted(p.name[: -len("_foot.csv")] for p in _data_dir().iterdir() if p.name.endswith("_foot.csv"))
+        with_feet = sorted(
+            p.name[: -len("_foot.csv")] for p in _data_dir().iterdir() if p.name.endswith("_foot.csv")
+        )
         raise ValueError(f"table {name!r} has no foot geometry; tables with one: {', '.join(with_feet)}")
     out = {}
     for line in path.read_text(encoding="utf-8").splitlines():

@@ -35,7 +35,9 @@ class Segment:
         if not isinstance(self.name, str):
             raise TypeError(f"Segment name must be a str, not {type(self.name).__name__}")
         for field in ("length", "mass", "com"):
-            object.__setattr__(self, field, real_number(getattr(self, field), f"segment '{self.name}': {field}"))
+            object.__setattr__(
+                self, field, real_number(getattr(self, field), f"segment '{self.name}': {field}")
+            )
         if self.gyration is not None:
             object.__setattr__(
                 self, "gyration", real_number(self.gyration, f"segment '{self.name}': gyration")

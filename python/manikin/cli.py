@@ -31,7 +31,9 @@ def _body(args) -> int:
     for s in segs.values():
         gyr = f"{s.gyration:.3f}" if s.gyration is not None else "-"
         inertia = f"{s.inertia:.5f}" if s.gyration is not None else "-"
-        print(f"{s.name:<14}{s.length:>10.4f}{s.mass:>10.3f}{s.com:>8.3f}{s.com_distance:>9.4f}{gyr:>10}{inertia:>14}")
+        print(
+            f"{s.name:<14}{s.length:>10.4f}{s.mass:>10.3f}{s.com:>8.3f}{s.com_distance:>9.4f}{gyr:>10}{inertia:>14}"
+        )
     print("lengths in m, masses in kg; com: fraction of length from the proximal end; gyration: fraction of")
     print("length, about the COM; limb segments are listed once and stand for each side.")
     return 0

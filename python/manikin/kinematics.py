@@ -7,8 +7,9 @@ one posture or (T, N) for T frames; points come back as (..., K, 2) arrays of (x
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import Mapping, Optional, Sequence, Union
+from typing import Optional, Union
 
 import numpy as np
 
@@ -51,7 +52,9 @@ def _as_segments(segments: SegmentsLike) -> tuple[Segment, ...]:
     if isinstance(segments, Mapping):
         segments = list(segments.values())
     if isinstance(segments, (str, bytes)) or not isinstance(segments, Sequence):
-        raise TypeError(f"segments must be a sequence (or dict) of manikin.Segment, not {type(segments).__name__}")
+        raise TypeError(
+            f"segments must be a sequence (or dict) of manikin.Segment, not {type(segments).__name__}"
+        )
     out = tuple(segments)
     for i, s in enumerate(out):
         if not isinstance(s, Segment):
@@ -103,13 +106,17 @@ class PlanarTree:
             elif isinstance(p, (int, np.integer)) and not isinstance(p, bool):
                 resolved.append(int(p))
             else:
-                raise TypeError(f"parents[{i}] must be an int, a segment name or None, not {type(p).__name__}")
+                raise TypeError(
+                    f"parents[{i}] must be an int, a segment name or None, not {type(p).__name__}"
+                )
         self._base = _point(base, "base")
         if attach is None:
             attach_list = []
         else:
             attach_list = [real_number(a, f"attach[{i}]") for i, a in enumerate(attach)]
-        self._native = _core.PlanarTree([s._native() for s in self._segments], resolved, self._base, attach_list)
+        self._native = _core.PlanarTree(
+            [s._native() for s in self._segments], resolved, self._base, attach_list
+        )
         self._parents = tuple(resolved)
         self._attach = tuple(attach_list) if attach_list else (1.0,) * len(self._segments)
 
@@ -175,7 +182,9 @@ class PlanarTree:
         return f"{type(self).__name__}({self.names}, base={self._base})"
 
     # ---- kinematics ------------------------------------------------------------------------------------
-    def kinematics(self, theta, omega=None, alpha=None, *, base_velocity=None, base_acceleration=None) -> Kinematics:
+    def kinematics(
+        self, theta, omega=None, alpha=None, *, base_velocity=None, base_acceleration=None
+    ) -> Kinematics:
         """Positions (and velocities when ``omega`` is given, accelerations when ``alpha`` is too).
 
         Args:
@@ -193,7 +202,9 @@ class PlanarTree:
         def same(value, name):
             a, b = frames(value, name, n)
             if b != batched or a.shape[0] != t:
-                raise ValueError(f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(theta)}")
+                raise ValueError(
+                    f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(theta)}"
+                )
             return a
 
         def base_motion(value, name):
@@ -217,7 +228,8 @@ class PlanarTree:
             if key not in raw:
                 return None
             array = raw[key]
-            array = array.reshape(t, -1, 2) if key != "com_total" and not key.startswith("com_total") else array
+            if not key.startswith("com_total"):
+                array = array.reshape(t, n, 2)
             return array if batched else array[0]
 
         return Kinematics(**{k: shaped(k) for k in Kinematics.__dataclass_fields__})
@@ -243,7 +255,9 @@ class PlanarTree:
         joint (1: distal joint; ``segment.com``: its COM): (2, N) for one posture, (T, 2, N) for T."""
         n = len(self)
         q, batched = frames(theta, "theta", n)
-        j = _core.trajectory_point_jacobian(self._native, q, self.index(segment), real_number(fraction, "fraction"))
+        j = _core.trajectory_point_jacobian(
+            self._native, q, self.index(segment), real_number(fraction, "fraction")
+        )
         j = j.reshape(q.shape[0], 2, n)
         return j if batched else j[0]
 
@@ -283,7 +297,11 @@ class PlanarChain(PlanarTree):
         k = self.kinematics(theta, omega, base_velocity=base_velocity)
         return self._joints(k.proximal_velocity, k.distal_velocity)
 
-    def joint_accelerations(self, theta, omega, alpha, *, base_velocity=None, base_acceleration=None) -> np.ndarray:
+    def joint_accelerations(
+        self, theta, omega, alpha, *, base_velocity=None, base_acceleration=None
+    ) -> np.ndarray:
         """Joint accelerations, (…, N + 1, 2), m/s²."""
-        k = self.kinematics(theta, omega, alpha, base_velocity=base_velocity, base_acceleration=base_acceleration)
+        k = self.kinematics(
+            theta, omega, alpha, base_velocity=base_velocity, base_acceleration=base_acceleration
+        )
         return self._joints(k.proximal_acceleration, k.distal_acceleration)

@@ -1,0 +1,75 @@
+"""Every example is run as a test: the Python scripts, the notebooks and the CLI."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT
+
+EXAMPLES = sorted((ROOT / "examples" / "python").glob("*.py"))
+NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
+
+
+@pytest.mark.parametrize("script", EXAMPLES, ids=lambda p: p.name)
+def test_python_example_runs(script, tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=300
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip()
+
+
+@pytest.mark.parametrize("notebook", NOTEBOOKS, ids=lambda p: p.name)
+def test_notebook_runs(notebook, tmp_path, monkeypatch):
+    """Executes the notebook's code cells in order, in one namespace, as a kernel would."""
+    monkeypatch.chdir(tmp_path)
+    pytest.importorskip("matplotlib")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    cells = json.loads(notebook.read_text())["cells"]
+    namespace = {"__name__": "__main__"}
+    for i, cell in enumerate(cells):
+        if cell["cell_type"] == "code":
+            source = "".join(cell["source"])
+            exec(compile(source, f"{notebook.name}[cell {i}]", "exec"), namespace)
+
+
+def test_there_are_examples():
+    assert EXAMPLES and NOTEBOOKS
+
+
+def run_cli(*args):
+    return subprocess.run(["manikin", *args], capture_output=True, text=True, timeout=120)
+
+
+def test_cli_prints_a_scaled_body():
+    result = run_cli("body", "deleva_male", "--stature", "1.80", "--mass", "80")
+    assert result.returncode == 0, result.stderr
+    lines = {
+        ln.split()[0]: ln.split()
+        for ln in result.stdout.splitlines()
+        if ln and ln.split()[0] in ("thigh", "trunk")
+    }
+    assert float(lines["thigh"][1]) == pytest.approx(0.4222 * 1.80 / 1.741, abs=5e-5)
+    assert float(lines["thigh"][2]) == pytest.approx(0.1416 * 80, abs=5e-4)
+
+
+def test_cli_module_entry_and_tables():
+    result = subprocess.run([sys.executable, "-m", "manikin", "tables"], capture_output=True, text=True)
+    assert result.returncode == 0 and "dempster_winter" in result.stdout
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (("body", "nasa"), "unknown anthropometric table 'nasa'"),
+        (("body", "dendamrongvit2002", "--stature", "1.7"), "neither a length-to-stature ratio"),
+        (("body", "deleva_male", "--mass", "-3"), "mass is -3; it must be > 0"),
+    ],
+)
+def test_cli_reports_bad_input_without_a_traceback(args, message):
+    result = run_cli(*args)
+    assert result.returncode == 2
+    assert message in result.stderr and "Traceback" not in result.stderr
