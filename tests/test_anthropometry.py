@@ -1,10 +1,11 @@
 import math
 import pathlib
 
-import manikin
 import numpy as np
 import pandas as pd
 import pytest
+
+import manikin
 from manikin import anthropometry as am
 
 SHARED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "data" / "anthropometry"

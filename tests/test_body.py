@@ -1,8 +1,9 @@
 import math
 import pickle
 
-import manikin
 import pytest
+
+import manikin
 
 
 def test_segment_fields_and_inertia():

@@ -1,8 +1,9 @@
 import math
 
-import manikin
 import numpy as np
 import pytest
+
+import manikin
 
 rng = np.random.default_rng(2026)
 

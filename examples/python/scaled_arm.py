@@ -3,8 +3,9 @@
 Run: python examples/python/scaled_arm.py
 """
 
-import manikin
 import numpy as np
+
+import manikin
 
 body = manikin.anthropometry.segments("deleva_male", mass=80.0, stature=1.80)
 arm = manikin.PlanarChain([body["upper_arm"], body["forearm"], body["hand"]], base=(0.0, 1.45))

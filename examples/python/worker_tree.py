@@ -5,8 +5,9 @@ Run: python examples/python/worker_tree.py
 
 from dataclasses import replace
 
-import manikin
 import numpy as np
+
+import manikin
 
 s = manikin.anthropometry.segments("dendamrongvit2002")  # the thesis's subject (89.6 kg)
 
