@@ -38,6 +38,7 @@ add_library(manikin
   cpp/src/kinematics/forward_kinematics.cpp
   cpp/src/kinematics/jacobian.cpp
   cpp/src/kinematics/trajectory.cpp
+  cpp/src/dynamics/newton_euler.cpp
 )
 add_library(manikin::manikin ALIAS manikin)
 target_include_directories(manikin PUBLIC
@@ -56,7 +57,8 @@ if(MANIKIN_BUILD_PYTHON)
     python/bindings/module.cpp
     python/bindings/bind_errors.cpp
     python/bindings/bind_body.cpp
-    python/bindings/bind_kinematics.cpp)
+    python/bindings/bind_kinematics.cpp
+    python/bindings/bind_dynamics.cpp)
   target_link_libraries(_core PRIVATE manikin)
   target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION manikin COMPONENT python)

@@ -5,13 +5,15 @@ names (``*_deg``). The sagittal frame has x forward, y up; segment angles are ab
 from +x.
 
 Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables and scaling),
-:mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``).
+:mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``), :mod:`manikin.dynamics`
+(``inverse_dynamics``, ``statics``).
 """
 
 from . import anthropometry
 from ._core import InvalidArgumentError, ManikinError
 from ._core import __version__ as _core_version
 from .body import Segment
+from .dynamics import ExternalForce, InverseDynamicsResult, inverse_dynamics, statics
 from .kinematics import Kinematics, PlanarChain, PlanarTree
 
 __version__ = "0.1.0"
@@ -19,7 +21,9 @@ if _core_version != __version__:  # pragma: no cover - a broken install
     raise ImportError(f"manikin {__version__} found the native core of version {_core_version}; reinstall")
 
 __all__ = [
+    "ExternalForce",
     "InvalidArgumentError",
+    "InverseDynamicsResult",
     "Kinematics",
     "ManikinError",
     "PlanarChain",
@@ -27,4 +31,6 @@ __all__ = [
     "Segment",
     "__version__",
     "anthropometry",
+    "inverse_dynamics",
+    "statics",
 ]

@@ -5,6 +5,7 @@
 #include "manikin/body/segment.hpp"
 #include "manikin/core/check.hpp"
 #include "manikin/core/error.hpp"
+#include "manikin/dynamics/newton_euler.hpp"
 #include "manikin/kinematics/forward_kinematics.hpp"
 #include "manikin/kinematics/jacobian.hpp"
 #include "manikin/kinematics/planar_tree.hpp"

@@ -1,0 +1,77 @@
+#pragma once
+/// @file
+/// Inverse dynamics of a planar tree by one recursive Newton–Euler pass, from the free ends inward.
+/// Statics is the special case omega = alpha = 0 (and a still base): there is no separate static solver.
+///
+/// Conventions (frame of kinematics/planar_tree.hpp): at the proximal joint of segment i, force[i] (N) is
+/// the force that the parent (or the base) exerts on segment i, and moment[i] (N·m) the moment it exerts on
+/// segment i, counter-clockwise positive. Gravity acts along −y. For segment i with COM C_i and children c:
+///   F_i = m_i a_Ci − m_i g − Σ f_ext + Σ_c F_c
+///   M_i = I_i α_i − (P_i − C_i) × F_i + Σ_c [M_c + (P_c − C_i) × F_c] − Σ_ext [(r − C_i) × f + τ]
+/// where × is the planar cross product a.x b.y − a.y b.x.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "manikin/kinematics/forward_kinematics.hpp"
+
+namespace manikin::dynamics {
+
+using Eigen::Index;
+using kinematics::PlanarTree;
+
+/// A point load on one segment, in the global frame: force (N) applied at point (m), plus a pure moment
+/// (N·m, counter-clockwise positive).
+struct ExternalLoad {
+  Index segment = 0;
+  Eigen::Vector2d point = Eigen::Vector2d::Zero();
+  Eigen::Vector2d force = Eigen::Vector2d::Zero();
+  double moment = 0.0;
+};
+
+/// Results of inverse_dynamics for one frame, with the kinematics it computed.
+struct InverseDynamicsData {
+  explicit InverseDynamicsData(const PlanarTree& model) : kinematics(model) {
+    force.setZero(2, model.size());
+    moment.setZero(model.size());
+  }
+  kinematics::PlanarTreeData kinematics;
+  Eigen::Matrix2Xd force;  ///< N, on each segment at its proximal joint, from its parent or the base
+  Eigen::VectorXd moment;  ///< N·m, on each segment at its proximal joint, counter-clockwise positive
+};
+
+/// One Newton–Euler pass. theta, omega, alpha: absolute angles (rad), rad/s, rad/s²; gravity (m/s², ≥ 0)
+/// acts along −y; base: the base point's velocity and acceleration. A segment without a radius of gyration
+/// is accepted only while its angular acceleration is zero (its I α term vanishes). Allocates nothing.
+void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
+                      const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = 9.81,
+                      const kinematics::BaseMotion& base = {}, const std::vector<ExternalLoad>& loads = {});
+
+/// Statics: inverse_dynamics with zero velocities and accelerations (allocates the two zero vectors).
+void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
+             double gravity = 9.81, const std::vector<ExternalLoad>& loads = {});
+
+using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// A load on one segment over T frames: point and force T × 2 (m, N), moment T entries (N·m) or empty.
+struct TrajectoryLoad {
+  Index segment = 0;
+  RowMatrixXd point, force;
+  Eigen::VectorXd moment;
+};
+
+/// Inverse dynamics of T frames: force T × 2N (row [Fx_0, Fy_0, ...]), moment T × N, com_total T × 2.
+struct TrajectoryDynamics {
+  RowMatrixXd force, moment, com_total;
+};
+
+/// inverse_dynamics for each frame of theta, omega, alpha (T × N). base_acceleration: T × 2 or empty (a
+/// fixed base). Checks every input (InvalidArgument naming it) before computing.
+TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+                                               const Eigen::Ref<const RowMatrixXd>& omega,
+                                               const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
+                                               const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+                                               const std::vector<TrajectoryLoad>& loads);
+
+}  // namespace manikin::dynamics

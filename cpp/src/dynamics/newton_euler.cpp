@@ -1,0 +1,127 @@
+#include "manikin/dynamics/newton_euler.hpp"
+
+#include <string>
+
+#include "manikin/core/check.hpp"
+
+namespace manikin::dynamics {
+namespace {
+
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+}  // namespace
+
+void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
+                      const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity,
+                      const kinematics::BaseMotion& base, const std::vector<ExternalLoad>& loads) {
+  check_finite(gravity, "gravity");
+  if (gravity < 0.0) throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    const auto& l = loads[k];
+    const std::string name = "loads[" + std::to_string(k) + "]";
+    if (l.segment < 0 || l.segment >= model.size())
+      throw InvalidArgument(name + ".segment is " + std::to_string(l.segment) + "; the tree has segments 0.." +
+                            std::to_string(model.size() - 1));
+    if (!l.point.allFinite() || !l.force.allFinite() || !std::isfinite(l.moment))
+      throw InvalidArgument(name + " has a non-finite point, force or moment");
+  }
+  kinematics::forward_kinematics(model, data.kinematics, theta, omega, alpha, base);
+  const auto& k = data.kinematics;
+  const Eigen::Vector2d g(0.0, -gravity);
+  data.force.setZero();
+  data.moment.setZero();
+  // External loads first: they enter the segment they act on (as − Σ f, − Σ (r − C) × f + τ).
+  for (const auto& l : loads) {
+    data.force.col(l.segment) -= l.force;
+    data.moment[l.segment] -= cross(l.point - k.com.col(l.segment), l.force) + l.moment;
+  }
+  // Children come after their parents: walk backwards, so every child is finished before its parent.
+  for (Index i = model.size() - 1; i >= 0; --i) {
+    const auto& s = model.segment(i);
+    double inertia_alpha = 0.0;
+    if (alpha[i] != 0.0) {
+      if (!s.gyration)
+        throw InvalidArgument("segment '" + s.name + "' has no radius of gyration, and alpha[" + std::to_string(i) +
+                              "] is " + format_number(alpha[i]) +
+                              ": inverse dynamics needs its moment of inertia (give a gyration)");
+      inertia_alpha = s.inertia() * alpha[i];
+    }
+    const Eigen::Vector2d C = k.com.col(i);
+    data.force.col(i) += s.mass * (k.com_acceleration.col(i) - g);
+    data.moment[i] += inertia_alpha - cross(k.proximal.col(i) - C, data.force.col(i));
+    const int p = model.parent(i);
+    if (p >= 0) {
+      // What i receives from p, p receives from i with the opposite sign: add F_i to p's force sum and
+      // M_i + (P_i − C_p) × F_i to p's moment sum.
+      data.force.col(p) += data.force.col(i);
+      data.moment[p] += data.moment[i] + cross(k.proximal.col(i) - k.com.col(p), data.force.col(i));
+    }
+  }
+}
+
+void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
+             double gravity, const std::vector<ExternalLoad>& loads) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.size());
+  inverse_dynamics(model, data, theta, zero, zero, gravity, {}, loads);
+}
+
+TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+                                               const Eigen::Ref<const RowMatrixXd>& omega,
+                                               const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
+                                               const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+                                               const std::vector<TrajectoryLoad>& loads) {
+  const Index frames = theta.rows(), n = model.size();
+  for (const auto& [m, name] : {std::pair{&theta, "theta"}, std::pair{&omega, "omega"}, std::pair{&alpha, "alpha"}}) {
+    check_shape(*m, frames, n, name);
+    check_all_finite(*m, name);
+  }
+  if (base_acceleration.size() != 0) {
+    check_shape(base_acceleration, frames, 2, "base_acceleration");
+    check_all_finite(base_acceleration, "base_acceleration");
+  }
+  std::vector<ExternalLoad> frame_loads(loads.size());
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    const auto& l = loads[k];
+    const std::string name = "loads[" + std::to_string(k) + "]";
+    if (l.segment < 0 || l.segment >= n)
+      throw InvalidArgument(name + ".segment is " + std::to_string(l.segment) + "; the tree has segments 0.." +
+                            std::to_string(n - 1));
+    check_shape(l.point, frames, 2, name + ".point");
+    check_all_finite(l.point, name + ".point");
+    check_shape(l.force, frames, 2, name + ".force");
+    check_all_finite(l.force, name + ".force");
+    if (l.moment.size() != 0) {
+      if (l.moment.size() != frames)
+        throw InvalidArgument(name + ".moment has " + std::to_string(l.moment.size()) + " entries for " +
+                              std::to_string(frames) + " frames");
+      check_all_finite(l.moment, name + ".moment");
+    }
+    frame_loads[k].segment = l.segment;
+  }
+  TrajectoryDynamics out;
+  out.force.resize(frames, 2 * n);
+  out.moment.resize(frames, n);
+  out.com_total.resize(frames, 2);
+  InverseDynamicsData data(model);
+  Eigen::VectorXd q(n), w(n), a(n);
+  kinematics::BaseMotion base;
+  for (Index t = 0; t < frames; ++t) {
+    q = theta.row(t).transpose();
+    w = omega.row(t).transpose();
+    a = alpha.row(t).transpose();
+    if (base_acceleration.size() != 0) base.acceleration = base_acceleration.row(t).transpose();
+    for (std::size_t k = 0; k < loads.size(); ++k) {
+      frame_loads[k].point = loads[k].point.row(t).transpose();
+      frame_loads[k].force = loads[k].force.row(t).transpose();
+      frame_loads[k].moment = loads[k].moment.size() != 0 ? loads[k].moment[t] : 0.0;
+    }
+    inverse_dynamics(model, data, q, w, a, gravity, base, frame_loads);
+    out.force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), 2 * n);
+    out.moment.row(t) = data.moment.transpose();
+    out.com_total.row(t) = data.kinematics.com_total.transpose();
+  }
+  return out;
+}
+
+}  // namespace manikin::dynamics

@@ -1,0 +1,131 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "manikin/core/error.hpp"
+#include "manikin/dynamics/newton_euler.hpp"
+
+using namespace manikin::dynamics;
+using manikin::InvalidArgument;
+using manikin::body::Segment;
+
+namespace {
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+}  // namespace
+
+TEST(Dynamics, SinglePendulumByHand) {
+  // m = 3 kg, L = 0.8 m, COM at 0.4 L, k_com = 0.3 L: M = I_O α + m g r cos θ; F = m a_C − m g.
+  const Segment s{"rod", 0.8, 3.0, 0.4, 0.3};
+  const auto model = PlanarTree::chain({s});
+  InverseDynamicsData data(model);
+  const double g = 9.81, r = 0.32;
+  for (const double th : {-1.2, 0.0, 0.7, 2.5}) {
+    const double w = 1.7, a = -3.1;
+    inverse_dynamics(model, data, Eigen::VectorXd::Constant(1, th), Eigen::VectorXd::Constant(1, w),
+                     Eigen::VectorXd::Constant(1, a), g);
+    const double I_O = 3.0 * (0.24 * 0.24 + r * r);
+    EXPECT_NEAR(data.moment[0], I_O * a + 3.0 * g * r * std::cos(th), 1e-12);
+    const Eigen::Vector2d ac(r * (-a * std::sin(th) - w * w * std::cos(th)), r * (a * std::cos(th) - w * w * std::sin(th)));
+    EXPECT_NEAR(data.force(0, 0), 3.0 * ac.x(), 1e-12);
+    EXPECT_NEAR(data.force(1, 0), 3.0 * ac.y() + 3.0 * g, 1e-12);
+  }
+}
+
+TEST(Dynamics, StaticsMatchesMomentsOfAllLoadsAboutEachJoint) {
+  // A three-link arm holding a load: the moment at each joint is the moment, about that joint, of the
+  // weights of the segments beyond it and of the load (simple statics, written out independently).
+  const auto model = PlanarTree::chain({Segment{"upper", 0.3, 2.0, 0.45, {}}, Segment{"fore", 0.27, 1.3, 0.43, {}},
+                                        Segment{"hand", 0.09, 0.5, 0.5, {}}},
+                                       Eigen::Vector2d(0.0, 1.4));
+  InverseDynamicsData data(model);
+  const Eigen::Vector3d theta(-1.2, 0.1, 0.3);
+  ExternalLoad load{2, Eigen::Vector2d::Zero(), Eigen::Vector2d(10.0, -50.0), 0.7};
+  statics(model, data, theta, 9.81, {});  // fills kinematics for the load point
+  load.point = data.kinematics.distal.col(2);
+  statics(model, data, theta, 9.81, {load});
+  for (Eigen::Index j = 0; j < 3; ++j) {
+    const Eigen::Vector2d O = data.kinematics.proximal.col(j);
+    double external = load.moment + cross(load.point - O, load.force);
+    Eigen::Vector2d total_force = load.force;
+    for (Eigen::Index i = j; i < 3; ++i) {
+      const Eigen::Vector2d w(0.0, -9.81 * model.segment(i).mass);
+      external += cross(data.kinematics.com.col(i) - O, w);
+      total_force += w;
+    }
+    EXPECT_NEAR(data.moment[j], -external, 1e-12) << j;  // the joint balances what lies beyond it
+    EXPECT_NEAR((data.force.col(j) + total_force).norm(), 0.0, 1e-12) << j;
+  }
+}
+
+TEST(Dynamics, TreeRootBalancesTheWholeBody) {
+  // A torso with two arms and a head on the base: the base force and moment balance all weights and loads,
+  // whatever the branches, and accelerations enter as m a.
+  const auto model = PlanarTree({Segment{"torso", 0.5, 30.0, 0.4, 0.3}, Segment{"arm_r", 0.3, 2.0, 0.45, 0.3},
+                                 Segment{"arm_l", 0.3, 2.0, 0.45, 0.3}, Segment{"head", 0.25, 5.0, 0.5, 0.3}},
+                                {-1, 0, 0, 0}, Eigen::Vector2d(0.0, 1.0), {1.0, 0.9, 0.9, 1.0});
+  InverseDynamicsData data(model);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  Eigen::VectorXd q(4), w(4), a(4);
+  for (int trial = 0; trial < 10; ++trial) {
+    for (int i = 0; i < 4; ++i) q[i] = u(rng), w[i] = u(rng), a[i] = u(rng);
+    manikin::kinematics::BaseMotion base;
+    base.acceleration << u(rng), u(rng);
+    inverse_dynamics(model, data, q, w, a, 9.81, base);
+    const auto& k = data.kinematics;
+    // Newton for the whole body: F_base = Σ m (a_C − g); Euler about the base point O:
+    // M_base = Σ [I α + (C − O) × m (a_C − g)].
+    Eigen::Vector2d F = Eigen::Vector2d::Zero();
+    double M = 0.0;
+    const Eigen::Vector2d O = model.base();
+    for (Eigen::Index i = 0; i < 4; ++i) {
+      const auto& s = model.segment(i);
+      const Eigen::Vector2d f = s.mass * (k.com_acceleration.col(i) - Eigen::Vector2d(0.0, -9.81));
+      F += f;
+      M += s.inertia() * a[i] + cross(k.com.col(i) - O, f);
+    }
+    EXPECT_NEAR((data.force.col(0) - F).norm(), 0.0, 1e-10);
+    EXPECT_NEAR(data.moment[0], M, 1e-10);
+  }
+}
+
+TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
+  const auto model = PlanarTree::chain({Segment{"a", 1.0, 2.0, 0.5, 0.3}, Segment{"b", 0.5, 1.0, 0.25, 0.3}});
+  const Eigen::Index T = 5;
+  RowMatrixXd q = RowMatrixXd::Random(T, 2), w = RowMatrixXd::Random(T, 2), a = RowMatrixXd::Random(T, 2);
+  TrajectoryLoad load{1, RowMatrixXd::Random(T, 2), RowMatrixXd::Random(T, 2), Eigen::VectorXd::Random(T)};
+  const RowMatrixXd none(0, 2);
+  const auto out = trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {load});
+  InverseDynamicsData data(model);
+  for (Eigen::Index t = 0; t < T; ++t) {
+    ExternalLoad l{1, load.point.row(t).transpose(), load.force.row(t).transpose(), load.moment[t]};
+    inverse_dynamics(model, data, q.row(t).transpose(), w.row(t).transpose(), a.row(t).transpose(), 9.81, {}, {l});
+    EXPECT_EQ(out.moment(t, 0), data.moment[0]);
+    EXPECT_EQ(out.force(t, 3), data.force(1, 1));
+  }
+  auto message = [](auto&& f) -> std::string {
+    try {
+      f();
+    } catch (const InvalidArgument& e) {
+      return e.what();
+    }
+    return "<no error>";
+  };
+  TrajectoryLoad bad = load;
+  bad.segment = 4;
+  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {bad}); }),
+            "loads[0].segment is 4; the tree has segments 0..1");
+  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, {}); }),
+            "alpha has shape (4, 2), expected (5, 2)");
+  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, {}); }),
+            "gravity is -1; it must be >= 0 (it acts along -y)");
+  const auto no_inertia = PlanarTree::chain({Segment{"torso", 0.5, 30.0, 0.4, {}}});
+  InverseDynamicsData d2(no_inertia);
+  EXPECT_NO_THROW(statics(no_inertia, d2, Eigen::VectorXd::Constant(1, 1.0)));
+  EXPECT_NE(message([&] {
+              inverse_dynamics(no_inertia, d2, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1),
+                               Eigen::VectorXd::Constant(1, 2.0));
+            }).find("no radius of gyration"),
+            std::string::npos);
+}

@@ -1,0 +1,35 @@
+#include "manikin/dynamics/newton_euler.hpp"
+#include "pybind.hpp"
+
+namespace manikin::python {
+
+void bind_dynamics(py::module_& m) {
+  using namespace manikin::dynamics;
+  py::class_<TrajectoryLoad>(m, "TrajectoryLoad")
+      .def(py::init([](Index segment, RowMatrixXd point, RowMatrixXd force, Eigen::VectorXd moment) {
+             return TrajectoryLoad{segment, std::move(point), std::move(force), std::move(moment)};
+           }),
+           py::arg("segment"), py::arg("point"), py::arg("force"), py::arg("moment"));
+  // Released GIL: the pass reads the immutable model, the input buffers (kept alive by the caller's
+  // frame) and the loads (copied into C++ objects above), and writes only its own outputs.
+  m.def(
+      "trajectory_inverse_dynamics",
+      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta, Eigen::Ref<const RowMatrixXd> omega,
+         Eigen::Ref<const RowMatrixXd> alpha, double gravity, Eigen::Ref<const RowMatrixXd> base_acceleration,
+         const std::vector<TrajectoryLoad>& loads) {
+        TrajectoryDynamics out;
+        {
+          py::gil_scoped_release release;
+          out = trajectory_inverse_dynamics(tree, theta, omega, alpha, gravity, base_acceleration, loads);
+        }
+        py::dict d;
+        d["force"] = py::cast(std::move(out.force));
+        d["moment"] = py::cast(std::move(out.moment));
+        d["com_total"] = py::cast(std::move(out.com_total));
+        return d;
+      },
+      py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
+      py::arg("base_acceleration"), py::arg("loads"));
+}
+
+}  // namespace manikin::python
