@@ -5,8 +5,10 @@
 
 #include "manikin/body/anthropometry.hpp"
 #include "manikin/core/error.hpp"
+#include "test_util.hpp"
 
 using manikin::InvalidArgument;
+using manikin::test::error_of;
 using manikin::ParseError;
 using namespace manikin::body;
 
@@ -15,16 +17,6 @@ namespace {
 const std::string kDataDir = MANIKIN_TEST_DATA_DIR;
 
 AnthropometricTable shipped(const std::string& name) { return load_table_csv(kDataDir + "/" + name + ".csv"); }
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "<no error>";
-}
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 

@@ -4,10 +4,12 @@
 #include <random>
 
 #include "manikin/core/error.hpp"
+#include "test_util.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
 
 using namespace manikin::dynamics;
 using manikin::InvalidArgument;
+using manikin::test::error_of;
 using manikin::body::Segment;
 
 namespace {
@@ -104,26 +106,18 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
     EXPECT_EQ(out.moment(t, 0), data.moment[0]);
     EXPECT_EQ(out.force(t, 3), data.force(1, 1));
   }
-  auto message = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return e.what();
-    }
-    return "<no error>";
-  };
   TrajectoryLoad bad = load;
   bad.segment = 4;
-  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {bad}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {bad}); }),
             "loads[0].segment is 4; the tree has segments 0..1");
-  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, {}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, {}); }),
             "alpha has shape (4, 2), expected (5, 2)");
-  EXPECT_EQ(message([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, {}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, {}); }),
             "gravity is -1; it must be >= 0 (it acts along -y)");
   const auto no_inertia = PlanarTree::chain({Segment{"torso", 0.5, 30.0, 0.4, {}}});
   InverseDynamicsData d2(no_inertia);
   EXPECT_NO_THROW(statics(no_inertia, d2, Eigen::VectorXd::Constant(1, 1.0)));
-  EXPECT_NE(message([&] {
+  EXPECT_NE(error_of([&] {
               inverse_dynamics(no_inertia, d2, Eigen::VectorXd::Constant(1, 1.0), Eigen::VectorXd::Zero(1),
                                Eigen::VectorXd::Constant(1, 2.0));
             }).find("no radius of gyration"),

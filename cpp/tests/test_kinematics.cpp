@@ -5,12 +5,14 @@
 #include <random>
 
 #include "manikin/core/error.hpp"
+#include "test_util.hpp"
 #include "manikin/kinematics/forward_kinematics.hpp"
 #include "manikin/kinematics/jacobian.hpp"
 #include "manikin/kinematics/trajectory.hpp"
 
 using namespace manikin::kinematics;
 using manikin::InvalidArgument;
+using manikin::test::error_of;
 using manikin::body::Segment;
 
 namespace {
@@ -187,35 +189,27 @@ TEST(Kinematics, TrajectoryMatchesFrameByFrame) {
 TEST(Kinematics, BadInputIsAnErrorNamingTheValue) {
   const auto model = three_link_chain();
   PlanarTreeData data(model);
-  auto message = [](auto&& f) -> std::string {
-    try {
-      f();
-    } catch (const InvalidArgument& e) {
-      return e.what();
-    }
-    return "<no error>";
-  };
-  EXPECT_EQ(message([&] { forward_kinematics(model, data, Eigen::Vector2d(0, 0)); }),
+  EXPECT_EQ(error_of([&] { forward_kinematics(model, data, Eigen::Vector2d(0, 0)); }),
             "theta has 2 entries; the tree has 3 segments");
-  EXPECT_EQ(message([&] {
+  EXPECT_EQ(error_of([&] {
               forward_kinematics(model, data, Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0));
             }),
             "theta[1] is nan; it must be finite");
-  EXPECT_EQ(message([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}}, {0}); }),
+  EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}}, {0}); }),
             "parents[0] is 0; it must be -1 (the base) or the index of an earlier segment (0..-1)");
-  EXPECT_EQ(message([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"a", 1, 1, 0.5, {}}}, {-1, 0}); }),
+  EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"a", 1, 1, 0.5, {}}}, {-1, 0}); }),
             "segment name 'a' appears twice; names must be unique");
-  EXPECT_EQ(message([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"b", 1, 1, 0.5, {}}}, {-1, 0}, {0, 0}, {1, 1.5}); }),
+  EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"b", 1, 1, 0.5, {}}}, {-1, 0}, {0, 0}, {1, 1.5}); }),
             "attach[1] is 1.5; it must be in [0, 1]");
-  EXPECT_EQ(message([] { PlanarTree::chain({}); }), "segments is empty; a planar tree needs at least one segment");
-  EXPECT_EQ(message([] { PlanarTree::chain({Segment{"a", -1, 1, 0.5, {}}}); }),
+  EXPECT_EQ(error_of([] { PlanarTree::chain({}); }), "segments is empty; a planar tree needs at least one segment");
+  EXPECT_EQ(error_of([] { PlanarTree::chain({Segment{"a", -1, 1, 0.5, {}}}); }),
             "segment 'a': length is -1; it must be > 0");
   RowMatrixXd theta = RowMatrixXd::Zero(4, 3);
   theta(2, 1) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(message([&] { trajectory_kinematics(model, theta); }), "theta[2, 1] is inf; every entry must be finite");
-  EXPECT_EQ(message([&] { trajectory_kinematics(model, RowMatrixXd::Zero(4, 2)); }),
+  EXPECT_EQ(error_of([&] { trajectory_kinematics(model, theta); }), "theta[2, 1] is inf; every entry must be finite");
+  EXPECT_EQ(error_of([&] { trajectory_kinematics(model, RowMatrixXd::Zero(4, 2)); }),
             "theta has shape (4, 2), expected (4, 3)");
-  EXPECT_EQ(message([&] { trajectory_point_jacobian(model, RowMatrixXd::Zero(1, 3), 5, 1.0); }),
+  EXPECT_EQ(error_of([&] { trajectory_point_jacobian(model, RowMatrixXd::Zero(1, 3), 5, 1.0); }),
             "segment index 5 is out of range [0, 3)");
-  EXPECT_EQ(message([&] { model.index("zz"); }), "no segment named 'zz'; the segments are: a, b, c");
+  EXPECT_EQ(error_of([&] { model.index("zz"); }), "no segment named 'zz'; the segments are: a, b, c");
 }

@@ -5,23 +5,11 @@
 
 #include "manikin/body/segment.hpp"
 #include "manikin/core/error.hpp"
+#include "test_util.hpp"
 
 using manikin::InvalidArgument;
+using manikin::test::error_of;
 using manikin::body::Segment;
-
-namespace {
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const InvalidArgument& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
 
 TEST(Segment, InertiaFromRadiusOfGyration) {
   const Segment s{"thigh", 0.4, 8.0, 0.43, 0.323};

@@ -54,3 +54,14 @@ def frames(value, name: str, width: int, what: str = "segments") -> tuple[np.nda
         )
     check_finite(array if batched else array[0], name)
     return array, batched
+
+
+def frames_like(value, name: str, reference: np.ndarray, batched: bool, reference_input) -> np.ndarray:
+    """``value`` converted as by :func:`frames`, required to have the shape of ``reference`` (the converted
+    (T, N) array of ``reference_input``, e.g. theta, which had a frame axis when ``batched``)."""
+    array, b = frames(value, name, reference.shape[1])
+    if b != batched or array.shape[0] != reference.shape[0]:
+        raise ValueError(
+            f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(reference_input)}"
+        )
+    return array

@@ -15,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from . import _core
-from ._validation import check_finite, float_array, frames, real_number
+from ._validation import check_finite, float_array, frames, frames_like, real_number
 from .kinematics import PlanarTree
 
 __all__ = ["ExternalForce", "InverseDynamicsResult", "inverse_dynamics", "statics"]
@@ -129,15 +129,7 @@ def inverse_dynamics(
     q, batched = frames(theta, "theta", n)
     t = q.shape[0]
 
-    def same(value, name):
-        a, b = frames(value, name, n)
-        if b != batched or a.shape[0] != t:
-            raise ValueError(
-                f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(theta)}"
-            )
-        return a
-
-    w, a = same(omega, "omega"), same(alpha, "alpha")
+    w, a = frames_like(omega, "omega", q, batched, theta), frames_like(alpha, "alpha", q, batched, theta)
     ba = (
         np.empty((0, 2))
         if base_acceleration is None

@@ -14,7 +14,7 @@ from typing import Optional, Union
 import numpy as np
 
 from . import _core
-from ._validation import check_finite, float_array, frames, real_number
+from ._validation import check_finite, float_array, frames, frames_like, real_number
 from .body import Segment
 
 __all__ = ["Kinematics", "PlanarChain", "PlanarTree"]
@@ -199,14 +199,6 @@ class PlanarTree:
         t = q.shape[0]
         empty_n, empty_2 = np.empty((0, n)), np.empty((0, 2))
 
-        def same(value, name):
-            a, b = frames(value, name, n)
-            if b != batched or a.shape[0] != t:
-                raise ValueError(
-                    f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(theta)}"
-                )
-            return a
-
         def base_motion(value, name):
             if value is None:
                 return empty_2
@@ -218,8 +210,8 @@ class PlanarTree:
         if alpha is not None and omega is None:
             raise ValueError("alpha needs omega: accelerations depend on the angular velocities")
         level = 0 if omega is None else (1 if alpha is None else 2)
-        w = same(omega, "omega") if level >= 1 else empty_n
-        a = same(alpha, "alpha") if level == 2 else empty_n
+        w = frames_like(omega, "omega", q, batched, theta) if level >= 1 else empty_n
+        a = frames_like(alpha, "alpha", q, batched, theta) if level == 2 else empty_n
         bv = base_motion(base_velocity, "base_velocity") if level >= 1 else empty_2
         ba = base_motion(base_acceleration, "base_acceleration") if level == 2 else empty_2
         raw = _core.trajectory_kinematics(self._native, q, w, a, bv, ba, level)
