@@ -17,14 +17,13 @@ void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
                       const kinematics::BaseMotion& base, const std::vector<ExternalLoad>& loads) {
   check_finite(gravity, "gravity");
   if (gravity < 0.0) throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
-  for (std::size_t k = 0; k < loads.size(); ++k) {
+  for (std::size_t k = 0; k < loads.size(); ++k) {  // messages are built only on error: no allocation here
     const auto& l = loads[k];
-    const std::string name = "loads[" + std::to_string(k) + "]";
     if (l.segment < 0 || l.segment >= model.size())
-      throw InvalidArgument(name + ".segment is " + std::to_string(l.segment) + "; the tree has segments 0.." +
-                            std::to_string(model.size() - 1));
+      throw InvalidArgument("loads[" + std::to_string(k) + "].segment is " + std::to_string(l.segment) +
+                            "; the tree has segments 0.." + std::to_string(model.size() - 1));
     if (!l.point.allFinite() || !l.force.allFinite() || !std::isfinite(l.moment))
-      throw InvalidArgument(name + " has a non-finite point, force or moment");
+      throw InvalidArgument("loads[" + std::to_string(k) + "] has a non-finite point, force or moment");
   }
   kinematics::forward_kinematics(model, data.kinematics, theta, omega, alpha, base);
   const auto& k = data.kinematics;
