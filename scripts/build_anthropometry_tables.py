@@ -20,16 +20,8 @@ SHARED = HERE.parent.parent / "shared" / "data" / "anthropometry"
 OUT = HERE.parent / "python" / "manikin" / "data" / "anthropometry"
 G = 9.81  # m/s^2, the value of the thesis's Lingo listing (m = W / 9.81)
 
-COLUMNS = [
-    "segment",
-    "endpoints",
-    "count",
-    "mass_fraction",
-    "com",
-    "gyration",
-    "length_m",
-    "length_to_stature",
-]
+# The shipped format's columns: one definition, the package's (run this with manikin installed).
+from manikin.anthropometry import COLUMNS  # noqa: E402
 
 
 def fmt(x):
