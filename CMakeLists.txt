@@ -39,6 +39,9 @@ add_library(manikin
   cpp/src/kinematics/jacobian.cpp
   cpp/src/kinematics/trajectory.cpp
   cpp/src/dynamics/newton_euler.cpp
+  cpp/src/dynamics/filter.cpp
+  cpp/src/dynamics/decomposition.cpp
+  cpp/src/kinematics/markers.cpp
 )
 add_library(manikin::manikin ALIAS manikin)
 target_include_directories(manikin PUBLIC

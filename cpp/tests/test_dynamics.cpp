@@ -98,7 +98,7 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
   RowMatrixXd q = RowMatrixXd::Random(T, 2), w = RowMatrixXd::Random(T, 2), a = RowMatrixXd::Random(T, 2);
   TrajectoryLoad load{1, RowMatrixXd::Random(T, 2), RowMatrixXd::Random(T, 2), Eigen::VectorXd::Random(T)};
   const RowMatrixXd none(0, 2);
-  const auto out = trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {load});
+  const auto out = trajectory_inverse_dynamics(model, q, w, a, 9.81, none, none, {load});
   InverseDynamicsData data(model);
   for (Eigen::Index t = 0; t < T; ++t) {
     ExternalLoad l{1, load.point.row(t).transpose(), load.force.row(t).transpose(), load.moment[t]};
@@ -108,11 +108,11 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
   }
   TrajectoryLoad bad = load;
   bad.segment = 4;
-  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, {bad}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, none, {bad}); }),
             "loads[0].segment is 4; the tree has segments 0..1");
-  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, {}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, none, {}); }),
             "alpha has shape (4, 2), expected (5, 2)");
-  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, {}); }),
+  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, none, {}); }),
             "gravity is -1; it must be >= 0 (it acts along -y)");
   const auto no_inertia = PlanarTree::chain({Segment{"torso", 0.5, 30.0, 0.4, {}}});
   InverseDynamicsData d2(no_inertia);
@@ -122,4 +122,39 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
                                Eigen::VectorXd::Constant(1, 2.0));
             }).find("no radius of gyration"),
             std::string::npos);
+}
+
+#include "manikin/dynamics/decomposition.hpp"
+
+TEST(Decomposition, TermsSumToTheTotalsAndOwnTermsAreThePendulumsByHand) {
+  const auto model = PlanarTree({Segment{"torso", 0.5, 30.0, 0.4, 0.3}, Segment{"arm", 0.3, 2.0, 0.45, 0.3},
+                                 Segment{"forearm", 0.25, 1.5, 0.43, 0.3}, Segment{"head", 0.25, 5.0, 0.5, 0.3}},
+                                {-1, 0, 1, 0}, Eigen::Vector2d(0.0, 1.0), {1.0, 0.9, 1.0, 1.0});
+  InverseDynamicsData data(model);
+  ForceTerms terms(model);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  Eigen::VectorXd q(4), w(4), a(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (int i = 0; i < 4; ++i) q[i] = u(rng), w[i] = u(rng), a[i] = 5 * u(rng);
+    manikin::kinematics::BaseMotion base;
+    base.acceleration << u(rng), u(rng);
+    ExternalLoad load{2, Eigen::Vector2d(u(rng), u(rng)), Eigen::Vector2d(u(rng), 10 * u(rng)), u(rng)};
+    relative_motion(model, data, terms, q, w, a, 9.81, base, {load});
+    Eigen::Matrix2Xd sum = Eigen::Matrix2Xd::Zero(2, 4);
+    for (const auto& t : terms.term) sum += t;
+    EXPECT_LT((sum - data.force).cwiseAbs().maxCoeff(), 1e-10 * data.force.cwiseAbs().maxCoeff());
+  }
+  // A single pendulum on a still base: own tangential m r α n, own normal −m r ω² u, no other terms.
+  const auto pendulum = PlanarTree::chain({Segment{"rod", 0.8, 3.0, 0.4, 0.3}});
+  InverseDynamicsData d1(pendulum);
+  ForceTerms t1(pendulum);
+  relative_motion(pendulum, d1, t1, Eigen::VectorXd::Constant(1, 0.5), Eigen::VectorXd::Constant(1, 2.0),
+                  Eigen::VectorXd::Constant(1, -1.0));
+  const double r = 0.32;
+  const Eigen::Vector2d u1(std::cos(0.5), std::sin(0.5)), n1(-std::sin(0.5), std::cos(0.5));
+  EXPECT_LT((t1.term[1].col(0) - 3.0 * r * -1.0 * n1).norm(), 1e-14);
+  EXPECT_LT((t1.term[2].col(0) + 3.0 * r * 4.0 * u1).norm(), 1e-14);
+  EXPECT_EQ(t1.term[3].col(0).norm() + t1.term[4].col(0).norm() + t1.term[5].col(0).norm(), 0.0);
+  EXPECT_DOUBLE_EQ(t1.term[0](1, 0), 3.0 * 9.81);
 }

@@ -1,4 +1,7 @@
+#include "manikin/dynamics/decomposition.hpp"
+#include "manikin/dynamics/filter.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
+#include "manikin/kinematics/markers.hpp"
 #include "pybind.hpp"
 
 namespace manikin::python {
@@ -16,11 +19,11 @@ void bind_dynamics(py::module_& m) {
       "trajectory_inverse_dynamics",
       [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta, Eigen::Ref<const RowMatrixXd> omega,
          Eigen::Ref<const RowMatrixXd> alpha, double gravity, Eigen::Ref<const RowMatrixXd> base_acceleration,
-         const std::vector<TrajectoryLoad>& loads) {
+         Eigen::Ref<const RowMatrixXd> base_position, const std::vector<TrajectoryLoad>& loads) {
         TrajectoryDynamics out;
         {
           py::gil_scoped_release release;
-          out = trajectory_inverse_dynamics(tree, theta, omega, alpha, gravity, base_acceleration, loads);
+          out = trajectory_inverse_dynamics(tree, theta, omega, alpha, gravity, base_acceleration, base_position, loads);
         }
         py::dict d;
         d["force"] = py::cast(std::move(out.force));
@@ -29,7 +32,52 @@ void bind_dynamics(py::module_& m) {
         return d;
       },
       py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
-      py::arg("base_acceleration"), py::arg("loads"));
+      py::arg("base_acceleration"), py::arg("base_position"), py::arg("loads"));
+
+  m.attr("force_term_names") = py::cast(std::vector<std::string>(force_term_names().begin(), force_term_names().end()));
+  m.def(
+      "trajectory_relative_motion",
+      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta, Eigen::Ref<const RowMatrixXd> omega,
+         Eigen::Ref<const RowMatrixXd> alpha, double gravity, Eigen::Ref<const RowMatrixXd> base_acceleration,
+         Eigen::Ref<const RowMatrixXd> base_position, const std::vector<TrajectoryLoad>& loads) {
+        TrajectoryForceTerms out;
+        {
+          py::gil_scoped_release release;  // as trajectory_inverse_dynamics
+          out = trajectory_relative_motion(tree, theta, omega, alpha, gravity, base_acceleration, base_position, loads);
+        }
+        py::dict d, terms;
+        d["force"] = py::cast(std::move(out.totals.force));
+        d["moment"] = py::cast(std::move(out.totals.moment));
+        d["com_total"] = py::cast(std::move(out.totals.com_total));
+        for (std::size_t i = 0; i < force_term_count; ++i) terms[force_term_names()[i]] = py::cast(std::move(out.term[i]));
+        d["terms"] = terms;
+        return d;
+      },
+      py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
+      py::arg("base_acceleration"), py::arg("base_position"), py::arg("loads"));
+
+  m.def(
+      "butterworth_lowpass",
+      [](int order, double cutoff_hz, double rate_hz) {
+        auto f = butterworth_lowpass(order, cutoff_hz, rate_hz);
+        return py::make_tuple(f.b, f.a);
+      },
+      py::arg("order"), py::arg("cutoff_hz"), py::arg("sample_rate_hz"));
+  m.def(
+      "filtfilt",
+      [](Eigen::VectorXd b, Eigen::VectorXd a, Eigen::Ref<const RowMatrixXd> x) {
+        return filtfilt(FilterCoefficients{std::move(b), std::move(a)}, x);
+      },
+      py::arg("b"), py::arg("a"), py::arg("x"), py::call_guard<py::gil_scoped_release>());
+  m.def("differentiate", &differentiate, py::arg("x"), py::arg("dt"), py::arg("derivative"),
+        py::call_guard<py::gil_scoped_release>());
+  m.def(
+      "chain_from_joints",
+      [](Eigen::Ref<const RowMatrixXd> joints) {
+        auto c = kinematics::chain_from_joints(joints);
+        return py::make_tuple(std::move(c.theta), std::move(c.length));
+      },
+      py::arg("joints"));
 }
 
 }  // namespace manikin::python

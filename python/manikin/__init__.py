@@ -13,7 +13,17 @@ from . import anthropometry
 from ._core import InvalidArgumentError, ManikinError
 from ._core import __version__ as _core_version
 from .body import Segment
-from .dynamics import ExternalForce, InverseDynamicsResult, inverse_dynamics, statics
+from .dynamics import (
+    ContributionResult,
+    ExternalForce,
+    InverseDynamicsResult,
+    derivative,
+    inverse_dynamics,
+    inverse_dynamics_from_markers,
+    lowpass,
+    segment_contribution,
+    statics,
+)
 from .kinematics import Kinematics, PlanarChain, PlanarTree
 
 __version__ = "0.1.0"
@@ -21,6 +31,11 @@ if _core_version != __version__:  # pragma: no cover - a broken install
     raise ImportError(f"manikin {__version__} found the native core of version {_core_version}; reinstall")
 
 __all__ = [
+    "ContributionResult",
+    "derivative",
+    "inverse_dynamics_from_markers",
+    "lowpass",
+    "segment_contribution",
     "ExternalForce",
     "InvalidArgumentError",
     "InverseDynamicsResult",

@@ -22,7 +22,7 @@ def float_array(value, name: str) -> np.ndarray:
         raise TypeError(f"{name} must be an array of real numbers: {exc}") from None
     if array.dtype.kind not in "iuf":
         raise TypeError(f"{name} must be an array of real numbers, not dtype {array.dtype}")
-    return np.ascontiguousarray(array, dtype=np.float64)
+    return np.require(array, dtype=np.float64, requirements="C")  # keeps 0-d (ascontiguousarray would not)
 
 
 def check_finite(array: np.ndarray, name: str) -> None:

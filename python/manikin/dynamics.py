@@ -9,16 +9,29 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Union
+from typing import Optional, Union
 
 import numpy as np
 import pandas as pd
 
 from . import _core
 from ._validation import check_finite, float_array, frames, frames_like, real_number
-from .kinematics import PlanarTree
+from .kinematics import PlanarChain, PlanarTree
 
-__all__ = ["ExternalForce", "InverseDynamicsResult", "inverse_dynamics", "statics"]
+__all__ = [
+    "ContributionResult",
+    "ExternalForce",
+    "InverseDynamicsResult",
+    "derivative",
+    "inverse_dynamics",
+    "inverse_dynamics_from_markers",
+    "lowpass",
+    "segment_contribution",
+    "statics",
+]
+
+#: Names of the relative-motion force terms, in the order the engine keeps them.
+FORCE_TERMS = tuple(_core.force_term_names)
 
 
 @dataclass(frozen=True)
@@ -47,12 +60,24 @@ class InverseDynamicsResult:
         force: (T, N, 2) force on segment i at its proximal joint from its parent (or the base), N.
         moment: (T, N) moment on segment i at its proximal joint, N·m, counter-clockwise positive.
         com: (T, 2) whole-tree centre of mass, m.
+        terms: for ``method="relative"``, the named terms of ``force`` (:data:`FORCE_TERMS`), each shaped
+            like ``force`` and summing to it: gravity, own_tangential (m r α̃), own_normal (m r ω̃²),
+            other_tangential / other_normal (the same for the relative rotations of the segments between the
+            base and this one), coriolis (2 m ω × v), base (m a_base), external, distal (the forces of the
+            segments beyond). See ``cpp/include/manikin/dynamics/decomposition.hpp``.
+        theta, omega, alpha: the angles (rad), rad/s and rad/s² used (filled by
+            :func:`inverse_dynamics_from_markers`).
     """
 
     names: tuple
     force: np.ndarray
     moment: np.ndarray
     com: np.ndarray
+    terms: Optional[dict] = None
+    theta: Optional[np.ndarray] = None
+    omega: Optional[np.ndarray] = None
+    alpha: Optional[np.ndarray] = None
+    lengths: Optional[np.ndarray] = None
 
     @property
     def force_magnitude(self) -> np.ndarray:
@@ -112,8 +137,10 @@ def inverse_dynamics(
     external: Sequence[ExternalForce] = (),
     gravity: float = 9.81,
     base_acceleration=None,
+    base_position=None,
+    method: str = "absolute",
 ) -> InverseDynamicsResult:
-    """Joint forces and moments of a planar tree (absolute-motion Newton–Euler pass).
+    """Joint forces and moments of a planar tree by one Newton–Euler pass.
 
     Args:
         tree: a :class:`manikin.PlanarTree` or :class:`manikin.PlanarChain`.
@@ -122,7 +149,13 @@ def inverse_dynamics(
         external: loads on segments (:class:`ExternalForce`).
         gravity: m/s², acting along −y (≥ 0).
         base_acceleration: acceleration of the base point, m/s², (2,) or (T, 2); default 0.
+        base_position: where the base point is in each frame, m, (T, 2); default the tree's base. The loads'
+            points are global, so they are taken relative to it; ``com`` is reported in the global frame.
+        method: ``"absolute"`` (Park's absolute-motion method) or ``"relative"`` (the same totals, with the
+            force of each joint split into Park's named terms in ``result.terms``).
     """
+    if method not in ("absolute", "relative"):
+        raise ValueError(f"method is {method!r}; it must be 'absolute' or 'relative'")
     if not isinstance(tree, PlanarTree):
         raise TypeError(f"tree must be a manikin.PlanarTree, not {type(tree).__name__}")
     n = len(tree)
@@ -135,6 +168,7 @@ def inverse_dynamics(
         if base_acceleration is None
         else _per_frame(base_acceleration, "base_acceleration", t, 2)
     )
+    bp = np.empty((0, 2)) if base_position is None else _per_frame(base_position, "base_position", t, 2)
     loads = []
     if isinstance(external, ExternalForce):
         external = [external]
@@ -149,12 +183,17 @@ def inverse_dynamics(
                 _per_frame(e.moment, f"external[{k}].moment", t, 0),
             )
         )
-    raw = _core.trajectory_inverse_dynamics(tree._native, q, w, a, real_number(gravity, "gravity"), ba, loads)
+    native = _core.trajectory_relative_motion if method == "relative" else _core.trajectory_inverse_dynamics
+    raw = native(tree._native, q, w, a, real_number(gravity, "gravity"), ba, bp, loads)
     force = raw["force"].reshape(t, n, 2)
     moment, com = raw["moment"], raw["com_total"]
+    terms = None
+    if method == "relative":
+        terms = {name: raw["terms"][name].reshape(t, n, 2) for name in FORCE_TERMS}
     if not batched:
         force, moment, com = force[0], moment[0], com[0]
-    return InverseDynamicsResult(tuple(tree.names), force, moment, com)
+        terms = None if terms is None else {k: v[0] for k, v in terms.items()}
+    return InverseDynamicsResult(tuple(tree.names), force, moment, com, terms)
 
 
 def statics(tree: PlanarTree, theta, *, external: Sequence[ExternalForce] = (), gravity: float = 9.81):
@@ -162,3 +201,238 @@ def statics(tree: PlanarTree, theta, *, external: Sequence[ExternalForce] = (), 
     q = float_array(theta, "theta")
     zero = np.zeros_like(q)
     return inverse_dynamics(tree, q, zero, zero, external=external, gravity=gravity)
+
+
+@dataclass(frozen=True)
+class ContributionResult:
+    """Park's segment contributions: the joint forces and moments recomputed with one segment's relative
+    angular velocity and acceleration removed.
+
+    Attributes:
+        names: segment names (both the removed segments and the joints).
+        base: the full result (:class:`InverseDynamicsResult`).
+        force: (K, T, N, 2) forces with segment k's relative motion removed, N.
+        moment: (K, T, N) moments likewise, N·m.
+        percent: (K, T, N, 3) percent change of (Fx, Fy, M) at each joint when segment k's relative motion is
+            removed: 100·(without − with)/with; NaN where the total is near zero.
+        near_zero: (T, N, 3) True where |total| ≤ threshold, so that no percentage is computed.
+    """
+
+    names: tuple
+    base: InverseDynamicsResult
+    force: np.ndarray
+    moment: np.ndarray
+    percent: np.ndarray
+    near_zero: np.ndarray
+
+    def to_dataframe(self) -> pd.DataFrame:
+        """Park's percent table: one row per removed segment, frame and joint."""
+        k, t, n, _ = self.percent.shape
+        return pd.DataFrame(
+            {
+                "removed": np.repeat(np.array(self.names, dtype=object), t * n),
+                "frame": np.tile(np.repeat(np.arange(t), n), k),
+                "joint": np.tile(np.array(self.names, dtype=object), k * t),
+                "fx_percent": self.percent[..., 0].ravel(),
+                "fy_percent": self.percent[..., 1].ravel(),
+                "moment_percent": self.percent[..., 2].ravel(),
+                "near_zero": np.tile(self.near_zero.any(axis=-1).ravel(), k),
+            }
+        )
+
+
+def segment_contribution(
+    tree: PlanarTree,
+    theta,
+    omega,
+    alpha,
+    *,
+    external: Sequence[ExternalForce] = (),
+    gravity: float = 9.81,
+    base_acceleration=None,
+    threshold: float = 1e-6,
+) -> ContributionResult:
+    """Each segment's contribution to the joint loads (Park 1991): for each segment k, the inverse dynamics
+    with k's relative angular velocity and acceleration (ω_k − ω_parent, α_k − α_parent) set to zero, which
+    removes them from every segment beyond k too, and the percent change at each joint.
+
+    Totals with ``|value| <= threshold`` (N or N·m) get NaN percentages and are flagged in ``near_zero``.
+    Arguments as :func:`inverse_dynamics`; angles (rad), rad/s, rad/s².
+    """
+    threshold = real_number(threshold, "threshold")
+    if threshold < 0:
+        raise ValueError(f"threshold is {threshold}; it must be >= 0")
+    full = inverse_dynamics(
+        tree, theta, omega, alpha, external=external, gravity=gravity, base_acceleration=base_acceleration
+    )
+    n = len(tree)
+    w, _ = frames(omega, "omega", n)
+    a, _ = frames(alpha, "alpha", n)
+    parents = np.array(tree.parents)
+    has_parent = parents >= 0
+    w_rel = w - np.where(has_parent, w[:, np.maximum(parents, 0)], 0.0)
+    a_rel = a - np.where(has_parent, a[:, np.maximum(parents, 0)], 0.0)
+    batched = np.ndim(full.moment) == 2
+    forces, moments = [], []
+    for k in range(n):
+        beyond = np.array([k in tree.path(i) for i in range(n)])  # k and the segments carried by it
+        wk = w - np.outer(w_rel[:, k], beyond)
+        ak = a - np.outer(a_rel[:, k], beyond)
+        r = inverse_dynamics(
+            tree,
+            theta if batched else np.asarray(theta, dtype=float)[np.newaxis],
+            wk,
+            ak,
+            external=_batched_external(external, batched),
+            gravity=gravity,
+            base_acceleration=_batched_point(base_acceleration, batched),
+        )
+        forces.append(r.force)
+        moments.append(r.moment)
+    force, moment = np.stack(forces), np.stack(moments)
+    base_force = full.force if batched else full.force[np.newaxis]
+    base_moment = full.moment if batched else full.moment[np.newaxis]
+    total = np.concatenate([base_force, base_moment[..., np.newaxis]], axis=-1)  # (T, N, 3)
+    changed = np.concatenate([force, moment[..., np.newaxis]], axis=-1)  # (K, T, N, 3)
+    near_zero = np.abs(total) <= threshold
+    with np.errstate(divide="ignore", invalid="ignore"):
+        percent = np.where(near_zero, np.nan, 100.0 * (changed - total) / np.where(near_zero, 1.0, total))
+    if not batched:
+        force, moment, percent, near_zero = force[:, 0], moment[:, 0], percent[:, 0], near_zero[0]
+    return ContributionResult(tuple(tree.names), full, force, moment, percent, near_zero)
+
+
+def _batched_point(value, batched):
+    if value is None or batched:
+        return value
+    return np.asarray(value, dtype=float)
+
+
+def _batched_external(external, batched):
+    if batched:
+        return external
+    if isinstance(external, ExternalForce):
+        external = [external]
+    return [
+        ExternalForce(
+            e.segment,
+            np.asarray(e.point, dtype=float).reshape(1, 2),
+            np.asarray(e.force, dtype=float).reshape(1, 2),
+            np.asarray(e.moment, dtype=float).reshape(1),
+        )
+        if isinstance(e, ExternalForce)
+        else e
+        for e in external
+    ]
+
+
+def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
+    """Zero-lag low-pass Butterworth filter along axis 0 (time) of ``x`` (T,) or (T, ...), sampled every
+    ``dt`` s: the same design and edge handling as ``scipy.signal.filtfilt(*butter(order, cutoff_hz /
+    (0.5 / dt)), x, axis=0)`` (odd extension of 3·(order + 1) samples at each end, steady-state initial
+    conditions). ``order`` is that of the design; the forward-backward pass doubles it."""
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)):
+        raise TypeError(f"order must be an int, not {type(order).__name__}")
+    dt = real_number(dt, "dt")
+    if not dt > 0 or not np.isfinite(dt):
+        raise ValueError(f"dt is {dt}; it must be > 0")
+    b, a = _core.butterworth_lowpass(int(order), real_number(cutoff_hz, "cutoff_hz"), 1.0 / dt)
+    arr = float_array(x, "x")
+    if arr.ndim == 0:
+        raise ValueError("x must have a time axis")
+    flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
+    check_finite(flat, "x")
+    return _core.filtfilt(b, a, flat).reshape(arr.shape)
+
+
+def derivative(x, dt: float, order: int = 1) -> np.ndarray:
+    """First (``order=1``) or second (2) time derivative along axis 0 of ``x`` (T,) or (T, ...), sampled
+    every ``dt`` s: central differences inside, second-order one-sided ones at the ends (for order 1, equal
+    to ``numpy.gradient(x, dt, axis=0, edge_order=2)``)."""
+    arr = float_array(x, "x")
+    if arr.ndim == 0:
+        raise ValueError("x must have a time axis")
+    flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
+    check_finite(flat, "x")
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)):
+        raise TypeError(f"order must be an int, not {type(order).__name__}")
+    return _core.differentiate(flat, real_number(dt, "dt"), int(order)).reshape(arr.shape)
+
+
+def inverse_dynamics_from_markers(
+    joints,
+    dt: float,
+    *,
+    masses,
+    com,
+    inertia,
+    names: Optional[Sequence[str]] = None,
+    cutoff_hz: Optional[float] = None,
+    order: int = 4,
+    external: Sequence[ExternalForce] = (),
+    gravity: float = 9.81,
+    method: str = "absolute",
+) -> InverseDynamicsResult:
+    """Inverse dynamics of a chain from its joint (marker) positions.
+
+    Args:
+        joints: (T, N + 1, 2) joint positions per frame, m, proximal first (joint 0 is the chain's base,
+            which may move: its acceleration is differentiated from the data).
+        dt: sample interval, s.
+        masses: (N,) segment masses, kg.
+        com: (N,) COM positions, fractions of segment length from the proximal joint.
+        inertia: (N,) moments of inertia about the COMs, kg·m².
+        names: segment names (default ``segment0``, ...).
+        cutoff_hz, order: zero-lag Butterworth low-pass of the joint positions before differentiation
+            (:func:`lowpass`); ``None``: no filtering.
+        external, gravity, method: as :func:`inverse_dynamics`.
+
+    Segment lengths are the mean joint distances over the frames (``result.lengths``). Angles come from the
+    joints, unwrapped; ω and α from :func:`derivative`. Returns the result with ``theta``, ``omega`` and
+    ``alpha`` filled.
+    """
+    p = float_array(joints, "joints")
+    if p.ndim != 3 or p.shape[2] != 2 or p.shape[1] < 2:
+        raise ValueError(f"joints has shape {p.shape}; expected (T, N + 1, 2) with N >= 1")
+    t, n = p.shape[0], p.shape[1] - 1
+    check_finite(p, "joints")
+    dt = real_number(dt, "dt")
+    if cutoff_hz is not None:
+        p = lowpass(p, dt, cutoff_hz, order=order)
+    theta, lengths = _core.chain_from_joints(np.ascontiguousarray(p.reshape(t, -1)))
+    omega, alpha = derivative(theta, dt, 1), derivative(theta, dt, 2)
+    base_acc = derivative(p[:, 0, :], dt, 2)
+
+    def per_segment(value, name):
+        arr = float_array(value, name)
+        if arr.shape != (n,):
+            raise ValueError(f"{name} has shape {arr.shape}; expected ({n},) for {n} segments")
+        check_finite(arr, name)
+        return arr
+
+    m, c, inertia_ = per_segment(masses, "masses"), per_segment(com, "com"), per_segment(inertia, "inertia")
+    if (inertia_ <= 0).any():
+        raise ValueError(f"inertia is {inertia_.tolist()}; every entry must be > 0")
+    mean_length = lengths.mean(axis=0)
+    names = [f"segment{i}" for i in range(n)] if names is None else [str(x) for x in names]
+    if len(names) != n:
+        raise ValueError(f"names has {len(names)} entries for {n} segments")
+    from .body import Segment
+
+    segs = [
+        Segment(names[i], mean_length[i], m[i], c[i], float(np.sqrt(inertia_[i] / m[i]) / mean_length[i]))
+        for i in range(n)
+    ]
+    tree = PlanarChain(segs, base=tuple(p[0, 0]))
+    r = inverse_dynamics(
+        tree,
+        theta,
+        omega,
+        alpha,
+        external=external,
+        gravity=gravity,
+        base_acceleration=base_acc,
+        base_position=p[:, 0, :],
+        method=method,
+    )
+    return InverseDynamicsResult(r.names, r.force, r.moment, r.com, r.terms, theta, omega, alpha, lengths)

@@ -65,11 +65,15 @@ void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Re
   inverse_dynamics(model, data, theta, zero, zero, gravity, {}, loads);
 }
 
-TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
-                                               const Eigen::Ref<const RowMatrixXd>& omega,
-                                               const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
-                                               const Eigen::Ref<const RowMatrixXd>& base_acceleration,
-                                               const std::vector<TrajectoryLoad>& loads) {
+namespace detail {
+
+FrameInputs::FrameInputs(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+                         const Eigen::Ref<const RowMatrixXd>& omega, const Eigen::Ref<const RowMatrixXd>& alpha,
+                         const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+                         const Eigen::Ref<const RowMatrixXd>& base_position, const std::vector<TrajectoryLoad>& loads)
+    : q(model.size()), w(model.size()), a(model.size()), loads(loads.size()), theta_(theta), omega_(omega),
+      alpha_(alpha), base_acceleration_(base_acceleration), base_position_(base_position),
+      model_base_(model.base()), trajectory_loads_(loads) {
   const Index frames = theta.rows(), n = model.size();
   for (const auto& [m, name] : {std::pair{&theta, "theta"}, std::pair{&omega, "omega"}, std::pair{&alpha, "alpha"}}) {
     check_shape(*m, frames, n, name);
@@ -79,7 +83,10 @@ TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Ei
     check_shape(base_acceleration, frames, 2, "base_acceleration");
     check_all_finite(base_acceleration, "base_acceleration");
   }
-  std::vector<ExternalLoad> frame_loads(loads.size());
+  if (base_position.size() != 0) {
+    check_shape(base_position, frames, 2, "base_position");
+    check_all_finite(base_position, "base_position");
+  }
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const auto& l = loads[k];
     const std::string name = "loads[" + std::to_string(k) + "]";
@@ -96,29 +103,45 @@ TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Ei
                               std::to_string(frames) + " frames");
       check_all_finite(l.moment, name + ".moment");
     }
-    frame_loads[k].segment = l.segment;
+    this->loads[k].segment = l.segment;
   }
+}
+
+void FrameInputs::select(Index t) {
+  q = theta_.row(t).transpose();
+  w = omega_.row(t).transpose();
+  a = alpha_.row(t).transpose();
+  if (base_acceleration_.size() != 0) base.acceleration = base_acceleration_.row(t).transpose();
+  if (base_position_.size() != 0) displacement = base_position_.row(t).transpose() - model_base_;
+  for (std::size_t k = 0; k < loads.size(); ++k) {
+    const auto& l = trajectory_loads_[k];
+    loads[k].point = l.point.row(t).transpose() - displacement;
+    loads[k].force = l.force.row(t).transpose();
+    loads[k].moment = l.moment.size() != 0 ? l.moment[t] : 0.0;
+  }
+}
+
+}  // namespace detail
+
+TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+                                               const Eigen::Ref<const RowMatrixXd>& omega,
+                                               const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
+                                               const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+                                               const Eigen::Ref<const RowMatrixXd>& base_position,
+                                               const std::vector<TrajectoryLoad>& loads) {
+  detail::FrameInputs in(model, theta, omega, alpha, base_acceleration, base_position, loads);
+  const Index frames = in.frames(), n = model.size();
   TrajectoryDynamics out;
   out.force.resize(frames, 2 * n);
   out.moment.resize(frames, n);
   out.com_total.resize(frames, 2);
   InverseDynamicsData data(model);
-  Eigen::VectorXd q(n), w(n), a(n);
-  kinematics::BaseMotion base;
   for (Index t = 0; t < frames; ++t) {
-    q = theta.row(t).transpose();
-    w = omega.row(t).transpose();
-    a = alpha.row(t).transpose();
-    if (base_acceleration.size() != 0) base.acceleration = base_acceleration.row(t).transpose();
-    for (std::size_t k = 0; k < loads.size(); ++k) {
-      frame_loads[k].point = loads[k].point.row(t).transpose();
-      frame_loads[k].force = loads[k].force.row(t).transpose();
-      frame_loads[k].moment = loads[k].moment.size() != 0 ? loads[k].moment[t] : 0.0;
-    }
-    inverse_dynamics(model, data, q, w, a, gravity, base, frame_loads);
+    in.select(t);
+    inverse_dynamics(model, data, in.q, in.w, in.a, gravity, in.base, in.loads);
     out.force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), 2 * n);
     out.moment.row(t) = data.moment.transpose();
-    out.com_total.row(t) = data.kinematics.com_total.transpose();
+    out.com_total.row(t) = (data.kinematics.com_total + in.displacement).transpose();
   }
   return out;
 }

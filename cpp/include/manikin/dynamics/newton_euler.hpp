@@ -67,11 +67,44 @@ struct TrajectoryDynamics {
 };
 
 /// inverse_dynamics for each frame of theta, omega, alpha (T × N). base_acceleration: T × 2 or empty (a
-/// fixed base). Checks every input (InvalidArgument naming it) before computing.
+/// fixed base). base_position: T × 2 positions of the base point (m), or empty for the model's base: a
+/// moving base translates the whole body, so the load points (global) are taken relative to it and
+/// com_total is reported in the global frame; the joint loads do not depend on the translation itself.
+/// Checks every input (InvalidArgument naming it) before computing.
 TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
                                                const Eigen::Ref<const RowMatrixXd>& omega,
                                                const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
                                                const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+                                               const Eigen::Ref<const RowMatrixXd>& base_position,
                                                const std::vector<TrajectoryLoad>& loads);
+
+namespace detail {
+/// Checks the inputs of a trajectory function once, then hands out one frame at a time (shared by
+/// trajectory_inverse_dynamics and the decomposition). Holds references: lives within the call.
+class FrameInputs {
+ public:
+  FrameInputs(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+              const Eigen::Ref<const RowMatrixXd>& omega, const Eigen::Ref<const RowMatrixXd>& alpha,
+              const Eigen::Ref<const RowMatrixXd>& base_acceleration,
+              const Eigen::Ref<const RowMatrixXd>& base_position, const std::vector<TrajectoryLoad>& loads);
+  Index frames() const { return theta_.rows(); }
+  /// Fills q, w, a, base, displacement and loads (points relative to the displaced base) with frame t.
+  void select(Index t);
+
+  Eigen::VectorXd q, w, a;
+  kinematics::BaseMotion base;
+  Eigen::Vector2d displacement = Eigen::Vector2d::Zero();  ///< base position − model.base(), m
+  std::vector<ExternalLoad> loads;
+
+ private:
+  const Eigen::Ref<const RowMatrixXd>& theta_;
+  const Eigen::Ref<const RowMatrixXd>& omega_;
+  const Eigen::Ref<const RowMatrixXd>& alpha_;
+  const Eigen::Ref<const RowMatrixXd>& base_acceleration_;
+  const Eigen::Ref<const RowMatrixXd>& base_position_;
+  Eigen::Vector2d model_base_;
+  const std::vector<TrajectoryLoad>& trajectory_loads_;
+};
+}  // namespace detail
 
 }  // namespace manikin::dynamics

@@ -1,0 +1,248 @@
+"""Issue 3: Park's relative-motion method, segment contributions, filtering, markers → inverse dynamics,
+and the ISB 2-D inverse-dynamics benchmark."""
+
+import math
+import pathlib
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import manikin
+
+SHARED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "data"
+ISB = SHARED / "validation" / "isb_2d_inverse_dynamics"
+needs_shared = pytest.mark.skipif(
+    not SHARED.is_dir(), reason="the reference data in ../shared/data is not beside this clone"
+)
+rng = np.random.default_rng(1966)
+
+
+def tree4():
+    s = [
+        manikin.Segment("torso", 0.5, 30.0, 0.4, 0.3),
+        manikin.Segment("arm", 0.3, 2.0, 0.45, 0.3),
+        manikin.Segment("forearm", 0.25, 1.5, 0.43, 0.3),
+        manikin.Segment("head", 0.25, 5.0, 0.5, 0.3),
+    ]
+    return manikin.PlanarTree(s, [None, 0, 1, 0], base=(0.0, 1.0), attach=[1, 0.9, 1, 1])
+
+
+def random_motion(t, n):
+    return tuple(rng.uniform(-s, s, (t, n)) for s in (3.0, 4.0, 20.0))
+
+
+def test_relative_method_terms_sum_to_the_total_and_agree_with_the_absolute_method():
+    tree = tree4()
+    q, w, a = random_motion(50, 4)
+    load = manikin.ExternalForce("forearm", rng.uniform(-1, 1, (50, 2)), rng.uniform(-50, 50, (50, 2)), 3.0)
+    ba = rng.uniform(-2, 2, (50, 2))
+    absolute = manikin.inverse_dynamics(tree, q, w, a, external=[load], base_acceleration=ba)
+    relative = manikin.inverse_dynamics(
+        tree, q, w, a, external=[load], base_acceleration=ba, method="relative"
+    )
+    assert set(relative.terms) == set(manikin.dynamics.FORCE_TERMS)
+    total = sum(relative.terms.values())
+    scale = np.abs(absolute.force).max()
+    assert np.abs(total - absolute.force).max() <= 1e-10 * scale
+    assert np.abs(relative.force - absolute.force).max() <= 1e-10 * scale
+    np.testing.assert_array_equal(relative.moment, absolute.moment)
+    # the gravity term is m g up; the external term is minus the load on its segment only
+    np.testing.assert_allclose(
+        relative.terms["gravity"][..., 1], np.broadcast_to(tree.masses * 9.81, (50, 4))
+    )
+    np.testing.assert_allclose(relative.terms["external"][:, 2], -np.asarray(load.force))
+    assert np.all(relative.terms["external"][:, [0, 1, 3]] == 0)
+
+
+def test_relative_terms_of_a_double_pendulum_by_hand():
+    # Two links on a still base; the COM of link 2 accelerates by (rigid-body kinematics, independently):
+    # a = α̃1 k×R1 − ω̃1² R1 + α̃2 k×R2 − ω̃2² R2 − 2 ω1 ω̃2 R2, with R1 = C2 − P1, R2 = C2 − P2.
+    s1, s2 = manikin.Segment("a", 1.0, 2.0, 0.5, 0.3), manikin.Segment("b", 0.6, 1.0, 0.4, 0.3)
+    chain = manikin.PlanarChain([s1, s2])
+    q, w, a = np.array([0.3, 1.1]), np.array([1.5, -0.5]), np.array([2.0, 4.0])
+    r = manikin.inverse_dynamics(chain, q, w, a, method="relative")
+    u = lambda th: np.array([math.cos(th), math.sin(th)])  # noqa: E731
+    perp = lambda v: np.array([-v[1], v[0]])  # noqa: E731
+    P2 = 1.0 * u(q[0])
+    C2 = P2 + 0.24 * u(q[1])
+    R1, R2 = C2, C2 - P2
+    wr, ar = np.array([w[0], w[1] - w[0]]), np.array([a[0], a[1] - a[0]])
+    np.testing.assert_allclose(r.terms["own_tangential"][1], 1.0 * ar[1] * perp(R2), atol=1e-14)
+    np.testing.assert_allclose(r.terms["own_normal"][1], -1.0 * wr[1] ** 2 * R2, atol=1e-14)
+    np.testing.assert_allclose(r.terms["other_tangential"][1], 1.0 * ar[0] * perp(R1), atol=1e-14)
+    np.testing.assert_allclose(r.terms["other_normal"][1], -1.0 * wr[0] ** 2 * R1, atol=1e-14)
+    np.testing.assert_allclose(r.terms["coriolis"][1], -2.0 * w[0] * wr[1] * R2, atol=1e-14)
+    np.testing.assert_allclose(r.terms["distal"][0], r.force[1], atol=1e-14)
+
+
+def test_segment_contribution_removes_one_relative_motion():
+    chain = manikin.PlanarChain(
+        [
+            manikin.Segment("a", 1.0, 2.0, 0.5, 0.3),
+            manikin.Segment("b", 0.6, 1.0, 0.4, 0.3),
+            manikin.Segment("c", 0.3, 0.5, 0.5, 0.3),
+        ]
+    )
+    q, w, a = random_motion(20, 3)
+    c = manikin.segment_contribution(chain, q, w, a)
+    assert c.percent.shape == (3, 20, 3, 3) and c.force.shape == (3, 20, 3, 2)
+    # removing b's relative motion: b and c keep a's ω, α plus c's own relative ones
+    w1 = w.copy()
+    a1 = a.copy()
+    w1[:, 1:] -= (w[:, 1] - w[:, 0])[:, None]
+    a1[:, 1:] -= (a[:, 1] - a[:, 0])[:, None]
+    expected = manikin.inverse_dynamics(chain, q, w1, a1)
+    np.testing.assert_allclose(c.moment[1], expected.moment, rtol=1e-13)
+    full = manikin.inverse_dynamics(chain, q, w, a)
+    np.testing.assert_allclose(
+        c.percent[1][..., 2], 100 * (expected.moment - full.moment) / full.moment, rtol=1e-10
+    )
+    df = c.to_dataframe()
+    assert len(df) == 3 * 20 * 3 and set(df["removed"]) == {"a", "b", "c"}
+
+
+def test_segment_contribution_flags_near_zero_totals():
+    chain = manikin.PlanarChain([manikin.Segment("a", 1.0, 2.0, 0.5, 0.3)])
+    # hanging still: Fx = 0 and M = 0 exactly; only Fy is non-zero
+    c = manikin.segment_contribution(chain, [-math.pi / 2], [0.0], [0.0])
+    assert c.near_zero.tolist() == [[True, False, True]]
+    assert np.isnan(c.percent[0, 0, 0]) and np.isnan(c.percent[0, 0, 2])
+    assert c.percent[0, 0, 1] == 0.0
+
+
+@pytest.mark.parametrize(
+    "order, cutoff, dt", [(2, 6.0, 0.01), (4, 6.0, 0.01), (4, 10.0, 1 / 69.9), (3, 400.0, 1e-4)]
+)
+def test_lowpass_matches_scipy_filtfilt(order, cutoff, dt):
+    signal = pytest.importorskip("scipy.signal")
+    x = rng.normal(size=(700, 3)).cumsum(axis=0)
+    b, a = signal.butter(order, cutoff / (0.5 / dt))
+    expected = signal.filtfilt(b, a, x, axis=0)
+    np.testing.assert_allclose(
+        manikin.lowpass(x, dt, cutoff, order=order), expected, rtol=0, atol=1e-9 * np.abs(x).max()
+    )
+    np.testing.assert_allclose(
+        manikin.lowpass(x[:, 0], dt, cutoff, order=order), expected[:, 0], atol=1e-9 * np.abs(x).max()
+    )
+
+
+def test_derivatives_match_numpy_gradient_and_polynomials():
+    x = rng.normal(size=(40, 2))
+    np.testing.assert_allclose(
+        manikin.derivative(x, 0.05), np.gradient(x, 0.05, axis=0, edge_order=2), atol=1e-12
+    )
+    t = np.arange(10) * 0.1
+    np.testing.assert_allclose(manikin.derivative(t**3, 0.1, 2), 6 * t, atol=1e-9)
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda x: manikin.lowpass(x, 0.01, 50.0), "below the Nyquist frequency 50 Hz"),
+        (lambda x: manikin.lowpass(x, 0.01, 60.0), "below the Nyquist frequency"),
+        (lambda x: manikin.lowpass(x[:15], 0.01, 6.0), "needs more than 15"),
+        (lambda x: manikin.lowpass(x, 0.01, 6.0, order=0), "order is 0"),
+        (lambda x: manikin.lowpass(x, -0.01, 6.0), "dt is -0.01"),
+        (lambda x: manikin.lowpass(np.where(x > 0.5, np.nan, x), 0.01, 6.0), "is nan"),
+        (lambda x: manikin.derivative(x[:3], 0.01, 2), "needs at least 4"),
+        (lambda x: manikin.derivative(x, 0.01, 3), "derivative is 3"),
+        (
+            lambda x: manikin.inverse_dynamics(tree4(), x[:, :4], x[:, :4], x[:, :4], method="fancy"),
+            "method is 'fancy'",
+        ),
+    ],
+)
+def test_bad_signal_input(call, message):
+    with pytest.raises(ValueError, match=message):
+        call(rng.uniform(size=(100, 4)))
+
+
+def test_markers_round_trip_a_simulated_motion():
+    # joints generated from known angles: the markers path recovers the angles and the dynamics
+    chain = manikin.PlanarChain(
+        [manikin.Segment("a", 0.45, 6.85, 0.43, 0.3), manikin.Segment("b", 0.4, 2.86, 0.43, 0.25)]
+    )
+    dt = 1e-3
+    t = np.arange(0, 1, dt)
+    theta = np.column_stack([-1.5 + 0.4 * np.sin(3 * t), -1.7 + 0.6 * np.sin(4 * t)])
+    omega = np.column_stack([1.2 * np.cos(3 * t), 2.4 * np.cos(4 * t)])
+    alpha = np.column_stack([-3.6 * np.sin(3 * t), -9.6 * np.sin(4 * t)])
+    joints = chain.joint_positions(theta)
+    inertia = [s.inertia for s in chain.segments]
+    r = manikin.inverse_dynamics_from_markers(
+        joints, dt, masses=chain.masses, com=[0.43, 0.43], inertia=inertia
+    )
+    exact = manikin.inverse_dynamics(chain, theta, omega, alpha)
+    np.testing.assert_allclose(r.theta, theta, atol=1e-12)
+    np.testing.assert_allclose(r.lengths, np.broadcast_to([0.45, 0.4], r.lengths.shape), atol=1e-12)
+    inner = slice(2, -2)
+    assert np.abs(r.moment[inner] - exact.moment[inner]).max() < 1e-4
+    with pytest.raises(ValueError, match="joints has shape"):
+        manikin.inverse_dynamics_from_markers(joints[:, :1], dt, masses=[1.0], com=[0.5], inertia=[1.0])
+    with pytest.raises(ValueError, match=r"masses has shape \(1,\); expected \(2,\)"):
+        manikin.inverse_dynamics_from_markers(joints, dt, masses=[1.0], com=[0.4, 0.4], inertia=[1.0, 1.0])
+
+
+def isb():
+    kin, frc = np.loadtxt(ISB / "all.kin"), np.loadtxt(ISB / "all.frc")
+    mom, fmg = np.loadtxt(ISB / "all.mom"), np.loadtxt(ISB / "all.fmg")
+    t = len(kin)
+    ground = manikin.ExternalForce("foot", np.column_stack([frc[:, 2], np.zeros(t)]), frc[:, :2])
+    r = manikin.inverse_dynamics_from_markers(
+        kin.reshape(t, 4, 2),
+        1e-4,
+        masses=[6.85, 2.86, 1.00],
+        com=[0.4323725, 0.4334975, 0.0],
+        inertia=[0.145361267, 0.042996389, 0.0200],
+        names=["thigh", "shank", "foot"],
+        external=[ground],
+    )
+    return r, mom, fmg
+
+
+@needs_shared
+def test_isb_benchmark_moments_and_forces():
+    r, mom, fmg = isb()
+    err = r.moment - mom
+    rms = np.sqrt((err**2).mean(axis=0))
+    kink = np.ones(len(err), bool)
+    kink[3146] = False  # sample 3147 (1-based): the foot stops sliding
+    rms_without_kink = np.sqrt((err[kink] ** 2).mean(axis=0))
+    force_rms = np.sqrt(((r.force_magnitude - fmg) ** 2).mean(axis=0))
+    print(
+        f"ISB RMS moment error hip/knee/ankle: {rms.round(4)} N·m; without sample 3147: {rms_without_kink.round(4)};"
+        f" force magnitude RMS error {force_rms.round(4)} N"
+    )
+    assert np.all(rms <= 0.15)
+    assert np.all(rms_without_kink <= 0.05)
+    assert np.all(force_rms <= 0.15)
+
+
+@needs_shared
+def test_park_two_segment_data_runs_end_to_end():
+    park = pd.read_csv(SHARED / "park_1991_two_segment_kinematics.csv")
+    body = manikin.anthropometry.segments(
+        "deleva_male"
+    )  # stated anthropometry: de Leva's 73 kg reference man
+    arm = manikin.PlanarChain([body["upper_arm"], body["forearm"]])
+    deg = np.deg2rad
+    theta = deg(park[["theta1_deg", "theta2_deg"]].to_numpy())
+    omega = deg(park[["omega1_deg_s", "omega2_deg_s"]].to_numpy())
+    alpha = deg(park[["alpha1_deg_s2", "alpha2_deg_s2"]].to_numpy())
+    r = manikin.inverse_dynamics(arm, theta, omega, alpha, method="relative")
+    table = r.to_dataframe()
+    assert list(table.columns) == [
+        "frame",
+        "joint",
+        "fx",
+        "fy",
+        "f",
+        "direction_deg",
+        "moment",
+        "com_x",
+        "com_y",
+    ]
+    assert len(table) == 22 and np.isfinite(table[["fx", "fy", "f", "moment"]].to_numpy()).all()
+    contribution = manikin.segment_contribution(arm, theta, omega, alpha)
+    assert contribution.percent.shape == (2, 11, 2, 3)
