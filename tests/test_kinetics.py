@@ -246,3 +246,22 @@ def test_park_two_segment_data_runs_end_to_end():
     assert len(table) == 22 and np.isfinite(table[["fx", "fy", "f", "moment"]].to_numpy()).all()
     contribution = manikin.segment_contribution(arm, theta, omega, alpha)
     assert contribution.percent.shape == (2, 11, 2, 3)
+
+
+def test_plots_draw_the_moments_and_the_stick_figure():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    chain = manikin.PlanarChain(
+        [manikin.Segment("a", 1.0, 2.0, 0.5, 0.3), manikin.Segment("b", 0.6, 1.0, 0.4, 0.3)]
+    )
+    q, w, a = random_motion(30, 2)
+    r = manikin.inverse_dynamics(chain, q, w, a)
+    ax = r.plot_moments(np.arange(30) * 0.01)
+    assert len(ax.lines) == 3  # two joints and the zero line
+    np.testing.assert_array_equal(ax.lines[1].get_ydata(), r.moment[:, 1])
+    ax = manikin.plot.stick_figure(chain, q[:3])
+    assert len(ax.lines) == 3 * (2 + 1)
+    with pytest.raises(ValueError, match="no joint named 'z'"):
+        r.plot_moments(joints=["z"])
+    with pytest.raises(ValueError, match="needs a result over frames"):
+        manikin.inverse_dynamics(chain, q[0], w[0], a[0]).plot_moments()

@@ -9,7 +9,7 @@ Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables a
 (``inverse_dynamics``, ``statics``).
 """
 
-from . import anthropometry
+from . import anthropometry, plot
 from ._core import InvalidArgumentError, ManikinError
 from ._core import __version__ as _core_version
 from .body import Segment
@@ -46,6 +46,7 @@ __all__ = [
     "Segment",
     "__version__",
     "anthropometry",
+    "plot",
     "inverse_dynamics",
     "statics",
 ]

@@ -89,6 +89,12 @@ class InverseDynamicsResult:
         """Direction of F, degrees counter-clockwise from +x, in (−180, 180]."""
         return np.rad2deg(np.arctan2(self.force[..., 1], self.force[..., 0]))
 
+    def plot_moments(self, t=None, **kwargs):
+        """Joint moments over time: :func:`manikin.plot.moments`."""
+        from .plot import moments
+
+        return moments(self, t, **kwargs)
+
     def to_dataframe(self) -> pd.DataFrame:
         """One row per frame and joint: frame, joint, fx, fy, f, direction_deg, moment (N, deg, N·m), and
         the whole-tree COM (com_x, com_y, m)."""

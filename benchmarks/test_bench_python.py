@@ -30,3 +30,14 @@ def test_trajectory_jacobian_100k(benchmark):
 
 def test_scale_deleva(benchmark):
     benchmark(manikin.anthropometry.segments, "deleva_male", mass=80, stature=1.8)
+
+
+def test_inverse_dynamics_100k_frames(benchmark):
+    """Segment-frames per second of the Python batch call: 10 segments × 10⁵ frames per call."""
+    q = RNG.uniform(-3, 3, (100_000, 10))
+    benchmark(manikin.inverse_dynamics, CHAIN, q, q, q)
+
+
+def test_inverse_dynamics_relative_100k_frames(benchmark):
+    q = RNG.uniform(-3, 3, (100_000, 10))
+    benchmark(manikin.inverse_dynamics, CHAIN, q, q, q, method="relative")
