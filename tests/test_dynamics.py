@@ -154,3 +154,24 @@ def test_segments_without_gyration_work_for_statics_only():
     assert manikin.statics(arm, [-1.0, 0.0]).moment.shape == (2,)
     with pytest.raises(ValueError, match="no radius of gyration"):
         manikin.inverse_dynamics(arm, [-1.0, 0.0], [0.0, 0.0], [1.0, 0.0])
+
+
+@pytest.mark.parametrize("state", range(5))
+def test_double_pendulum_by_hand(state):
+    # Closed-form joint moments of a two-link chain on a still base in absolute angles (Newton–Euler written
+    # out by hand; u_i × n_j = cos(θ_j − θ_i), u_i × u_j = sin(θ_j − θ_i)).
+    m1, L1, c1, k1, m2, L2, c2, k2, g = 2.0, 0.9, 0.45, 0.3, 1.2, 0.7, 0.4, 0.28, 9.81
+    chain = manikin.PlanarChain([manikin.Segment("a", L1, m1, c1, k1), manikin.Segment("b", L2, m2, c2, k2)])
+    q, w, a = (rng.uniform(-s, s, 2) for s in (np.pi, 4.0, 15.0))
+    r1, r2 = c1 * L1, c2 * L2
+    I1, I2 = m1 * (k1 * L1) ** 2, m2 * (k2 * L2) ** 2
+    d = q[1] - q[0]
+    M2 = (
+        (I2 + m2 * r2**2) * a[1]
+        + m2 * r2 * L1 * (a[0] * np.cos(d) + w[0] ** 2 * np.sin(d))
+        + m2 * g * r2 * np.cos(q[1])
+    )
+    u1_x_aC2 = L1 * a[0] + r2 * a[1] * np.cos(d) - r2 * w[1] ** 2 * np.sin(d)
+    M1 = (I1 + m1 * r1**2) * a[0] + m1 * g * r1 * np.cos(q[0]) + M2 + m2 * L1 * (u1_x_aC2 + g * np.cos(q[0]))
+    res = manikin.inverse_dynamics(chain, q, w, a, gravity=g)
+    np.testing.assert_allclose(res.moment, [M1, M2], rtol=1e-12, atol=1e-12)
