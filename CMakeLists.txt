@@ -10,6 +10,7 @@ option(MANIKIN_BUILD_PYTHON "Build the Python extension module manikin._core" OF
 option(MANIKIN_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MANIKIN_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(MANIKIN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MANIKIN_BUILD_FUZZERS "Build the libFuzzer targets (Clang; use with MANIKIN_SANITIZE)" OFF)
 option(MANIKIN_INSTALL "Install the C++ library, headers, data and CMake package" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -74,6 +75,9 @@ if(MANIKIN_BUILD_TESTS)
 endif()
 if(MANIKIN_BUILD_BENCHMARKS)
   add_subdirectory(cpp/bench)
+endif()
+if(MANIKIN_BUILD_FUZZERS)
+  add_subdirectory(cpp/fuzz)
 endif()
 
 # ---- install and package config -------------------------------------------------------------------------

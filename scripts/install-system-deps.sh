@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Installs the system libraries manikin builds against, from Debian's packages:
-#   libeigen3-dev (Eigen 3.4), libnlopt-cxx-dev (NLopt 2.7, C++ API), and for the C++ test suite and
-#   benchmarks libgtest-dev and libbenchmark-dev; cmake, ninja and a C++17 compiler must be present
-#   (pip supplies cmake and ninja to the Python build by itself).
+#   libeigen3-dev (Eigen 3.4), libnlopt-cxx-dev (NLopt 2.7, C++ API), and for the C++ test suite,
+#   benchmarks and fuzzing libgtest-dev, libbenchmark-dev, clang and libclang-rt-dev (libFuzzer); cmake,
+#   ninja and a C++17 compiler must be present (pip supplies cmake and ninja to the Python build itself).
 # Needs root (or sudo). Safe to run again: packages already installed are skipped.
 set -euo pipefail
 
-packages=(libeigen3-dev libnlopt-cxx-dev libgtest-dev libbenchmark-dev)
+packages=(libeigen3-dev libnlopt-cxx-dev libgtest-dev libbenchmark-dev clang libclang-rt-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,5 +1,7 @@
 #include "manikin/body/segment.hpp"
 
+#include <cmath>
+
 #include "manikin/core/check.hpp"
 
 namespace manikin::body {
@@ -10,7 +12,11 @@ void validate(const Segment& s) {
   check_positive(s.length, prefix + "length");
   check_positive(s.mass, prefix + "mass");
   check_in_range(s.com, 0.0, 1.0, prefix + "com");
-  if (s.gyration) check_positive(*s.gyration, prefix + "gyration");
+  if (s.gyration) {
+    check_positive(*s.gyration, prefix + "gyration");
+    if (!std::isfinite(s.inertia()))
+      throw InvalidArgument(prefix + "the moment of inertia mass·(gyration·length)² overflows; the values are too large");
+  }
 }
 
 double Segment::inertia() const {

@@ -1,5 +1,7 @@
 #include "manikin/dynamics/decomposition.hpp"
 
+#include "manikin/core/check.hpp"
+
 namespace manikin::dynamics {
 
 const std::array<const char*, force_term_count>& force_term_names() {
@@ -67,6 +69,9 @@ TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model, const E
     for (std::size_t i = 0; i < force_term_count; ++i)
       out.term[i].row(t) = Eigen::Map<const Eigen::RowVectorXd>(terms.term[i].data(), 2 * n);
   }
+  check_result_finite(out.totals.force, "joint forces");
+  check_result_finite(out.totals.moment, "joint moments");
+  for (const auto& term : out.term) check_result_finite(term, "force terms");
   return out;
 }
 

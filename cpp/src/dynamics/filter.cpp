@@ -111,6 +111,7 @@ RowMatrixXd filtfilt(const FilterCoefficients& f, const Eigen::Ref<const RowMatr
     std::reverse(ext.begin(), ext.end());
     for (Eigen::Index i = 0; i < frames; ++i) out(i, c) = ext[static_cast<std::size_t>(edge + i)];
   }
+  check_result_finite(out, "filtered signal");
   return out;
 }
 
@@ -135,6 +136,7 @@ RowMatrixXd differentiate(const Eigen::Ref<const RowMatrixXd>& x, double dt, int
     for (Eigen::Index i = 1; i + 1 < t; ++i) d.row(i) = (x.row(i + 1) - 2.0 * x.row(i) + x.row(i - 1)) / h2;
     d.row(t - 1) = (2.0 * x.row(t - 1) - 5.0 * x.row(t - 2) + 4.0 * x.row(t - 3) - x.row(t - 4)) / h2;
   }
+  check_result_finite(d, "derivative");
   return d;
 }
 

@@ -143,6 +143,8 @@ TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Ei
     out.moment.row(t) = data.moment.transpose();
     out.com_total.row(t) = (data.kinematics.com_total + in.displacement).transpose();
   }
+  check_result_finite(out.force, "joint forces");
+  check_result_finite(out.moment, "joint moments");
   return out;
 }
 

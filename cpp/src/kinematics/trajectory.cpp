@@ -95,6 +95,10 @@ TrajectoryKinematics compute(const PlanarTree& model, const Eigen::Ref<const Row
       put_row(out.com_total_acceleration, t, data.com_total_acceleration);
     }
   }
+  check_result_finite(out.distal, "joint positions");
+  check_result_finite(out.com_total, "centre of mass");
+  if (level != Level::position) check_result_finite(out.com_total_velocity, "velocities");
+  if (level == Level::acceleration) check_result_finite(out.com_total_acceleration, "accelerations");
   return out;
 }
 
@@ -111,6 +115,7 @@ RowMatrixXd jacobians(const PlanarTree& model, const Eigen::Ref<const RowMatrixX
     out.row(t).head(n) = j.row(0);
     out.row(t).tail(n) = j.row(1);
   }
+  check_result_finite(out, "Jacobian");
   return out;
 }
 

@@ -32,6 +32,15 @@ void check_all_finite(const Eigen::DenseBase<Derived>& m, std::string_view name)
                               "] is " + format_number(m(i, j)) + "; every entry must be finite");
 }
 
+/// Throws unless every entry of a computed result is finite: finite inputs can still overflow (a 1e200 m
+/// segment); the message says so instead of passing inf or NaN on.
+template <typename Derived>
+void check_result_finite(const Eigen::DenseBase<Derived>& m, std::string_view name) {
+  if (!m.derived().allFinite())
+    throw InvalidArgument("the computed " + std::string(name) +
+                          " is not finite: the inputs are too large for double precision (overflow)");
+}
+
 /// Throws unless `m` has the given number of rows and columns (a negative expectation is not checked).
 template <typename Derived>
 void check_shape(const Eigen::DenseBase<Derived>& m, Eigen::Index rows, Eigen::Index cols,

@@ -1,0 +1,322 @@
+"""Property-based tests (issue 7): every public entry-point family either returns a finite, well-formed
+result or raises ValueError/TypeError naming the argument, on valid, boundary and invalid inputs; and the
+physical invariants hold.
+
+Examples per test: MANIKIN_PROPERTY_EXAMPLES (default 150; the dedicated run in docs/reliability.md uses
+10000). A call slower than 10 s fails (hypothesis deadline).
+"""
+
+import math
+import os
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
+
+import manikin
+
+EXAMPLES = int(os.environ.get("MANIKIN_PROPERTY_EXAMPLES", "150"))
+SETTINGS = settings(
+    max_examples=EXAMPLES,
+    deadline=10_000,
+    derandomize=True,
+    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large],
+)
+
+WILD = st.one_of(
+    st.floats(-10, 10),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from([0.0, -0.0, 1e-300, -1e-300, 1e300, -1e300, 1e154, math.pi, 1.0]),
+    st.integers(-(10**6), 10**6),
+)
+POSITIVE = st.one_of(st.floats(0.05, 3.0), WILD)
+
+
+def check(call, names):
+    """call() returns something finite, or raises ValueError/TypeError whose message names an argument."""
+    try:
+        result = call()
+    except (ValueError, TypeError) as exc:
+        message = str(exc)
+        assert message and any(n in message for n in names), (
+            f"{type(exc).__name__}: {message!r} names none of {names}"
+        )
+        return None
+    for value in _arrays(result):
+        assert np.all(np.isfinite(value)), f"non-finite output {value}"
+    return result
+
+
+def _arrays(result):
+    if isinstance(result, np.ndarray):
+        if result.dtype.kind in "fc":
+            yield result
+    elif isinstance(result, (tuple, list)):
+        for r in result:
+            yield from _arrays(r)
+    elif isinstance(result, dict):
+        for r in result.values():
+            yield from _arrays(r)
+    elif hasattr(result, "__dataclass_fields__"):
+        for name in result.__dataclass_fields__:
+            value = getattr(result, name)
+            if name in ("percent",):  # NaN is the documented marker of a near-zero total there
+                continue
+            yield from _arrays(value)
+    elif isinstance(result, manikin.Segment):
+        yield np.array([result.length, result.mass, result.com])
+
+
+def arrays_for(width, extra_names=()):
+    """Arrays meant for a (T, width) argument: valid ones, wrong shapes, wrong dtypes, non-contiguous views."""
+    t = st.integers(0, 6)
+    valid = t.flatmap(lambda n: hnp.arrays(np.float64, (n, width), elements=st.floats(-20, 20)))
+    single = hnp.arrays(np.float64, (width,), elements=st.floats(-20, 20))
+    wild = hnp.arrays(np.float64, st.tuples(st.integers(1, 4), st.just(width)), elements=WILD.map(float))
+    shapes = hnp.arrays(
+        np.float64, hnp.array_shapes(min_dims=0, max_dims=3, max_side=5), elements=st.floats(-5, 5)
+    )
+    dtypes = st.sampled_from([np.int32, np.bool_, np.complex128, np.float32, object]).flatmap(
+        lambda d: st.just(np.ones((2, width), dtype=d))
+    )
+    strided = t.flatmap(lambda n: hnp.arrays(np.float64, (n, 2 * width), elements=st.floats(-5, 5))).map(
+        lambda a: a[:, ::2]
+    )
+    lists = st.lists(st.floats(-5, 5), min_size=0, max_size=width + 2)
+    return st.one_of(
+        valid, valid, valid, single, wild, shapes, dtypes, strided, lists, st.just("abc"), st.none()
+    )
+
+
+@st.composite
+def chains(draw):
+    n = draw(st.integers(1, 4))
+    segs = [
+        manikin.Segment(
+            f"s{i}",
+            draw(st.floats(0.05, 1.5)),
+            draw(st.floats(0.1, 40.0)),
+            draw(st.floats(0, 1)),
+            draw(st.floats(0.05, 0.6)),
+        )
+        for i in range(n)
+    ]
+    return manikin.PlanarChain(segs, base=(draw(st.floats(-2, 2)), draw(st.floats(-2, 2))))
+
+
+# ---- families ----------------------------------------------------------------------------------------------
+@SETTINGS
+@given(
+    name=st.one_of(st.text(max_size=5), st.integers()),
+    length=POSITIVE,
+    mass=POSITIVE,
+    com=st.one_of(st.floats(0, 1), WILD),
+    gyration=st.one_of(st.none(), POSITIVE),
+)
+def test_segment_family(name, length, mass, com, gyration):
+    s = check(
+        lambda: manikin.Segment(name, length, mass, com, gyration),
+        ["name", "length", "mass", "com", "gyration"],
+    )
+    if s is not None and s.gyration is not None:
+        assert math.isfinite(s.inertia)
+
+
+@SETTINGS
+@given(
+    table=st.one_of(st.sampled_from(manikin.anthropometry.names()), st.text(max_size=8), st.integers()),
+    mass=st.one_of(st.none(), st.floats(20, 150), WILD),
+    stature=st.one_of(st.none(), st.floats(1.2, 2.2), WILD),
+    names=st.one_of(
+        st.none(), st.lists(st.sampled_from(["thigh", "shank", "foot", "trunk", "x", "hand"]), max_size=3)
+    ),
+    lengths=st.one_of(st.none(), st.dictionaries(st.sampled_from(["thigh", "foot", "q"]), WILD, max_size=2)),
+)
+def test_anthropometry_family(table, mass, stature, names, lengths):
+    body = check(
+        lambda: manikin.anthropometry.segments(
+            table, mass=mass, stature=stature, names=names, lengths=lengths
+        ),
+        ["table", "mass", "stature", "names", "segment", "lengths"],
+    )
+    if body is not None:
+        for s in body.values():
+            assert s.length > 0 and s.mass > 0 and math.isfinite(s.length) and math.isfinite(s.mass)
+
+
+@SETTINGS
+@given(chain=chains(), data=st.data())
+def test_kinematics_family(chain, data):
+    n = len(chain)
+    theta = data.draw(arrays_for(n))
+    omega = data.draw(st.one_of(st.none(), arrays_for(n)))
+    alpha = data.draw(st.one_of(st.none(), arrays_for(n))) if omega is not None else None
+    names = ["theta", "omega", "alpha", "base", "computed"]
+    check(lambda: chain.kinematics(theta, omega, alpha), names)
+    check(lambda: chain.joint_positions(theta), names)
+    segment = data.draw(st.one_of(st.integers(-2, n + 1), st.sampled_from(chain.names + ["zz"]), st.floats()))
+    check(
+        lambda: chain.jacobian(theta, segment, data.draw(st.one_of(st.floats(0, 1), WILD))),
+        names + ["segment", "fraction"],
+    )
+
+
+@SETTINGS
+@given(chain=chains(), data=st.data())
+def test_inverse_dynamics_family(chain, data):
+    n = len(chain)
+    shape = data.draw(st.sampled_from([(n,), (3, n)]))
+    ok = hnp.arrays(np.float64, shape, elements=st.floats(-20, 20))
+    theta, omega, alpha = (data.draw(st.one_of(ok, ok, ok, arrays_for(n))) for _ in range(3))
+    external = data.draw(
+        st.one_of(
+            st.just(()),
+            st.builds(
+                lambda seg, p, f, m: [manikin.ExternalForce(seg, p, f, m)],
+                st.one_of(st.integers(-1, n), st.sampled_from(chain.names + ["nope"])),
+                st.one_of(st.tuples(st.floats(-2, 2), st.floats(-2, 2)), arrays_for(2)),
+                st.one_of(st.tuples(st.floats(-500, 500), st.floats(-500, 500)), arrays_for(2)),
+                st.one_of(st.floats(-50, 50), WILD),
+            ),
+        )
+    )
+    gravity = data.draw(st.one_of(st.just(9.81), WILD))
+    method = data.draw(st.sampled_from(["absolute", "relative", "other"]))
+    names = ["theta", "omega", "alpha", "external", "segment", "gravity", "method", "computed", "base"]
+    r = check(
+        lambda: manikin.inverse_dynamics(
+            chain, theta, omega, alpha, external=external, gravity=gravity, method=method
+        ),
+        names,
+    )
+    if r is not None and method == "relative":
+        total = sum(r.terms.values())
+        assert np.allclose(total, r.force, rtol=1e-9, atol=1e-9 * max(1.0, np.abs(r.force).max(initial=0.0)))
+
+
+@SETTINGS
+@given(chain=chains(), data=st.data())
+def test_segment_contribution_family(chain, data):
+    n = len(chain)
+    ok = hnp.arrays(np.float64, (2, n), elements=st.floats(-10, 10))
+    theta, omega, alpha = (data.draw(st.one_of(ok, ok, arrays_for(n))) for _ in range(3))
+    threshold = data.draw(st.one_of(st.just(1e-6), WILD))
+    c = check(
+        lambda: manikin.segment_contribution(chain, theta, omega, alpha, threshold=threshold),
+        ["theta", "omega", "alpha", "threshold", "computed"],
+    )
+    if c is not None:
+        assert np.all(np.isnan(c.percent[:, c.near_zero]))
+        assert np.all(np.isfinite(c.percent[:, ~c.near_zero]))
+
+
+@SETTINGS
+@given(
+    x=st.one_of(
+        hnp.arrays(
+            np.float64, st.tuples(st.integers(0, 80), st.integers(1, 3)), elements=st.floats(-1e3, 1e3)
+        ),
+        arrays_for(2),
+    ),
+    dt=st.one_of(st.floats(1e-4, 0.1), WILD),
+    cutoff=st.one_of(st.floats(0.1, 100), WILD),
+    order=st.integers(-1, 12),
+)
+def test_filter_family(x, dt, cutoff, order):
+    names = ["x", "dt", "cutoff_hz", "order", "signal", "computed", "sample rate", "derivative"]
+    check(lambda: manikin.lowpass(x, dt, cutoff, order=order), names)
+    check(lambda: manikin.derivative(x, dt, order % 3), names)
+
+
+# ---- physical invariants -------------------------------------------------------------------------------------
+motion = st.integers(1, 4).flatmap(
+    lambda n: st.tuples(
+        st.just(n), *[hnp.arrays(np.float64, (3, n), elements=st.floats(-s, s)) for s in (3.2, 5.0, 30.0)]
+    )
+)
+
+
+def mirrored(chain):
+    return manikin.PlanarChain(list(chain.segments), base=(-chain.base[0], chain.base[1]))
+
+
+@SETTINGS
+@given(chain=chains(), data=st.data())
+def test_physical_invariants(chain, data):
+    n = len(chain)
+    q, w, a = (data.draw(hnp.arrays(np.float64, (3, n), elements=st.floats(-s, s))) for s in (3.2, 5.0, 30.0))
+    load = manikin.ExternalForce(
+        n - 1,
+        data.draw(hnp.arrays(np.float64, (3, 2), elements=st.floats(-2, 2))),
+        data.draw(hnp.arrays(np.float64, (3, 2), elements=st.floats(-300, 300))),
+        5.0,
+    )
+    r = manikin.inverse_dynamics(chain, q, w, a, external=[load], method="relative")
+    scale = max(1.0, np.abs(r.force).max(), np.abs(r.moment).max())
+    # the decomposition sums to the total
+    assert np.abs(sum(r.terms.values()) - r.force).max() <= 1e-9 * scale
+    # a static pose: inverse dynamics equals statics
+    s1 = manikin.inverse_dynamics(chain, q, np.zeros_like(q), np.zeros_like(q), external=[load])
+    s2 = manikin.statics(chain, q, external=[load])
+    np.testing.assert_array_equal(s1.moment, s2.moment)
+    # a rigid horizontal shift of the whole body (base and load points) leaves the joint loads unchanged
+    dx = data.draw(st.floats(-5, 5))
+    shifted = manikin.PlanarChain(list(chain.segments), base=(chain.base[0] + dx, chain.base[1]))
+    moved = manikin.ExternalForce(load.segment, np.asarray(load.point) + [dx, 0.0], load.force, load.moment)
+    r2 = manikin.inverse_dynamics(shifted, q, w, a, external=[moved])
+    assert np.abs(r2.moment - r.moment).max() <= 1e-9 * scale
+    assert np.abs(r2.force - r.force).max() <= 1e-9 * scale
+    # mirrored left/right (x → −x): θ → π − θ, ω → −ω, α → −α; Fx → −Fx, Fy kept, M → −M
+    mirror_load = manikin.ExternalForce(
+        load.segment, np.asarray(load.point) * [-1, 1], np.asarray(load.force) * [-1, 1], -5.0
+    )
+    r3 = manikin.inverse_dynamics(mirrored(chain), np.pi - q, -w, -a, external=[mirror_load])
+    assert np.abs(r3.moment + r.moment).max() <= 1e-9 * scale
+    assert np.abs(r3.force * [-1, 1] - r.force).max() <= 1e-9 * scale
+
+
+# ---- threads ---------------------------------------------------------------------------------------------------
+def test_eight_threads_give_the_serial_results():
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(7)
+    body = manikin.anthropometry.segments("deleva_male", mass=80, stature=1.8)
+    leg = manikin.PlanarChain([body["thigh"], body["shank"], body["foot"]], base=(0, 1))
+    jobs = [tuple(rng.uniform(-3, 3, (2000, 3)) for _ in range(3)) for _ in range(32)]
+
+    def work(job):
+        q, w, a = job
+        r = manikin.inverse_dynamics(leg, q, w, a, method="relative")
+        k = leg.kinematics(q, w, a)
+        c = manikin.segment_contribution(leg, q[:50], w[:50], a[:50])
+        f = manikin.lowpass(q, 0.01, 6.0)
+        s = manikin.anthropometry.segments("deleva_female", mass=60 + q[0, 0], stature=1.7)
+        return r.force, r.moment, r.terms["coriolis"], k.com_acceleration, c.moment, f, s["thigh"].length
+
+    serial = [work(j) for j in jobs]
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        threaded = list(pool.map(work, jobs))
+    for a, b in zip(serial, threaded):
+        for x, y in zip(a, b):
+            np.testing.assert_array_equal(x, y)
+
+
+def test_results_are_bit_for_bit_reproducible_across_processes(tmp_path):
+    import subprocess
+    import sys
+
+    script = (
+        "import numpy as np, manikin\n"
+        "rng = np.random.default_rng(11)\n"
+        "c = manikin.PlanarChain([manikin.Segment('a', 0.4, 7, 0.43, 0.3), manikin.Segment('b', 0.4, 3, 0.43, 0.3)])\n"
+        "q, w, a = (rng.uniform(-3, 3, (500, 2)) for _ in range(3))\n"
+        "r = manikin.inverse_dynamics(c, q, w, a, method='relative')\n"
+        "f = manikin.lowpass(q, 0.01, 5)\n"
+        "print(r.force.tobytes().hex()[:4000], r.moment.tobytes().hex()[:4000], f.tobytes().hex()[:2000])\n"
+    )
+    outs = {
+        subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, check=True).stdout
+        for _ in range(2)
+    }
+    assert len(outs) == 1
