@@ -42,6 +42,8 @@ TEST(Segment, ValidationNamesTheField) {
   EXPECT_EQ(error_of([&] { validate(Segment{"a", 1.0, 1.0, 0.5, -0.2}); }),
             "segment 'a': gyration is -0.2; it must be > 0");
   EXPECT_EQ(error_of([] { validate(Segment{"", 1.0, 1.0, 0.5, {}}); }), "segment name is empty");
+  EXPECT_EQ(error_of([] { validate(Segment{std::string("a\0b", 3), 1.0, 1.0, 0.5, {}}); }),
+            "segment name contains the control character \\x00; names must be printable text");
 }
 
 TEST(Segment, ErrorsDeriveFromTheProjectBaseClass) {

@@ -7,6 +7,7 @@ positive) exerted on it: the force and moment "on the distal segment". Gravity a
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Optional, Union
@@ -266,8 +267,8 @@ def segment_contribution(
     Arguments as :func:`inverse_dynamics`; angles (rad), rad/s, rad/s².
     """
     threshold = real_number(threshold, "threshold")
-    if threshold < 0:
-        raise ValueError(f"threshold is {threshold}; it must be >= 0")
+    if not (math.isfinite(threshold) and threshold >= 0):
+        raise ValueError(f"threshold is {threshold}; it must be finite and >= 0")
     full = inverse_dynamics(
         tree, theta, omega, alpha, external=external, gravity=gravity, base_acceleration=base_acceleration
     )

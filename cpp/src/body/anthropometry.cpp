@@ -75,7 +75,7 @@ const std::vector<std::string>& known_columns() {
 }
 
 void validate_row(const TableRow& r, const std::string& where) {
-  if (r.segment.empty()) throw InvalidArgument(where + ": segment name is empty");
+  check_name(r.segment, where + ": segment name");
   const std::string p = where + ": segment '" + r.segment + "': ";
   if (r.count < 0 || r.count > 2)
     throw InvalidArgument(p + "count is " + std::to_string(r.count) + "; it must be 0, 1 or 2");
@@ -116,6 +116,7 @@ double AnthropometricTable::mass_fraction_total() const {
 }
 
 void validate(const AnthropometricTable& table) {
+  if (!table.name.empty()) check_name(table.name, "table name");
   const std::string label = table_label(table);
   if (table.rows.empty()) throw InvalidArgument(label + " has no rows");
   if (table.reference_mass) check_positive(*table.reference_mass, label + ": reference_mass_kg");

@@ -1,13 +1,25 @@
 #include "manikin/body/segment.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "manikin/core/check.hpp"
 
 namespace manikin::body {
 
+void check_name(const std::string& name, std::string_view what) {
+  if (name.empty()) throw InvalidArgument(std::string(what) + " is empty");
+  for (const char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof(code), "\\x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      throw InvalidArgument(std::string(what) + " contains the control character " + code +
+                            "; names must be printable text");
+    }
+}
+
 void validate(const Segment& s) {
-  if (s.name.empty()) throw InvalidArgument("segment name is empty");
+  check_name(s.name, "segment name");
   const std::string prefix = "segment '" + s.name + "': ";
   check_positive(s.length, prefix + "length");
   check_positive(s.mass, prefix + "mass");

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace manikin::body {
 
@@ -30,5 +31,9 @@ struct Segment {
 /// Throws InvalidArgument naming the field ("segment 'thigh': length is -1; it must be > 0") unless every
 /// field is valid. Called by every function that accepts segments.
 void validate(const Segment& segment);
+
+/// Throws InvalidArgument ("<what> is empty", "<what> contains the control character \x00") unless `name`
+/// is non-empty printable text (control characters would corrupt messages and files).
+void check_name(const std::string& name, std::string_view what);
 
 }  // namespace manikin::body
