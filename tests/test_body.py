@@ -34,7 +34,10 @@ def test_segment_is_picklable_and_comparable():
         (("a", 1.0, 1.0, 0.5, 0.0), "segment 'a': gyration is 0; it must be > 0"),
         (("a", 1.0, 1.0, 0.5, math.nan), "segment 'a': gyration is nan; it must be finite"),
         (("", 1.0, 1.0, 0.5), "segment name is empty"),
-        (("a\x00b", 1.0, 1.0, 0.5), "segment name contains the control character \\x00; names must be printable text"),
+        (
+            ("a\x00b", 1.0, 1.0, 0.5),
+            "segment name contains the control character \\x00; names must be printable text",
+        ),
     ],
 )
 def test_segment_bad_values(args, message):

@@ -175,3 +175,22 @@ def test_double_pendulum_by_hand(state):
     M1 = (I1 + m1 * r1**2) * a[0] + m1 * g * r1 * np.cos(q[0]) + M2 + m2 * L1 * (u1_x_aC2 + g * np.cos(q[0]))
     res = manikin.inverse_dynamics(chain, q, w, a, gravity=g)
     np.testing.assert_allclose(res.moment, [M1, M2], rtol=1e-12, atol=1e-12)
+
+
+def test_thesis_elbow_example_falls_out_of_the_general_pass():
+    # Dendamrongvit (2002) §3.5: forearm 0.253 m, 14.06 N, COM 0.39 of its length from the elbow, 30° from the
+    # horizontal, 100 N on the hand along the thesis's +x (towards the body). The thesis prints −11.43 N·m;
+    # its formula gives −11.45. The thesis's segments point (−cos Q, sin Q) (facing −x): in manikin's frame
+    # (facing +x) the forearm is at θ = 30° and the load is (−100, 0) N.
+    g = 9.81
+    forearm = manikin.Segment("forearm", 0.253, 14.06 / g, 0.39)
+    chain = manikin.PlanarChain([forearm])
+    hand = chain.joint_positions_deg([30.0])[-1]
+    r = manikin.statics(
+        chain, np.deg2rad([30.0]), external=[manikin.ExternalForce(0, hand, (-100.0, 0.0))], gravity=g
+    )
+    printed_formula = 14.06 * 0.39 * 0.253 * math.cos(math.radians(30)) - 100 * 0.253 * math.sin(
+        math.radians(30)
+    )
+    assert r.moment[0] == pytest.approx(printed_formula, rel=1e-12)
+    assert r.moment[0] == pytest.approx(-11.45, abs=0.005)

@@ -273,26 +273,22 @@ def segment_contribution(
         tree, theta, omega, alpha, external=external, gravity=gravity, base_acceleration=base_acceleration
     )
     n = len(tree)
+    # One frame or T, the recomputations run on (T, N) arrays: inverse_dynamics broadcasts (2,) points,
+    # forces and base accelerations and scalar moments over the frames of a (1, N) theta.
+    q, batched = frames(theta, "theta", n)
     w, _ = frames(omega, "omega", n)
     a, _ = frames(alpha, "alpha", n)
     parents = np.array(tree.parents)
     has_parent = parents >= 0
     w_rel = w - np.where(has_parent, w[:, np.maximum(parents, 0)], 0.0)
     a_rel = a - np.where(has_parent, a[:, np.maximum(parents, 0)], 0.0)
-    batched = np.ndim(full.moment) == 2
     forces, moments = [], []
     for k in range(n):
         beyond = np.array([k in tree.path(i) for i in range(n)])  # k and the segments carried by it
         wk = w - np.outer(w_rel[:, k], beyond)
         ak = a - np.outer(a_rel[:, k], beyond)
         r = inverse_dynamics(
-            tree,
-            theta if batched else np.asarray(theta, dtype=float)[np.newaxis],
-            wk,
-            ak,
-            external=_batched_external(external, batched),
-            gravity=gravity,
-            base_acceleration=_batched_point(base_acceleration, batched),
+            tree, q, wk, ak, external=external, gravity=gravity, base_acceleration=base_acceleration
         )
         forces.append(r.force)
         moments.append(r.moment)
@@ -307,30 +303,6 @@ def segment_contribution(
     if not batched:
         force, moment, percent, near_zero = force[:, 0], moment[:, 0], percent[:, 0], near_zero[0]
     return ContributionResult(tuple(tree.names), full, force, moment, percent, near_zero)
-
-
-def _batched_point(value, batched):
-    if value is None or batched:
-        return value
-    return np.asarray(value, dtype=float)
-
-
-def _batched_external(external, batched):
-    if batched:
-        return external
-    if isinstance(external, ExternalForce):
-        external = [external]
-    return [
-        ExternalForce(
-            e.segment,
-            np.asarray(e.point, dtype=float).reshape(1, 2),
-            np.asarray(e.force, dtype=float).reshape(1, 2),
-            np.asarray(e.moment, dtype=float).reshape(1),
-        )
-        if isinstance(e, ExternalForce)
-        else e
-        for e in external
-    ]
 
 
 def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
