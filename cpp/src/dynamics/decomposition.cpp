@@ -54,23 +54,18 @@ TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model, const E
   detail::FrameInputs in(model, theta, omega, alpha, base_acceleration, base_position, loads);
   const Index frames = in.frames(), n = model.size();
   TrajectoryForceTerms out;
-  out.totals.force.resize(frames, 2 * n);
-  out.totals.moment.resize(frames, n);
-  out.totals.com_total.resize(frames, 2);
+  out.totals.resize(frames, n);
   for (auto& t : out.term) t.resize(frames, 2 * n);
   InverseDynamicsData data(model);
   ForceTerms terms(model);
   for (Index t = 0; t < frames; ++t) {
     in.select(t);
     relative_motion(model, data, terms, in.q, in.w, in.a, gravity, in.base, in.loads);
-    out.totals.force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), 2 * n);
-    out.totals.moment.row(t) = data.moment.transpose();
-    out.totals.com_total.row(t) = (data.kinematics.com_total + in.displacement).transpose();
+    out.totals.store(t, data, in.displacement);
     for (std::size_t i = 0; i < force_term_count; ++i)
       out.term[i].row(t) = Eigen::Map<const Eigen::RowVectorXd>(terms.term[i].data(), 2 * n);
   }
-  check_result_finite(out.totals.force, "joint forces");
-  check_result_finite(out.totals.moment, "joint moments");
+  out.totals.check_finite();
   for (const auto& term : out.term) check_result_finite(term, "force terms");
   return out;
 }

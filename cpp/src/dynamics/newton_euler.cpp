@@ -123,6 +123,23 @@ void FrameInputs::select(Index t) {
 
 }  // namespace detail
 
+void TrajectoryDynamics::resize(Index frames, Index segments) {
+  force.resize(frames, 2 * segments);
+  moment.resize(frames, segments);
+  com_total.resize(frames, 2);
+}
+
+void TrajectoryDynamics::store(Index t, const InverseDynamicsData& data, const Eigen::Vector2d& displacement) {
+  force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), data.force.size());
+  moment.row(t) = data.moment.transpose();
+  com_total.row(t) = (data.kinematics.com_total + displacement).transpose();
+}
+
+void TrajectoryDynamics::check_finite() const {
+  check_result_finite(force, "joint forces");
+  check_result_finite(moment, "joint moments");
+}
+
 TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
                                                const Eigen::Ref<const RowMatrixXd>& omega,
                                                const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
@@ -130,21 +147,15 @@ TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Ei
                                                const Eigen::Ref<const RowMatrixXd>& base_position,
                                                const std::vector<TrajectoryLoad>& loads) {
   detail::FrameInputs in(model, theta, omega, alpha, base_acceleration, base_position, loads);
-  const Index frames = in.frames(), n = model.size();
   TrajectoryDynamics out;
-  out.force.resize(frames, 2 * n);
-  out.moment.resize(frames, n);
-  out.com_total.resize(frames, 2);
+  out.resize(in.frames(), model.size());
   InverseDynamicsData data(model);
-  for (Index t = 0; t < frames; ++t) {
+  for (Index t = 0; t < in.frames(); ++t) {
     in.select(t);
     inverse_dynamics(model, data, in.q, in.w, in.a, gravity, in.base, in.loads);
-    out.force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), 2 * n);
-    out.moment.row(t) = data.moment.transpose();
-    out.com_total.row(t) = (data.kinematics.com_total + in.displacement).transpose();
+    out.store(t, data, in.displacement);
   }
-  check_result_finite(out.force, "joint forces");
-  check_result_finite(out.moment, "joint moments");
+  out.check_finite();
   return out;
 }
 

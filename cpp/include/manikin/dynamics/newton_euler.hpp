@@ -64,6 +64,13 @@ struct TrajectoryLoad {
 /// Inverse dynamics of T frames: force T × 2N (row [Fx_0, Fy_0, ...]), moment T × N, com_total T × 2.
 struct TrajectoryDynamics {
   RowMatrixXd force, moment, com_total;
+
+  /// Sizes the matrices for `frames` frames of `segments` segments.
+  void resize(Index frames, Index segments);
+  /// Stores frame t of a pass; `displacement` moves the COM from the model's frame to the global one.
+  void store(Index t, const InverseDynamicsData& data, const Eigen::Vector2d& displacement);
+  /// Throws InvalidArgument if an overflow left a non-finite force or moment.
+  void check_finite() const;
 };
 
 /// inverse_dynamics for each frame of theta, omega, alpha (T × N). base_acceleration: T × 2 or empty (a
