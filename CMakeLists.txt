@@ -43,6 +43,7 @@ add_library(manikin
   cpp/src/dynamics/filter.cpp
   cpp/src/dynamics/decomposition.cpp
   cpp/src/kinematics/markers.cpp
+  cpp/src/posture/worker.cpp
 )
 add_library(manikin::manikin ALIAS manikin)
 target_include_directories(manikin PUBLIC
@@ -62,7 +63,8 @@ if(MANIKIN_BUILD_PYTHON)
     python/bindings/bind_errors.cpp
     python/bindings/bind_body.cpp
     python/bindings/bind_kinematics.cpp
-    python/bindings/bind_dynamics.cpp)
+    python/bindings/bind_dynamics.cpp
+    python/bindings/bind_posture.cpp)
   target_link_libraries(_core PRIVATE manikin)
   target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION manikin COMPONENT python)

@@ -8,4 +8,5 @@ PYBIND11_MODULE(_core, m) {
   manikin::python::bind_body(m);
   manikin::python::bind_kinematics(m);
   manikin::python::bind_dynamics(m);
+  manikin::python::bind_posture(m);
 }

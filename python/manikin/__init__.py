@@ -9,7 +9,7 @@ Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables a
 (``inverse_dynamics``, ``statics``).
 """
 
-from . import anthropometry, plot
+from . import anthropometry, plot, posture
 from ._core import InvalidArgumentError, ManikinError
 from ._core import __version__ as _core_version
 from .body import Segment
@@ -47,6 +47,7 @@ __all__ = [
     "__version__",
     "anthropometry",
     "plot",
+    "posture",
     "inverse_dynamics",
     "statics",
 ]

@@ -13,4 +13,5 @@
 #include "manikin/kinematics/jacobian.hpp"
 #include "manikin/kinematics/planar_tree.hpp"
 #include "manikin/kinematics/trajectory.hpp"
+#include "manikin/posture/worker.hpp"
 #include "manikin/version.hpp"

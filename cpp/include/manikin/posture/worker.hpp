@@ -1,0 +1,104 @@
+#pragma once
+/// @file
+/// The two-sided sagittal worker of Dendamrongvit (2002) as an instance of the planar tree: statics of a
+/// standing posture with hand loads, derived by the general Newton–Euler pass (no per-joint formula).
+///
+/// Segments (absolute angles θ, rad, counter-clockwise from +x, of the vector from the anatomically
+/// proximal to the distal joint; x forward, the direction the worker faces, y up):
+///   0 shank_r (knee→ankle)   1 shank_l   2 thigh_r (hip→knee)   3 thigh_l   4 torso (hip→shoulders)
+///   5 upper_arm_r (shoulder→elbow)   6 upper_arm_l   7 forearm_r (elbow→hand)   8 forearm_l
+///   9 neck_head (neck→head top, on the torso's top)
+/// The right ankle is placed at a given point; the hip follows from the right leg, the upper body and the
+/// left leg from the hip. The upper body is a tree rooted at the hip; its load on the legs is shared by them
+/// (fraction `split` to the right leg: the thesis's equal split is 0.5), and each leg is solved by the same
+/// pass as a chain rooted at its ankle with that share of the load at its hip end.
+///
+/// Joint loads are those exerted on the anatomically distal segment, counter-clockwise positive:
+///   ankle_* on the foot, knee_* on the shank, hip_* on the thigh, lumbar on the torso (from both legs:
+///   the thesis's "hip" moment), shoulder_* on the upper arm, elbow_* on the forearm, neck on the head.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "manikin/dynamics/newton_euler.hpp"
+
+namespace manikin::posture {
+
+using Eigen::Index;
+
+enum WorkerSegment : int {
+  shank_r, shank_l, thigh_r, thigh_l, torso, upper_arm_r, upper_arm_l, forearm_r, forearm_l, neck_head
+};
+inline constexpr int worker_segment_count = 10;
+enum WorkerJoint : int {
+  ankle_r, ankle_l, knee_r, knee_l, hip_r, hip_l, lumbar, shoulder_r, shoulder_l, elbow_r, elbow_l, neck
+};
+inline constexpr int worker_joint_count = 12;
+const std::array<const char*, worker_segment_count>& worker_segment_names();
+const std::array<const char*, worker_joint_count>& worker_joint_names();
+
+/// A foot in its own frame: the ankle at the origin, x forward, y up; m and kg.
+struct Foot {
+  double heel_x = -0.0547;  ///< heel point, behind the ankle (< 0)
+  double ball_x = 0.1741;   ///< ball of the foot, ahead of the ankle (> heel_x)
+  double sole_y = -0.0694;  ///< the sole (floor contact) below the ankle (< 0)
+  double com_x = 0.0610;    ///< foot COM, horizontal offset from the ankle
+  double com_y = 0.0;       ///< foot COM, vertical offset from the ankle
+  double mass = 1.34;       ///< kg
+};
+
+/// One side's segments (both sides are equal) and the foot.
+struct WorkerBody {
+  body::Segment shank, thigh, torso, upper_arm, forearm, neck_head;
+  Foot foot;
+  double shoulder_attach = 1.0;  ///< fraction of the torso's length at which the shoulders sit
+  double neck_attach = 1.0;      ///< fraction of the torso's length at which the neck sits
+};
+
+/// Immutable model: the upper-body tree and the two leg chains built from a WorkerBody.
+class WorkerModel {
+ public:
+  explicit WorkerModel(const WorkerBody& body);
+  const WorkerBody& body() const { return body_; }
+  const kinematics::PlanarTree& upper_body() const { return upper_; }  ///< torso, neck_head, arms; base: hip
+  const kinematics::PlanarTree& leg() const { return leg_; }  ///< shank (ankle→knee), thigh (knee→hip)
+  double total_mass() const;
+
+ private:
+  WorkerBody body_;
+  kinematics::PlanarTree upper_, leg_;
+};
+
+/// Hand loads and options of one statics evaluation.
+struct WorkerLoads {
+  Eigen::Vector2d hand_r = Eigen::Vector2d::Zero();  ///< force on the right hand, N
+  Eigen::Vector2d hand_l = Eigen::Vector2d::Zero();  ///< force on the left hand, N
+  double split = 0.5;                                ///< share of the upper-body load on the right leg
+  double gravity = 9.81;
+};
+
+/// Results (N, N·m, m); also the scratch space of the evaluation (allocated once per model).
+struct WorkerStatics {
+  explicit WorkerStatics(const WorkerModel& model);
+  Eigen::Matrix<double, 2, worker_joint_count> force;  ///< on the distal segment of each joint
+  Eigen::Matrix<double, worker_joint_count, 1> moment;
+  Eigen::Matrix<double, 2, worker_segment_count + 1> proximal, distal;  ///< joint points; column 10: unused
+  Eigen::Vector2d hip, hand_r, hand_l, ankle_r, ankle_l;
+  Eigen::Vector2d reaction_r, reaction_l;  ///< ground reaction on each foot
+  Eigen::Vector2d cop_r, cop_l, cop;       ///< centres of pressure (on the floor) of each foot and of both
+  Eigen::Vector2d com;                     ///< whole-body COM (feet included)
+  /// Kerk's moments about the heel and ball of each foot: the moment, about that point, of all loads on
+  /// the foot but the ground's (so the ground must supply its opposite there).
+  double heel_moment_r = 0, ball_moment_r = 0, heel_moment_l = 0, ball_moment_l = 0;
+  // scratch
+  dynamics::InverseDynamicsData upper, leg;
+  Eigen::VectorXd zero_upper, zero_leg, theta_upper, theta_leg;
+  std::vector<dynamics::ExternalLoad> upper_loads, leg_loads;
+};
+
+/// Statics of a posture: theta (10 absolute angles, rad, order of WorkerSegment), the right ankle's
+/// position (m). Throws InvalidArgument for bad sizes or values (split outside [0, 1]).
+void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
+                    const Eigen::Vector2d& right_ankle, const WorkerLoads& loads = {});
+
+}  // namespace manikin::posture

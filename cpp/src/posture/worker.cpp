@@ -1,0 +1,193 @@
+#include "manikin/posture/worker.hpp"
+
+#include <cmath>
+
+#include "manikin/core/check.hpp"
+
+namespace manikin::posture {
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
+
+/// A segment walked from its distal to its proximal end: the COM fraction measured from the other end.
+body::Segment reversed(const body::Segment& s) { return body::Segment{s.name, s.length, s.mass, 1.0 - s.com, s.gyration}; }
+
+kinematics::PlanarTree make_upper(const WorkerBody& b) {
+  auto side = [](body::Segment s, const char* name) {
+    s.name = name;
+    return s;
+  };
+  return kinematics::PlanarTree(
+      {side(b.torso, "torso"), side(b.neck_head, "neck_head"), side(b.upper_arm, "upper_arm_r"),
+       side(b.forearm, "forearm_r"), side(b.upper_arm, "upper_arm_l"), side(b.forearm, "forearm_l")},
+      {-1, 0, 0, 2, 0, 4}, Eigen::Vector2d::Zero(), {1.0, b.neck_attach, b.shoulder_attach, 1.0, b.shoulder_attach, 1.0});
+}
+
+kinematics::PlanarTree make_leg(const WorkerBody& b) {
+  auto shank = reversed(b.shank), thigh = reversed(b.thigh);
+  shank.name = "shank";
+  thigh.name = "thigh";
+  return kinematics::PlanarTree::chain({shank, thigh});
+}
+
+void check_foot(const Foot& f) {
+  for (const auto& [v, name] : {std::pair{f.heel_x, "foot.heel_x"}, std::pair{f.ball_x, "foot.ball_x"},
+                                std::pair{f.sole_y, "foot.sole_y"}, std::pair{f.com_x, "foot.com_x"},
+                                std::pair{f.com_y, "foot.com_y"}})
+    check_finite(v, name);
+  check_positive(f.mass, "foot.mass");
+  if (!(f.heel_x < f.ball_x))
+    throw InvalidArgument("foot.heel_x is " + format_number(f.heel_x) + " and foot.ball_x " + format_number(f.ball_x) +
+                          "; the heel must be behind the ball");
+  if (!(f.sole_y < 0.0)) throw InvalidArgument("foot.sole_y is " + format_number(f.sole_y) + "; it must be < 0");
+}
+
+}  // namespace
+
+const std::array<const char*, worker_segment_count>& worker_segment_names() {
+  static const std::array<const char*, worker_segment_count> n = {
+      "shank_r", "shank_l", "thigh_r", "thigh_l", "torso", "upper_arm_r", "upper_arm_l", "forearm_r", "forearm_l",
+      "neck_head"};
+  return n;
+}
+
+const std::array<const char*, worker_joint_count>& worker_joint_names() {
+  static const std::array<const char*, worker_joint_count> n = {
+      "ankle_r", "ankle_l", "knee_r", "knee_l", "hip_r", "hip_l", "lumbar", "shoulder_r", "shoulder_l", "elbow_r",
+      "elbow_l", "neck"};
+  return n;
+}
+
+WorkerModel::WorkerModel(const WorkerBody& body) : body_(body), upper_(make_upper(body)), leg_(make_leg(body)) {
+  check_foot(body.foot);
+}
+
+double WorkerModel::total_mass() const { return upper_.total_mass() + 2.0 * (leg_.total_mass() + body_.foot.mass); }
+
+WorkerStatics::WorkerStatics(const WorkerModel& model)
+    : upper(model.upper_body()), leg(model.leg()), zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())),
+      zero_leg(Eigen::VectorXd::Zero(2)), theta_upper(model.upper_body().size()), theta_leg(2), upper_loads(2),
+      leg_loads(1) {
+  force.setZero();
+  moment.setZero();
+  proximal.setZero();
+  distal.setZero();
+}
+
+void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
+                    const Eigen::Vector2d& right_ankle, const WorkerLoads& loads) {
+  if (theta.size() != worker_segment_count)
+    throw InvalidArgument("theta has " + std::to_string(theta.size()) + " entries; the worker has 10 segments");
+  for (Index i = 0; i < theta.size(); ++i)
+    if (!std::isfinite(theta[i]))
+      throw InvalidArgument(std::string("theta[") + std::to_string(i) + "] (" + worker_segment_names()[i] + ") is " +
+                            format_number(theta[i]) + "; it must be finite");
+  check_finite(right_ankle.x(), "right_ankle[0]");
+  check_finite(right_ankle.y(), "right_ankle[1]");
+  check_finite(loads.hand_r.x(), "hand_r[0]");
+  check_finite(loads.hand_r.y(), "hand_r[1]");
+  check_finite(loads.hand_l.x(), "hand_l[0]");
+  check_finite(loads.hand_l.y(), "hand_l[1]");
+  check_in_range(loads.split, 0.0, 1.0, "split");
+  const WorkerBody& b = model.body();
+  const double g = loads.gravity;
+  const double Ls = b.shank.length, Lt = b.thigh.length;
+
+  // Geometry: right leg up to the hip, left leg down from it.
+  out.ankle_r = right_ankle;
+  const Eigen::Vector2d knee_point_r = right_ankle - Ls * unit(theta[shank_r]);
+  out.hip = knee_point_r - Lt * unit(theta[thigh_r]);
+  const Eigen::Vector2d knee_point_l = out.hip + Lt * unit(theta[thigh_l]);
+  out.ankle_l = knee_point_l + Ls * unit(theta[shank_l]);
+
+  // Upper body: a tree rooted at the hip (computed at the origin; loads are translation invariant).
+  const auto& upper = model.upper_body();
+  out.theta_upper << theta[torso], theta[neck_head], theta[upper_arm_r], theta[forearm_r], theta[upper_arm_l],
+      theta[forearm_l];
+  kinematics::forward_kinematics(upper, out.upper.kinematics, out.theta_upper);
+  out.upper_loads[0] = {3, out.upper.kinematics.distal.col(3), loads.hand_r, 0.0};
+  out.upper_loads[1] = {5, out.upper.kinematics.distal.col(5), loads.hand_l, 0.0};
+  dynamics::inverse_dynamics(upper, out.upper, out.theta_upper, out.zero_upper, out.zero_upper, g, {}, out.upper_loads);
+  out.hand_r = out.hip + out.upper.kinematics.distal.col(3);
+  out.hand_l = out.hip + out.upper.kinematics.distal.col(5);
+  const Eigen::Vector2d F_u = out.upper.force.col(0);  // on the torso, from the legs
+  const double M_u = out.upper.moment[0];
+  out.force.col(lumbar) = F_u;
+  out.moment[lumbar] = M_u;
+  const int upper_joint[] = {neck, shoulder_r, elbow_r, shoulder_l, elbow_l};
+  for (int k = 0; k < 5; ++k) {
+    out.force.col(upper_joint[k]) = out.upper.force.col(k + 1);
+    out.moment[upper_joint[k]] = out.upper.moment[k + 1];
+  }
+
+  // Each leg: a chain rooted at its ankle (shank then thigh, walked upwards) carrying its share at the hip.
+  Eigen::Vector2d com = out.upper.kinematics.com_total * upper.total_mass() + out.hip * upper.total_mass();
+  const auto& leg = model.leg();
+  const Foot& f = b.foot;
+  struct Side {
+    int shank, thigh, ankle, knee, hip;
+    double share;
+    Eigen::Vector2d ankle_point, *reaction, *cop;
+    double *heel, *ball;
+  };
+  const Side sides[] = {
+      {shank_r, thigh_r, ankle_r, knee_r, hip_r, loads.split, out.ankle_r, &out.reaction_r, &out.cop_r,
+       &out.heel_moment_r, &out.ball_moment_r},
+      {shank_l, thigh_l, ankle_l, knee_l, hip_l, 1.0 - loads.split, out.ankle_l, &out.reaction_l, &out.cop_l,
+       &out.heel_moment_l, &out.ball_moment_l}};
+  for (const Side& s : sides) {
+    out.theta_leg << theta[s.shank] + pi, theta[s.thigh] + pi;
+    const Eigen::Vector2d hip_end = Ls * unit(out.theta_leg[0]) + Lt * unit(out.theta_leg[1]);
+    out.leg_loads[0] = {1, hip_end, -s.share * F_u, -s.share * M_u};
+    dynamics::inverse_dynamics(leg, out.leg, out.theta_leg, out.zero_leg, out.zero_leg, g, {}, out.leg_loads);
+    out.force.col(s.hip) = -s.share * F_u;
+    out.moment[s.hip] = -s.share * M_u;
+    out.force.col(s.knee) = -out.leg.force.col(1);
+    out.moment[s.knee] = -out.leg.moment[1];
+    const Eigen::Vector2d F_foot = -out.leg.force.col(0);  // on the foot, from the shank
+    const double M_foot = -out.leg.moment[0];
+    out.force.col(s.ankle) = F_foot;
+    out.moment[s.ankle] = M_foot;
+    com += (out.leg.kinematics.com_total + s.ankle_point) * leg.total_mass();
+
+    // The foot: its weight, the ankle load, and the ground reaction R at the centre of pressure p on the sole.
+    const Eigen::Vector2d A = s.ankle_point, C = A + Eigen::Vector2d(f.com_x, f.com_y);
+    const Eigen::Vector2d W(0.0, -f.mass * g);
+    com += C * f.mass;
+    const Eigen::Vector2d R = -(F_foot + W);
+    *s.reaction = R;
+    const double about_ankle = M_foot + cross(C - A, W);
+    // (p − A) × R = −about_ankle with p = (px, A_y + sole_y); a foot not pressed on the floor has its
+    // centre of pressure reported at the ankle's vertical (the reaction says why).
+    const double px = R.y() > 1e-12 ? A.x() + (-about_ankle + f.sole_y * R.x()) / R.y() : A.x();
+    *s.cop = Eigen::Vector2d(px, A.y() + f.sole_y);
+    const Eigen::Vector2d heel = A + Eigen::Vector2d(f.heel_x, f.sole_y), ball = A + Eigen::Vector2d(f.ball_x, f.sole_y);
+    *s.heel = M_foot + cross(A - heel, F_foot) + cross(C - heel, W);
+    *s.ball = M_foot + cross(A - ball, F_foot) + cross(C - ball, W);
+  }
+  const double Ry = out.reaction_r.y() + out.reaction_l.y();
+  out.cop = Ry > 1e-12 ? Eigen::Vector2d((out.reaction_r.y() * out.cop_r.x() + out.reaction_l.y() * out.cop_l.x()) / Ry,
+                                         out.cop_r.y())
+                       : Eigen::Vector2d(0.5 * (out.ankle_r.x() + out.ankle_l.x()), out.cop_r.y());
+  out.com = com / model.total_mass();
+
+  // Joint points of the ten segments (world frame).
+  for (int k = 0; k < 6; ++k) {
+    static const int segment_of[] = {torso, neck_head, upper_arm_r, forearm_r, upper_arm_l, forearm_l};
+    out.proximal.col(segment_of[k]) = out.hip + out.upper.kinematics.proximal.col(k);
+    out.distal.col(segment_of[k]) = out.hip + out.upper.kinematics.distal.col(k);
+  }
+  out.proximal.col(thigh_r) = out.hip;
+  out.distal.col(thigh_r) = knee_point_r;
+  out.proximal.col(shank_r) = knee_point_r;
+  out.distal.col(shank_r) = out.ankle_r;
+  out.proximal.col(thigh_l) = out.hip;
+  out.distal.col(thigh_l) = knee_point_l;
+  out.proximal.col(shank_l) = knee_point_l;
+  out.distal.col(shank_l) = out.ankle_l;
+}
+
+}  // namespace manikin::posture

@@ -1,0 +1,120 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "manikin/posture/worker.hpp"
+#include "test_util.hpp"
+
+using namespace manikin::posture;
+using manikin::body::Segment;
+using manikin::test::error_of;
+
+namespace {
+
+double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+WorkerBody thesis_like_body() {
+  // Dendamrongvit (2002) Tables 4.1-4.2 (one side), masses from weights / 9.81.
+  WorkerBody b;
+  b.shank = Segment{"shank", 0.425646566, 37.78811582 / 9.81, 0.371, {}};
+  b.thigh = Segment{"thigh", 0.423916295, 90.51571928 / 9.81, 0.372, {}};
+  b.torso = Segment{"torso", 0.498317931, 445.5482493 / 9.81, 0.38, {}};
+  b.upper_arm = Segment{"upper_arm", 0.32183033, 22.84862817 / 9.81, 0.513, {}};
+  b.forearm = Segment{"forearm", 0.252619506, 14.06069426 / 9.81, 0.39, {}};
+  b.neck_head = Segment{"neck_head", 0.314909248, 64.15191755 / 9.81, 0.466, {}};
+  b.foot.mass = 13.18190087 / 9.81;
+  return b;
+}
+
+Eigen::VectorXd upright() {
+  Eigen::VectorXd q(10);
+  const double d = M_PI / 2;
+  q << -d, -d, -d, -d, d, -d, -d, -d, -d, d;
+  return q;
+}
+
+}  // namespace
+
+TEST(Worker, UprightWithoutLoadsHasNoJointMoments) {
+  const WorkerModel model(thesis_like_body());
+  WorkerStatics s(model);
+  worker_statics(model, s, upright(), Eigen::Vector2d(0.0, 0.0694));
+  EXPECT_LT(s.moment.cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_NEAR(s.hip.y(), 0.0694 + 0.425646566 + 0.423916295, 1e-12);
+  EXPECT_NEAR(s.reaction_r.y() + s.reaction_l.y(), model.total_mass() * 9.81, 1e-9);
+  EXPECT_NEAR(s.reaction_r.y(), s.reaction_l.y(), 1e-9);
+}
+
+TEST(Worker, WholeBodyEquilibriumLegShareAndFootMoments) {
+  const WorkerModel model(thesis_like_body());
+  WorkerStatics s(model);
+  std::mt19937 rng(2002);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::VectorXd q = upright();
+    for (int i = 0; i < 10; ++i) q[i] += 0.6 * u(rng);
+    WorkerLoads loads;
+    loads.hand_r << 50 * u(rng), 50 * u(rng);
+    loads.hand_l << 50 * u(rng), 50 * u(rng);
+    loads.split = 0.5 + 0.5 * u(rng);
+    worker_statics(model, s, q, Eigen::Vector2d(0.3 * u(rng), 0.0694), loads);
+    const double g = 9.81, M = model.total_mass();
+    // Newton: the ground reactions balance the weight and the hand loads.
+    const Eigen::Vector2d sum = s.reaction_r + s.reaction_l + loads.hand_r + loads.hand_l + Eigen::Vector2d(0, -M * g);
+    EXPECT_LT(sum.norm(), 1e-9);
+    // Euler about the origin, with the reactions at the centres of pressure and the weight at the COM.
+    const double moment = cross(s.cop_r, s.reaction_r) + cross(s.cop_l, s.reaction_l) + cross(s.hand_r, loads.hand_r) +
+                          cross(s.hand_l, loads.hand_l) + cross(s.com, Eigen::Vector2d(0, -M * g));
+    EXPECT_NEAR(moment, 0.0, 1e-8);
+    // The legs share the lumbar load as asked.
+    EXPECT_NEAR(s.moment[hip_r], -loads.split * s.moment[lumbar], 1e-10);
+    EXPECT_NEAR(s.moment[hip_l], -(1 - loads.split) * s.moment[lumbar], 1e-10);
+    // The knee balances what is below it: shank, foot and the ground reaction at the COP.
+    const auto& b = model.body();
+    const Eigen::Vector2d K = s.distal.col(thigh_r), A = s.ankle_r;
+    const Eigen::Vector2d Cs = K + b.shank.com * (A - K), Cf = A + Eigen::Vector2d(b.foot.com_x, b.foot.com_y);
+    const double below = cross(Cs - K, Eigen::Vector2d(0, -b.shank.mass * g)) +
+                         cross(Cf - K, Eigen::Vector2d(0, -b.foot.mass * g)) + cross(s.cop_r - K, s.reaction_r);
+    EXPECT_NEAR(s.moment[knee_r], -below, 1e-9);
+    // The ground supplies the opposite of Kerk's heel and ball moments at those points.
+    const Eigen::Vector2d heel = A + Eigen::Vector2d(b.foot.heel_x, b.foot.sole_y);
+    const Eigen::Vector2d ball = A + Eigen::Vector2d(b.foot.ball_x, b.foot.sole_y);
+    EXPECT_NEAR(cross(s.cop_r - heel, s.reaction_r), -s.heel_moment_r, 1e-9);
+    EXPECT_NEAR(cross(s.cop_r - ball, s.reaction_r), -s.ball_moment_r, 1e-9);
+  }
+}
+
+TEST(Worker, SymmetricPostureAndLoadsGiveSymmetricSides) {
+  const WorkerModel model(thesis_like_body());
+  WorkerStatics s(model);
+  Eigen::VectorXd q(10);
+  q << -1.3, -1.3, -1.9, -1.9, 1.2, -0.6, -0.6, 0.2, 0.2, 1.4;
+  WorkerLoads loads;
+  loads.hand_r = loads.hand_l = Eigen::Vector2d(10.0, -50.0);
+  worker_statics(model, s, q, Eigen::Vector2d(0, 0.0694), loads);
+  for (const auto [r, l] : {std::pair{ankle_r, ankle_l}, std::pair{knee_r, knee_l}, std::pair{hip_r, hip_l},
+                            std::pair{shoulder_r, shoulder_l}, std::pair{elbow_r, elbow_l}})
+    EXPECT_NEAR(s.moment[r], s.moment[l], 1e-10);
+  EXPECT_NEAR((s.ankle_r - s.ankle_l).norm(), 0.0, 1e-12);
+  // The thesis's elbow formula (mirrored frame): m g c L cos θ − F_x L sin θ with F_x towards the body.
+  const double L = 0.252619506, th = 0.2;
+  const double elbow = 14.06069426 * 0.39 * L * std::cos(th) + 10.0 * L * std::sin(th) + 50.0 * L * std::cos(th);
+  EXPECT_NEAR(s.moment[elbow_r], elbow, 1e-10);
+}
+
+TEST(Worker, BadInputIsAnError) {
+  const WorkerModel model(thesis_like_body());
+  WorkerStatics s(model);
+  Eigen::VectorXd q = upright();
+  q[4] = std::nan("");
+  EXPECT_EQ(error_of([&] { worker_statics(model, s, q, Eigen::Vector2d::Zero()); }),
+            "theta[4] (torso) is nan; it must be finite");
+  WorkerLoads loads;
+  loads.split = 1.5;
+  EXPECT_EQ(error_of([&] { worker_statics(model, s, upright(), Eigen::Vector2d::Zero(), loads); }),
+            "split is 1.5; it must be in [0, 1]");
+  WorkerBody bad = thesis_like_body();
+  bad.foot.heel_x = 0.3;
+  EXPECT_NE(error_of([&] { WorkerModel m(bad); }).find("the heel must be behind the ball"), std::string::npos);
+}

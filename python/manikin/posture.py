@@ -1,0 +1,234 @@
+"""The two-sided sagittal worker of Dendamrongvit (2002): its statics, derived by the general Newton–Euler
+pass (``cpp/include/manikin/posture/worker.hpp``). Posture prediction (the NLopt problem) builds on this.
+
+Frame: x forward (the direction the worker faces), y up, m; angles absolute, counter-clockwise from +x, of
+the vector from each segment's anatomically proximal to its distal joint, rad. Joint loads are those on the
+anatomically distal segment (the foot at the ankle, the shank at the knee, the thigh at the hip, the torso
+at the lumbar joint from both legs, the upper arm at the shoulder, the forearm at the elbow, the head at the
+neck), counter-clockwise positive.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Optional, Union
+
+import numpy as np
+
+from . import _core, anthropometry
+from ._validation import check_finite, float_array, real_number
+from .body import Segment
+
+__all__ = ["JOINTS", "SEGMENTS", "WorkerBody", "WorkerStatics", "statics"]
+
+#: The ten segments, in the engine's order.
+SEGMENTS = tuple(_core.worker_segment_names)
+#: The twelve joints whose loads are reported.
+JOINTS = tuple(_core.worker_joint_names)
+
+_UPPER_LANDMARKS = {"SUPR", "CERV", "MIDS", "XYPH", "C7T1"}
+_HIP_LANDMARKS = {"MIDH", "GTR", "HJC"}
+
+
+@dataclass(frozen=True)
+class WorkerBody:
+    """One side's segments (both sides are equal) and the foot geometry.
+
+    ``foot``: ``heel_x`` (< 0, behind the ankle), ``ball_x`` (ahead of the ankle), ``sole_y`` (< 0, the floor
+    below the ankle), ``com_x``, ``com_y`` (foot COM from the ankle), m; ``mass``, kg.
+    ``shoulder_attach`` / ``neck_attach``: fractions of the torso's length where the shoulders and the neck
+    sit (1: its top, as in the thesis).
+    """
+
+    shank: Segment
+    thigh: Segment
+    torso: Segment
+    upper_arm: Segment
+    forearm: Segment
+    neck_head: Segment
+    foot: Mapping[str, float] = field(default_factory=dict)
+    shoulder_attach: float = 1.0
+    neck_attach: float = 1.0
+
+    @classmethod
+    def from_anthropometry(
+        cls, table: str = "dendamrongvit2002", *, mass=None, stature=None, lengths=None, foot=None
+    ) -> WorkerBody:
+        """The worker from an anthropometric table (see :mod:`manikin.anthropometry`). The thesis's table
+        brings its foot geometry (Table 4.3); other tables need ``foot`` (a mapping as described above)."""
+        names = ["shank", "thigh", "torso", "upper_arm", "forearm", "neck_head", "foot"]
+        aliases = {
+            "shank": ("shank", "leg"),
+            "torso": ("torso", "trunk"),
+            "neck_head": ("neck_head", "head", "head_neck"),
+        }
+        available = list(anthropometry.table(table)["segment"]) if isinstance(table, str) else None
+        chosen = []
+        for n in names:
+            options = aliases.get(n, (n,))
+            match = next((o for o in options if available is None or o in available), options[0])
+            chosen.append(match)
+        segs = anthropometry.segments(table, mass=mass, stature=stature, names=chosen, lengths=lengths)
+        seg = dict(zip(names, segs.values()))
+        # The worker's torso runs hip → shoulders and its neck_head neck → head top; a table row measured the
+        # other way (de Leva's trunk SUPR-MIDH, head VERT-MIDG) has its COM fraction taken from the other end.
+        if isinstance(table, str):
+            ends = dict(zip(anthropometry.table(table)["segment"], anthropometry.table(table)["endpoints"]))
+            for part, row in (("torso", chosen[2]), ("neck_head", chosen[5])):
+                first, _, last = str(ends.get(row, "")).partition("-")
+                top_down = (
+                    first in _UPPER_LANDMARKS or last in _HIP_LANDMARKS
+                    if part == "torso"
+                    else first == "VERT"
+                )
+                if top_down:
+                    s = seg[part]
+                    seg[part] = Segment(s.name, s.length, s.mass, 1.0 - s.com, s.gyration)
+        if foot is None:
+            if table != "dendamrongvit2002":
+                raise ValueError(
+                    f"table {table!r} has no foot geometry; pass foot=dict(heel_x=..., ball_x=..., "
+                    "sole_y=..., com_x=...) in m"
+                )
+            g = anthropometry.foot_geometry("dendamrongvit2002")
+            foot = {
+                "heel_x": -g["foot_length_back_x"],
+                "ball_x": g["foot_length_front_x"] - g["toe_to_ball"],
+                "sole_y": -g["foot_height_y"],
+                "com_x": g["ankle_to_com_x"],
+                "com_y": 0.0,
+            }
+        foot = {**dict(foot), "mass": dict(foot).get("mass", seg["foot"].mass)}
+        return cls(*(seg[n].scaled() for n in names[:-1]), foot=foot)
+
+    def _native(self):
+        f = _core.Foot()
+        for key in ("heel_x", "ball_x", "sole_y", "com_x", "com_y", "mass"):
+            if key in self.foot:
+                setattr(f, key, real_number(self.foot[key], f"foot[{key!r}]"))
+        return _core.WorkerModel(
+            self.shank._native(),
+            self.thigh._native(),
+            self.torso._native(),
+            self.upper_arm._native(),
+            self.forearm._native(),
+            self.neck_head._native(),
+            f,
+            real_number(self.shoulder_attach, "shoulder_attach"),
+            real_number(self.neck_attach, "neck_attach"),
+        )
+
+    @property
+    def total_mass(self) -> float:
+        """kg, both sides and both feet."""
+        return self._native().total_mass
+
+
+@dataclass(frozen=True)
+class WorkerStatics:
+    """Statics of one posture. Dicts by joint (:data:`JOINTS`) and segment (:data:`SEGMENTS`) name.
+
+    Attributes:
+        joint_moments: N·m on the distal segment of each joint; joint_forces: (2,) N likewise.
+        proximal, distal: (2,) joint points of each segment, m.
+        hip, ankle_r, ankle_l, hand_r, hand_l, com: (2,) points, m.
+        reaction_r, reaction_l: ground reaction on each foot, N; cop_r, cop_l, cop: centres of pressure
+            of each foot and of both, m (on the floor).
+        heel_moment, ball_moment: (right, left) Kerk's moments about the heel and ball of each foot, N·m.
+    """
+
+    joint_moments: dict
+    joint_forces: dict
+    proximal: dict
+    distal: dict
+    hip: np.ndarray
+    ankle_r: np.ndarray
+    ankle_l: np.ndarray
+    hand_r: np.ndarray
+    hand_l: np.ndarray
+    com: np.ndarray
+    reaction_r: np.ndarray
+    reaction_l: np.ndarray
+    cop_r: np.ndarray
+    cop_l: np.ndarray
+    cop: np.ndarray
+    heel_moment: tuple
+    ball_moment: tuple
+
+
+def _vector(value, name, n):
+    a = float_array(value, name)
+    if a.shape != (n,):
+        raise ValueError(f"{name} has shape {a.shape}; expected ({n},)")
+    check_finite(a, name)
+    return a
+
+
+def statics(
+    theta: Union[Mapping[str, float], np.ndarray],
+    *,
+    body: Optional[WorkerBody] = None,
+    right_ankle=None,
+    hand_loads=((0.0, 0.0), (0.0, 0.0)),
+    split: float = 0.5,
+    gravity: float = 9.81,
+) -> WorkerStatics:
+    """Statics of the worker in one posture.
+
+    Args:
+        theta: the ten absolute segment angles, rad: a mapping by name (:data:`SEGMENTS`) or a (10,) array in
+            that order.
+        body: the worker (default: the thesis's, :meth:`WorkerBody.from_anthropometry`).
+        right_ankle: where the right ankle is, m (default: x = 0, on the floor at the foot's height).
+        hand_loads: ((Fx, Fy) on the right hand, (Fx, Fy) on the left), N.
+        split: share of the upper body's load carried by the right leg (the thesis: 0.5).
+    """
+    body = WorkerBody.from_anthropometry() if body is None else body
+    if not isinstance(body, WorkerBody):
+        raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
+    if isinstance(theta, Mapping):
+        missing = [s for s in SEGMENTS if s not in theta]
+        unknown = [k for k in theta if k not in SEGMENTS]
+        if missing or unknown:
+            raise ValueError(
+                f"theta needs the segments {list(SEGMENTS)}; missing {missing}, unknown {unknown}"
+            )
+        theta = [theta[s] for s in SEGMENTS]
+    q = _vector(theta, "theta", 10)
+    loads = float_array(hand_loads, "hand_loads")
+    if loads.shape != (2, 2):
+        raise ValueError(
+            f"hand_loads has shape {loads.shape}; expected ((Fx, Fy), (Fx, Fy)) for the right and left hand"
+        )
+    check_finite(loads, "hand_loads")
+    model = body._native()
+    ankle = (0.0, -float(body.foot.get("sole_y", -0.0694))) if right_ankle is None else right_ankle
+    ankle = _vector(ankle, "right_ankle", 2)
+    raw = _core.worker_statics(
+        model, q, ankle, loads[0], loads[1], real_number(split, "split"), real_number(gravity, "gravity")
+    )
+    return WorkerStatics(
+        joint_moments=dict(zip(JOINTS, raw["moment"].tolist())),
+        joint_forces={j: raw["force"][i] for i, j in enumerate(JOINTS)},
+        proximal={s: raw["proximal"][i] for i, s in enumerate(SEGMENTS)},
+        distal={s: raw["distal"][i] for i, s in enumerate(SEGMENTS)},
+        **{
+            k: raw[k]
+            for k in (
+                "hip",
+                "ankle_r",
+                "ankle_l",
+                "hand_r",
+                "hand_l",
+                "com",
+                "reaction_r",
+                "reaction_l",
+                "cop_r",
+                "cop_l",
+                "cop",
+            )
+        },
+        heel_moment=tuple(raw["heel_moment"]),
+        ball_moment=tuple(raw["ball_moment"]),
+    )

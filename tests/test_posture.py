@@ -1,0 +1,93 @@
+"""The two-sided worker's statics (issue 4, first part): derived by the general pass, checked by equilibrium
+and by the thesis's own formulas (corrected as in shared/spec)."""
+
+import math
+
+import numpy as np
+import pytest
+
+import manikin
+from manikin import posture
+
+UPRIGHT = dict(zip(posture.SEGMENTS, np.deg2rad([-90, -90, -90, -90, 90, -90, -90, -90, -90, 90])))
+
+
+def test_thesis_body_and_names():
+    body = posture.WorkerBody.from_anthropometry()
+    # Table 4.2 without the hands (the thesis leaves them out): 878.79 N − 2 × 6.15 N, / 9.81
+    assert body.total_mass == pytest.approx((878.7933911240001 - 2 * 6.151553737) / 9.81, rel=1e-9)
+    assert body.foot["heel_x"] == pytest.approx(-0.054704235) and body.foot["sole_y"] == pytest.approx(
+        -0.069432298
+    )
+    assert posture.JOINTS[:2] == ("ankle_r", "ankle_l") and len(posture.SEGMENTS) == 10
+
+
+def test_upright_without_loads_has_no_moments_and_stands_on_the_floor():
+    # the spec's rigid-body check: the literal equations give 257 N·m at the right ankle here; physics gives 0
+    s = posture.statics(UPRIGHT)
+    assert max(abs(m) for m in s.joint_moments.values()) < 1e-12
+    assert s.ankle_r[1] == pytest.approx(0.069432298) and s.cop[1] == pytest.approx(0.0, abs=1e-15)
+    assert s.reaction_r[1] + s.reaction_l[1] == pytest.approx(
+        posture.WorkerBody.from_anthropometry().total_mass * 9.81
+    )
+
+
+def test_holding_a_load_in_front_by_hand():
+    # Arms straight forward (horizontal), 50 N down on each hand: the shoulder moment (on the upper arm) is the
+    # moment of the arm's weight and the load about the shoulder, counter-clockwise, by hand.
+    q = dict(UPRIGHT, upper_arm_r=0.0, upper_arm_l=0.0, forearm_r=0.0, forearm_l=0.0)
+    s = posture.statics(q, hand_loads=((0.0, -50.0), (0.0, -50.0)))
+    ua, fa, g = 0.32183033, 0.252619506, 9.81
+    shoulder = 22.84862817 * 0.513 * ua + 14.06069426 * (ua + 0.39 * fa) + 50 * (ua + fa)
+    assert s.joint_moments["shoulder_r"] == pytest.approx(shoulder, rel=1e-9)
+    assert s.joint_moments["shoulder_l"] == pytest.approx(shoulder, rel=1e-9)
+    # the whole body balances: reactions = weight + loads; the COP lies ahead of the ankles
+    total = s.reaction_r + s.reaction_l
+    np.testing.assert_allclose(
+        total, [0.0, posture.WorkerBody.from_anthropometry().total_mass * g + 100.0], atol=1e-9
+    )
+    assert s.cop[0] > s.ankle_r[0]
+
+
+def test_split_moves_the_load_between_the_legs():
+    q = dict(UPRIGHT, torso=math.radians(60))
+    even, right = posture.statics(q), posture.statics(q, split=1.0)
+    assert even.joint_moments["hip_r"] == pytest.approx(even.joint_moments["hip_l"])
+    assert right.joint_moments["hip_l"] == 0.0
+    assert right.joint_moments["hip_r"] == pytest.approx(2 * even.joint_moments["hip_r"])
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, message",
+    [
+        ({"theta": [0.0] * 9}, ValueError, r"theta has shape \(9,\); expected \(10,\)"),
+        ({"theta": dict(UPRIGHT, torso=math.nan)}, ValueError, r"theta\[4\] is nan"),
+        ({"theta": {"torso": 1.0}}, ValueError, "missing"),
+        ({"split": 2.0}, ValueError, "split is 2; it must be in"),
+        ({"hand_loads": (1, 2, 3)}, ValueError, "hand_loads has shape"),
+        ({"hand_loads": ((0, math.inf), (0, 0))}, ValueError, r"hand_loads\[0, 1\] is inf"),
+        ({"body": "thesis"}, TypeError, "body must be"),
+    ],
+)
+def test_bad_input(kwargs, error, message):
+    args = {"theta": UPRIGHT, **kwargs}
+    theta = args.pop("theta")
+    with pytest.raises(error, match=message):
+        posture.statics(theta, **args)
+
+
+def test_tables_without_foot_geometry_need_one():
+    with pytest.raises(ValueError, match="has no foot geometry"):
+        posture.WorkerBody.from_anthropometry("deleva_male")
+    body = posture.WorkerBody.from_anthropometry(
+        "deleva_male",
+        mass=80,
+        stature=1.8,
+        foot={"heel_x": -0.06, "ball_x": 0.16, "sole_y": -0.07, "com_x": 0.05},
+    )
+    assert body.torso.name == "trunk" and body.shank.mass == pytest.approx(0.0433 * 80)
+    # de Leva measures the trunk from SUPR (top) and the head from VERT: the worker's run upwards
+    assert body.torso.com == pytest.approx(1 - 0.4486) and body.neck_head.com == pytest.approx(1 - 0.5976)
+    assert posture.WorkerBody.from_anthropometry().torso.com == pytest.approx(0.38, abs=1e-9)
+    assert max(abs(m) for m in posture.statics(UPRIGHT, body=body).joint_moments.values()) < 1e-10
+    assert isinstance(manikin.posture.statics(UPRIGHT, body=body), posture.WorkerStatics)
