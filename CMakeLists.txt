@@ -42,6 +42,7 @@ add_library(manikin
   cpp/src/dynamics/newton_euler.cpp
   cpp/src/dynamics/filter.cpp
   cpp/src/dynamics/decomposition.cpp
+  cpp/src/dynamics/statics_derivatives.cpp
   cpp/src/kinematics/markers.cpp
   cpp/src/posture/worker.cpp
 )

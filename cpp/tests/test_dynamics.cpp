@@ -6,6 +6,7 @@
 #include "manikin/core/error.hpp"
 #include "test_util.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
+#include "manikin/dynamics/statics_derivatives.hpp"
 
 using namespace manikin::dynamics;
 using manikin::InvalidArgument;
@@ -157,4 +158,45 @@ TEST(Decomposition, TermsSumToTheTotalsAndOwnTermsAreThePendulumsByHand) {
   EXPECT_LT((t1.term[2].col(0) + 3.0 * r * 4.0 * u1).norm(), 1e-14);
   EXPECT_EQ(t1.term[3].col(0).norm() + t1.term[4].col(0).norm() + t1.term[5].col(0).norm(), 0.0);
   EXPECT_DOUBLE_EQ(t1.term[0](1, 0), 3.0 * 9.81);
+}
+
+TEST(StaticsDerivatives, MatchFiniteDifferencesOnATreeWithLoads) {
+  using manikin::dynamics::ExternalLoad;
+  std::vector<manikin::body::Segment> segs;
+  for (int i = 0; i < 5; ++i)
+    segs.push_back(manikin::body::Segment{"s" + std::to_string(i), 0.3 + 0.1 * i, 1.0 + i, 0.4, {}});
+  const manikin::kinematics::PlanarTree tree(segs, {-1, 0, 0, 2, 1}, Eigen::Vector2d(0.2, 1.0),
+                                              {1.0, 0.7, 1.0, 1.0, 0.5});
+  manikin::dynamics::InverseDynamicsData data(tree), dp(tree), dm(tree);
+  Eigen::VectorXd q(5);
+  q << 0.3, 1.2, -0.4, 2.0, -1.1;
+  // Loads attached to segments 3 and 4 at fixed fractions: their points move with the segments.
+  auto loads_at = [&](const manikin::dynamics::InverseDynamicsData& d) {
+    return std::vector<ExternalLoad>{
+        {3, d.kinematics.distal.col(3), Eigen::Vector2d(12.0, -30.0), 2.0},
+        {4, d.kinematics.proximal.col(4) + 0.25 * (d.kinematics.distal.col(4) - d.kinematics.proximal.col(4)),
+         Eigen::Vector2d(-5.0, 8.0), 0.0}};
+  };
+  auto evaluate = [&](manikin::dynamics::InverseDynamicsData& d, const Eigen::VectorXd& theta) {
+    manikin::kinematics::forward_kinematics(tree, d.kinematics, theta);
+    manikin::dynamics::statics(tree, d, theta, 9.81, loads_at(d));
+  };
+  evaluate(data, q);
+  Eigen::MatrixXd D(5, 5);
+  manikin::dynamics::statics_moment_derivatives(tree, data, 9.81, loads_at(data), D);
+  const double h = 1e-6;
+  for (int i = 0; i < 5; ++i) {
+    Eigen::VectorXd qp = q, qm = q;
+    qp[i] += h;
+    qm[i] -= h;
+    evaluate(dp, qp);
+    evaluate(dm, qm);
+    const Eigen::VectorXd fd = (dp.moment - dm.moment) / (2 * h);
+    EXPECT_LT((fd - D.col(i)).cwiseAbs().maxCoeff(), 1e-6) << "column " << i;
+  }
+  // The forces do not depend on the angles.
+  EXPECT_LT((dp.force - data.force).cwiseAbs().maxCoeff(), 1e-9);
+  Eigen::MatrixXd wrong(4, 5);
+  EXPECT_THROW(manikin::dynamics::statics_moment_derivatives(tree, data, 9.81, {}, wrong),
+               manikin::InvalidArgument);
 }

@@ -118,3 +118,62 @@ TEST(Worker, BadInputIsAnError) {
   bad.foot.heel_x = 0.3;
   EXPECT_NE(error_of([&] { WorkerModel m(bad); }).find("the heel must be behind the ball"), std::string::npos);
 }
+
+TEST(Worker, AnalyticDerivativesMatchFiniteDifferences) {
+  WorkerBody body = thesis_like_body();
+  body.shoulder_attach = 0.93;  // exercise the attach fractions too
+  body.neck_attach = 0.97;
+  body.foot.com_y = 0.01;
+  const WorkerModel model(body);
+  WorkerStatics s(model), sp(model), sm(model);
+  WorkerDerivatives d;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Eigen::Vector2d ankle(0.1, 0.0694);
+  auto heel_ball = [](const WorkerStatics& w) {
+    return Eigen::Vector4d(w.heel_moment_r, w.ball_moment_r, w.heel_moment_l, w.ball_moment_l);
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q = upright();
+    for (int i = 0; i < 10; ++i) q[i] += 0.8 * u(rng);
+    WorkerLoads loads;
+    loads.hand_r << 60 * u(rng), 60 * u(rng);
+    loads.hand_l << 60 * u(rng), 60 * u(rng);
+    loads.split = 0.5 + 0.4 * u(rng);
+    worker_statics(model, s, q, ankle, loads);
+    worker_statics_derivatives(model, s, d);
+    const double h = 1e-6;
+    for (int k = 0; k < worker_variable_count; ++k) {
+      Eigen::VectorXd qp = q, qm = q;
+      WorkerLoads lp = loads, lm = loads;
+      if (k < 10) {
+        qp[k] += h;
+        qm[k] -= h;
+      } else {
+        lp.split += h;
+        lm.split -= h;
+      }
+      worker_statics(model, sp, qp, ankle, lp);
+      worker_statics(model, sm, qm, ankle, lm);
+      const Eigen::VectorXd fd_moment = (sp.moment - sm.moment) / (2 * h);
+      EXPECT_LT((fd_moment - d.moment.col(k)).cwiseAbs().maxCoeff(), 1e-5) << "variable " << k;
+      const Eigen::Vector4d fd_hb = (heel_ball(sp) - heel_ball(sm)) / (2 * h);
+      EXPECT_LT((fd_hb - d.heel_ball.col(k)).cwiseAbs().maxCoeff(), 1e-5) << "variable " << k;
+      if (k < 10) {
+        const Eigen::Vector2d fd_com = (sp.com - sm.com) / (2 * h);
+        EXPECT_LT((fd_com - d.com.col(k)).cwiseAbs().maxCoeff(), 1e-8) << "variable " << k;
+        for (int seg = 0; seg < 10; ++seg) {
+          for (double fraction : {0.0, 0.3, 1.0}) {
+            WorkerPointJacobian J;
+            worker_point_jacobian(model, s, seg, fraction, J);
+            auto point = [&](const WorkerStatics& w) {
+              return Eigen::Vector2d(w.proximal.col(seg) + fraction * (w.distal.col(seg) - w.proximal.col(seg)));
+            };
+            const Eigen::Vector2d fd = (point(sp) - point(sm)) / (2 * h);
+            EXPECT_LT((fd - J.col(k)).cwiseAbs().maxCoeff(), 1e-8) << "segment " << seg << " variable " << k;
+          }
+        }
+      }
+    }
+  }
+}

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "manikin/core/check.hpp"
+#include "manikin/dynamics/statics_derivatives.hpp"
 
 namespace manikin::posture {
 namespace {
@@ -68,9 +69,10 @@ WorkerModel::WorkerModel(const WorkerBody& body) : body_(body), upper_(make_uppe
 double WorkerModel::total_mass() const { return upper_.total_mass() + 2.0 * (leg_.total_mass() + body_.foot.mass); }
 
 WorkerStatics::WorkerStatics(const WorkerModel& model)
-    : upper(model.upper_body()), leg(model.leg()), zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())),
-      zero_leg(Eigen::VectorXd::Zero(2)), theta_upper(model.upper_body().size()), theta_leg(2), upper_loads(2),
-      leg_loads(1) {
+    : upper(model.upper_body()), leg{dynamics::InverseDynamicsData(model.leg()), dynamics::InverseDynamicsData(model.leg())},
+      zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())), zero_leg(Eigen::VectorXd::Zero(2)),
+      theta_upper(model.upper_body().size()), theta_leg(2), upper_loads(2),
+      leg_loads{std::vector<dynamics::ExternalLoad>(1), std::vector<dynamics::ExternalLoad>(1)} {
   force.setZero();
   moment.setZero();
   proximal.setZero();
@@ -94,6 +96,8 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
   check_in_range(loads.split, 0.0, 1.0, "split");
   const WorkerBody& b = model.body();
   const double g = loads.gravity;
+  out.gravity = g;
+  out.split = loads.split;
   const double Ls = b.shank.length, Lt = b.thigh.length;
 
   // Geometry: right leg up to the hip, left leg down from it.
@@ -128,30 +132,31 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
   const auto& leg = model.leg();
   const Foot& f = b.foot;
   struct Side {
-    int shank, thigh, ankle, knee, hip;
+    int index, shank, thigh, ankle, knee, hip;
     double share;
     Eigen::Vector2d ankle_point, *reaction, *cop;
     double *heel, *ball;
   };
   const Side sides[] = {
-      {shank_r, thigh_r, ankle_r, knee_r, hip_r, loads.split, out.ankle_r, &out.reaction_r, &out.cop_r,
+      {0, shank_r, thigh_r, ankle_r, knee_r, hip_r, loads.split, out.ankle_r, &out.reaction_r, &out.cop_r,
        &out.heel_moment_r, &out.ball_moment_r},
-      {shank_l, thigh_l, ankle_l, knee_l, hip_l, 1.0 - loads.split, out.ankle_l, &out.reaction_l, &out.cop_l,
+      {1, shank_l, thigh_l, ankle_l, knee_l, hip_l, 1.0 - loads.split, out.ankle_l, &out.reaction_l, &out.cop_l,
        &out.heel_moment_l, &out.ball_moment_l}};
   for (const Side& s : sides) {
     out.theta_leg << theta[s.shank] + pi, theta[s.thigh] + pi;
     const Eigen::Vector2d hip_end = Ls * unit(out.theta_leg[0]) + Lt * unit(out.theta_leg[1]);
-    out.leg_loads[0] = {1, hip_end, -s.share * F_u, -s.share * M_u};
-    dynamics::inverse_dynamics(leg, out.leg, out.theta_leg, out.zero_leg, out.zero_leg, g, {}, out.leg_loads);
+    auto& data = out.leg[s.index];
+    out.leg_loads[s.index][0] = {1, hip_end, -s.share * F_u, -s.share * M_u};
+    dynamics::inverse_dynamics(leg, data, out.theta_leg, out.zero_leg, out.zero_leg, g, {}, out.leg_loads[s.index]);
     out.force.col(s.hip) = -s.share * F_u;
     out.moment[s.hip] = -s.share * M_u;
-    out.force.col(s.knee) = -out.leg.force.col(1);
-    out.moment[s.knee] = -out.leg.moment[1];
-    const Eigen::Vector2d F_foot = -out.leg.force.col(0);  // on the foot, from the shank
-    const double M_foot = -out.leg.moment[0];
+    out.force.col(s.knee) = -data.force.col(1);
+    out.moment[s.knee] = -data.moment[1];
+    const Eigen::Vector2d F_foot = -data.force.col(0);  // on the foot, from the shank
+    const double M_foot = -data.moment[0];
     out.force.col(s.ankle) = F_foot;
     out.moment[s.ankle] = M_foot;
-    com += (out.leg.kinematics.com_total + s.ankle_point) * leg.total_mass();
+    com += (data.kinematics.com_total + s.ankle_point) * leg.total_mass();
 
     // The foot: its weight, the ankle load, and the ground reaction R at the centre of pressure p on the sole.
     const Eigen::Vector2d A = s.ankle_point, C = A + Eigen::Vector2d(f.com_x, f.com_y);
@@ -188,6 +193,113 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
   out.distal.col(thigh_l) = knee_point_l;
   out.proximal.col(shank_l) = knee_point_l;
   out.distal.col(shank_l) = out.ankle_l;
+}
+
+namespace {
+
+Eigen::Vector2d perp(const Eigen::Vector2d& v) { return {-v.y(), v.x()}; }
+
+// Upper-body tree order → worker segment.
+constexpr int upper_segment[] = {torso, neck_head, upper_arm_r, forearm_r, upper_arm_l, forearm_l};
+constexpr int upper_joint[] = {lumbar, neck, shoulder_r, elbow_r, shoulder_l, elbow_l};
+
+}  // namespace
+
+void worker_point_jacobian(const WorkerModel& model, const WorkerStatics& s, int segment, double fraction,
+                           Eigen::Ref<WorkerPointJacobian> J) {
+  if (segment < 0 || segment >= worker_segment_count)
+    throw InvalidArgument("segment is " + std::to_string(segment) + "; the worker has segments 0..9");
+  check_finite(fraction, "fraction");
+  J.setZero();
+  const auto& P = s.proximal;
+  const auto& D = s.distal;
+  // Every point is reached from the fixed right ankle; the walked vector along segment k turns with θ_k,
+  // so its contribution to column k is that vector turned by +90°.
+  if (segment == shank_r) {
+    J.col(shank_r) = perp((1.0 - fraction) * (P.col(shank_r) - D.col(shank_r)));
+    return;
+  }
+  J.col(shank_r) = perp(P.col(shank_r) - D.col(shank_r));
+  if (segment == thigh_r) {
+    J.col(thigh_r) = perp((1.0 - fraction) * (P.col(thigh_r) - D.col(thigh_r)));
+    return;
+  }
+  J.col(thigh_r) = perp(P.col(thigh_r) - D.col(thigh_r));
+  if (segment == thigh_l || segment == shank_l) {
+    const double f = segment == thigh_l ? fraction : 1.0;
+    J.col(thigh_l) = perp(f * (D.col(thigh_l) - P.col(thigh_l)));
+    if (segment == shank_l) J.col(shank_l) = perp(fraction * (D.col(shank_l) - P.col(shank_l)));
+    return;
+  }
+  const auto& upper = model.upper_body();
+  Index k = 0;
+  while (upper_segment[k] != segment) ++k;
+  const auto& path = upper.path(k);
+  for (std::size_t p = 0; p < path.size(); ++p) {
+    const Index j = path[p];
+    const double along = p + 1 < path.size() ? upper.attach(path[p + 1]) : fraction;
+    const int w = upper_segment[j];
+    J.col(w) = perp(along * (D.col(w) - P.col(w)));
+  }
+}
+
+void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s, WorkerDerivatives& d) {
+  const double g = s.gravity;
+  d.moment.setZero();
+  d.heel_ball.setZero();
+  // Upper body: the general statics derivative of the tree rooted at the hip.
+  dynamics::statics_moment_derivatives(model.upper_body(), s.upper, g, s.upper_loads, d.upper);
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) d.moment(upper_joint[j], upper_segment[i]) = d.upper(j, i);
+  const Eigen::Vector2d F_u = s.upper.force.col(0);
+  const double M_u = s.upper.moment[0];
+  const auto dM_u = d.moment.row(lumbar).eval();
+  // Legs: the chain's own derivative, plus the hip load it carries (share × the upper body's).
+  const Foot& f = model.body().foot;
+  struct Side {
+    int index, shank, thigh, ankle, knee, hip, heel_row;
+    double share, dshare;  // share of the upper-body load and its derivative with respect to the split
+  };
+  const Side sides[] = {{0, shank_r, thigh_r, ankle_r, knee_r, hip_r, 0, s.split, 1.0},
+                        {1, shank_l, thigh_l, ankle_l, knee_l, hip_l, 2, 1.0 - s.split, -1.0}};
+  for (const Side& side : sides) {
+    const auto& data = s.leg[side.index];
+    dynamics::statics_moment_derivatives(model.leg(), data, g, s.leg_loads[side.index], d.leg);
+    const Eigen::Vector2d hip_end = s.leg_loads[side.index][0].point;
+    // Leg joint j (0: ankle, 1: knee) reports −M_leg_j; the carried moment −share·M_u adds share·dM_u to M_leg_j.
+    const int joint_of[] = {side.ankle, side.knee};
+    for (int j = 0; j < 2; ++j) {
+      const int row = joint_of[j];
+      d.moment(row, side.shank) = -d.leg(j, 0);
+      d.moment(row, side.thigh) = -d.leg(j, 1);
+      d.moment.row(row) -= side.share * dM_u;
+      const Eigen::Vector2d lever = hip_end - data.kinematics.proximal.col(j);
+      d.moment(row, worker_segment_count) = -side.dshare * (lever.x() * F_u.y() - lever.y() * F_u.x() + M_u);
+    }
+    d.moment.row(side.hip) = -side.share * dM_u;
+    d.moment(side.hip, worker_segment_count) = -side.dshare * M_u;
+    // Heel and ball moments: the ankle moment plus constant levers times the ankle force, whose derivative
+    // with respect to the share is −F_u.
+    const Eigen::Vector2d heel_lever(-f.heel_x, -f.sole_y), ball_lever(-f.ball_x, -f.sole_y);
+    const Eigen::Vector2d dF = -side.dshare * F_u;
+    d.heel_ball.row(side.heel_row) = d.moment.row(side.ankle);
+    d.heel_ball.row(side.heel_row + 1) = d.moment.row(side.ankle);
+    d.heel_ball(side.heel_row, worker_segment_count) += heel_lever.x() * dF.y() - heel_lever.y() * dF.x();
+    d.heel_ball(side.heel_row + 1, worker_segment_count) += ball_lever.x() * dF.y() - ball_lever.y() * dF.x();
+  }
+  // Whole-body COM: mass-weighted COM Jacobians of the ten segments and the left foot (the right is fixed).
+  d.com.setZero();
+  WorkerPointJacobian J;
+  const WorkerBody& b = model.body();
+  const body::Segment* seg[] = {&b.shank, &b.shank, &b.thigh, &b.thigh, &b.torso,
+                                &b.upper_arm, &b.upper_arm, &b.forearm, &b.forearm, &b.neck_head};
+  for (int i = 0; i < worker_segment_count; ++i) {
+    worker_point_jacobian(model, s, i, seg[i]->com, J);
+    d.com += seg[i]->mass * J;
+  }
+  worker_point_jacobian(model, s, shank_l, 1.0, J);
+  d.com += f.mass * J;
+  d.com /= model.total_mass();
 }
 
 }  // namespace manikin::posture

@@ -91,14 +91,41 @@ struct WorkerStatics {
   /// the foot but the ground's (so the ground must supply its opposite there).
   double heel_moment_r = 0, ball_moment_r = 0, heel_moment_l = 0, ball_moment_l = 0;
   // scratch
-  dynamics::InverseDynamicsData upper, leg;
+  dynamics::InverseDynamicsData upper;
+  std::array<dynamics::InverseDynamicsData, 2> leg;  ///< right, left (each in its ankle's frame)
   Eigen::VectorXd zero_upper, zero_leg, theta_upper, theta_leg;
-  std::vector<dynamics::ExternalLoad> upper_loads, leg_loads;
+  std::vector<dynamics::ExternalLoad> upper_loads;
+  std::array<std::vector<dynamics::ExternalLoad>, 2> leg_loads;
+  double gravity = 9.81, split = 0.5;
 };
 
 /// Statics of a posture: theta (10 absolute angles, rad, order of WorkerSegment), the right ankle's
 /// position (m). Throws InvalidArgument for bad sizes or values (split outside [0, 1]).
 void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
                     const Eigen::Vector2d& right_ankle, const WorkerLoads& loads = {});
+
+/// Number of variables the derivatives are taken with respect to: the ten angles and the split.
+inline constexpr int worker_variable_count = worker_segment_count + 1;
+using WorkerRowJacobian = Eigen::Matrix<double, 1, worker_variable_count>;
+using WorkerPointJacobian = Eigen::Matrix<double, 2, worker_segment_count>;
+
+/// Analytic derivatives of a statics evaluation with respect to x = (θ_0..θ_9 in rad, split), the right
+/// ankle held fixed (N·m/rad, N·m per unit split, m/rad).
+struct WorkerDerivatives {
+  Eigen::Matrix<double, worker_joint_count, worker_variable_count> moment;
+  /// heel_moment_r, ball_moment_r, heel_moment_l, ball_moment_l
+  Eigen::Matrix<double, 4, worker_variable_count> heel_ball;
+  WorkerPointJacobian com;  ///< whole-body COM (does not depend on the split)
+  // scratch
+  Eigen::MatrixXd upper{6, 6}, leg{2, 2};
+};
+
+/// Fills `d` at the posture of the last worker_statics call on `s` (same model). Allocates nothing.
+void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s, WorkerDerivatives& d);
+
+/// ∂p/∂θ (m/rad) of the point at `fraction` of `segment`'s length from its anatomically proximal joint,
+/// at the posture of the last worker_statics call on `s` (the right ankle fixed).
+void worker_point_jacobian(const WorkerModel& model, const WorkerStatics& s, int segment, double fraction,
+                           Eigen::Ref<WorkerPointJacobian> jacobian);
 
 }  // namespace manikin::posture
