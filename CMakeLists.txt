@@ -45,12 +45,15 @@ add_library(manikin
   cpp/src/dynamics/statics_derivatives.cpp
   cpp/src/kinematics/markers.cpp
   cpp/src/posture/worker.cpp
+  cpp/src/posture/posture_problem.cpp
+  cpp/src/posture/predict_posture.cpp
 )
 add_library(manikin::manikin ALIAS manikin)
 target_include_directories(manikin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(manikin PUBLIC Eigen3::Eigen ${MANIKIN_NLOPT_TARGET})
+
+target_link_libraries(manikin PUBLIC Eigen3::Eigen ${MANIKIN_NLOPT_TARGET} Threads::Threads)
 target_compile_features(manikin PUBLIC cxx_std_17)
 target_compile_options(manikin PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(manikin PROPERTIES EXPORT_NAME manikin VERSION ${PROJECT_VERSION})

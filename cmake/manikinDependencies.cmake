@@ -3,6 +3,7 @@
 #   MANIKIN_NLOPT_TARGET  NLopt::nlopt_cxx from Debian's libnlopt-cxx-dev (preferred: it also holds the
 #                         C++-only global algorithms), else NLopt::nlopt from libnlopt-dev.
 find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(Threads REQUIRED)  # the threaded batch APIs (std::thread)
 
 if(NOT NLopt_DIR)
   # Debian ships two NLopt packages whose configs both match find_package(NLopt): prefer the C++ one.

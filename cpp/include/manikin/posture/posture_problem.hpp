@@ -1,0 +1,198 @@
+#pragma once
+/// @file
+/// The posture-prediction problem of Dendamrongvit (2002) on the two-sided worker (posture/worker.hpp):
+/// the task, the constraints and criteria as options (the thesis's values as documented defaults), and
+/// the evaluation of the objective, the constraints and their analytic gradients.
+///
+/// Variables x (rad; the split is a fraction): the ten absolute segment angles (order of WorkerSegment),
+/// then the right leg's share of the upper-body load when it is optimised, then any extra variables of
+/// custom terms. The right ankle stands at x = 0 on the floor (y = 0 is the floor; the ankle is
+/// −foot.sole_y above it); positions are reported in that frame (m).
+///
+/// Relative joint angles (rad) used by the ranges of motion, in the thesis's sense (Table 3.2):
+///   ankle θ_shank + π (the shank's inclination from the floor, 90° upright), knee θ_thigh − θ_shank
+///   (0 straight, > 0 flexed), hip θ_torso − θ_thigh − π (0 upright, < 0 flexed), shoulder
+///   θ_upper_arm − θ_torso (−180° arm hanging, −90° forward), elbow θ_forearm − θ_upper_arm (0 straight,
+///   > 0 flexed), neck θ_neck_head − θ_torso.
+
+#include <Eigen/Core>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manikin/posture/worker.hpp"
+
+namespace manikin::posture {
+
+/// Where the hands are and what they hold.
+struct PostureTask {
+  double hand_height = 1.0;                                 ///< right hand above the floor, m
+  Eigen::Vector2d left_hand_offset = Eigen::Vector2d::Zero();  ///< left hand − right hand, m
+  std::optional<double> hand_distance;  ///< right hand x − right ankle x, m; empty: the feet are free
+  Eigen::Vector2d load_r = Eigen::Vector2d::Zero();  ///< force on the right hand, N (x forward, y up)
+  Eigen::Vector2d load_l = Eigen::Vector2d::Zero();  ///< force on the left hand, N
+};
+
+/// lower ≤ θ_segment − θ_reference + offset ≤ upper (rad); reference −1: the floor (θ = 0).
+struct JointRange {
+  std::string name;
+  int segment = 0, reference = -1;
+  double offset = 0.0, lower = 0.0, upper = 0.0;
+};
+
+/// The thesis's ranges of motion (Appendix C listing; Appendix B's neck limit is 20°, the listing's 30°,
+/// reached by the published postures): ankles [29°, 153°], knees [0, 174°], hips [−180°, 50°], shoulders
+/// [−240°, 10°], elbows [0, 180°], neck [−70°, 30°].
+std::vector<JointRange> thesis_joint_ranges();
+
+/// Bounds on the absolute angles (rad): the listing's @BND (thighs Q ∈ [29°, 270°], torso [10°, 135°],
+/// forearms [−90°, 90°], upper arms [−120°, 100°], neck [20°, 120°]) mapped to the engine's angles; the
+/// shanks [−151°, −27°] (the ankle range).
+void thesis_segment_bounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper);
+
+/// The thesis's initial posture (INIT: ankles 75°, knees 170°, hip 45°, elbows −25°, shoulders −90°,
+/// neck 45°, thesis angles) in the engine's angles (rad).
+Eigen::VectorXd thesis_initial_posture();
+
+struct PostureConstraints {
+  bool feet_on_floor = true;  ///< the left ankle at the right ankle's height
+  bool hands = true;          ///< the right hand at hand_height, the left at left_hand_offset from it
+  bool range_of_motion = true;
+  std::vector<JointRange> ranges = thesis_joint_ranges();
+  Eigen::VectorXd lower, upper;  ///< absolute-angle bounds (rad); empty: thesis_segment_bounds
+  /// Static stability: the centre of pressure of both feet between the rear heel + margin and the front
+  /// ball − margin (m). The rear/front points are smooth minima/maxima of the two feet's (error ≤
+  /// stability_smoothing / 2 m, always on the safe side).
+  bool stability = true;
+  double stability_margin = 0.0, stability_smoothing = 1e-3;
+  /// Line of sight: the mid-point of the hands inside the cone from sight_up above to sight_down below
+  /// the head's line of sight (perpendicular to the neck_head segment, forward), seen from the eye at
+  /// eye_fraction of the neck_head's length (1: its end, as the thesis). Pheasant (1986): 10° and 24°.
+  bool line_of_sight = true;
+  double sight_up = 10.0 * 3.14159265358979323846 / 180.0, sight_down = 24.0 * 3.14159265358979323846 / 180.0;
+  double eye_fraction = 1.0;
+};
+
+/// What a custom term or constraint sees: the variables and the statics at them (and their derivatives).
+struct PostureState {
+  const Eigen::VectorXd& x;
+  const WorkerStatics& statics;
+  const WorkerDerivatives& derivatives;
+};
+
+/// A custom objective term: returns its value and, when `gradient` is not empty, writes ∂/∂x into it.
+using CustomTerm = std::function<double(const PostureState&, Eigen::Ref<Eigen::VectorXd> gradient)>;
+/// A custom constraint block: writes `size` values (≤ 0 or = 0) and, when `jacobian` is not empty (and
+/// has_jacobian), their size × n Jacobian.
+struct CustomConstraint {
+  std::string name;
+  int size = 1;
+  bool equality = false;
+  bool has_jacobian = true;  ///< false: central differences (step 1e-6) by the problem
+  std::function<void(const PostureState&, Eigen::Ref<Eigen::VectorXd> values,
+                     Eigen::Ref<Eigen::MatrixXd> jacobian)> function;
+};
+
+/// The objective, a weighted sum of terms (a weight of 0 leaves a term out).
+struct PostureCriteria {
+  /// Σ w_j M_j² (N²·m²) over the joints; default w: the thesis's ten moments (ankles, knees, the lumbar
+  /// joint — the thesis's "hip" —, shoulders, elbows, neck), 0 for the per-leg hips.
+  double squared_moments = 1.0;
+  Eigen::VectorXd moment_weights;  ///< 12 entries (WorkerJoint order); empty: the thesis's
+  /// The thesis's balance term (Σ heel and ball moments of both feet)², N²·m².
+  double balance = 1.0;
+  /// Dysart's total torque Σ w_j |M_j|, smoothed as Σ w_j (√(M_j² + δ²) − δ), δ = torque_smoothing, N·m.
+  double total_torque = 0.0;
+  double torque_smoothing = 1.0;
+  /// Dysart's percent strength: the maximum over joints of the moment's ratio to the strength in its
+  /// direction (strength_positive for counter-clockwise moments, strength_negative for clockwise; N·m, 0
+  /// leaves a joint out), smoothed: the ratios as (√(M² + δ²) ± M)/2 / S, the maximum as
+  /// τ log Σ exp(r_j / τ) (≥ the maximum, by at most τ log 12), τ = strength_temperature.
+  double strength = 0.0;
+  Eigen::VectorXd strength_positive, strength_negative;
+  double strength_temperature = 0.01;
+  struct Custom {
+    std::string name;
+    double weight = 1.0;
+    CustomTerm term;
+    bool has_gradient = true;  ///< false: central differences (step 1e-6) by the problem
+  };
+  std::vector<Custom> custom;
+};
+
+/// Extra variables of custom terms and constraints (appended to x).
+struct ExtraVariable {
+  std::string name;
+  double lower = -1e30, upper = 1e30, initial = 0.0;
+};
+
+/// Everything but the task.
+struct PostureOptions {
+  PostureCriteria criteria;
+  PostureConstraints constraints;
+  std::vector<CustomConstraint> custom_constraints;
+  std::vector<ExtraVariable> extra_variables;
+  double split = 0.5;           ///< right leg's share of the upper-body load (the thesis: 0.5)
+  bool optimize_split = false;  ///< make the split a variable in [0, 1] (the thesis's §5.1 limitation)
+  double gravity = 9.81;
+};
+
+/// The problem for one task: evaluates f(x), c(x) ≤ 0, h(x) = 0 and their gradients, caching the last x.
+class PostureProblem {
+ public:
+  PostureProblem(const WorkerModel& model, const PostureTask& task, const PostureOptions& options);
+  int size() const { return n_; }
+  int inequality_count() const { return static_cast<int>(ineq_names_.size()); }
+  int equality_count() const { return static_cast<int>(eq_names_.size()); }
+  const std::vector<std::string>& inequality_names() const { return ineq_names_; }
+  const std::vector<std::string>& equality_names() const { return eq_names_; }
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+  Eigen::VectorXd initial() const;
+  /// Evaluates everything at x (a no-op when x is the last point).
+  void evaluate(const Eigen::VectorXd& x);
+  double objective() const { return f_; }
+  const Eigen::VectorXd& gradient() const { return grad_; }
+  const Eigen::VectorXd& inequalities() const { return c_; }
+  const Eigen::MatrixXd& inequality_jacobian() const { return jc_; }
+  const Eigen::VectorXd& equalities() const { return h_; }
+  const Eigen::MatrixXd& equality_jacobian() const { return jh_; }
+  /// Value of each objective term (unweighted), names in term_names().
+  const Eigen::VectorXd& terms() const { return terms_; }
+  const std::vector<std::string>& term_names() const { return term_names_; }
+  const WorkerStatics& statics() const { return statics_; }
+  /// The largest violation (max over inequalities' positive parts, |equalities| and bounds).
+  double max_violation() const;
+  /// The name of the constraint with the largest violation ("" when none is violated).
+  std::string worst_constraint() const;
+  /// The right ankle's height above the floor, m.
+  double ankle_height() const { return -model_.body().foot.sole_y; }
+  const PostureTask& task() const { return task_; }
+  const PostureOptions& options() const { return options_; }
+  const WorkerModel& model() const { return model_; }
+
+ private:
+  void add_gradient(double weight, const Eigen::Ref<const WorkerRowJacobian>& g);
+  double custom_term(std::size_t k, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad);
+  void custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values,
+                         Eigen::Ref<Eigen::MatrixXd> jacobian);
+  const PostureState& perturbed(const Eigen::VectorXd& x, Index i, double step);
+  const WorkerModel& model_;
+  PostureTask task_;
+  PostureOptions options_;
+  int n_ = 10, split_index_ = -1;
+  Eigen::VectorXd lower_, upper_, moment_w_;
+  std::vector<std::string> ineq_names_, eq_names_, term_names_;
+  WorkerStatics statics_, statics_fd_;
+  WorkerDerivatives deriv_, deriv_fd_;
+  Eigen::VectorXd x_last_;
+  bool evaluated_ = false;
+  double f_ = 0.0;
+  Eigen::VectorXd grad_, c_, h_, terms_, scratch_grad_, xp_, empty_, fd_plus_, fd_minus_;
+  Eigen::MatrixXd empty_matrix_;
+  std::optional<PostureState> fd_state_;
+  Eigen::MatrixXd jc_, jh_;
+};
+
+}  // namespace manikin::posture

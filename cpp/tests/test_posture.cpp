@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "manikin/posture/predict_posture.hpp"
+#include "test_util.hpp"
+
+using namespace manikin::posture;
+using manikin::body::Segment;
+
+namespace {
+
+WorkerBody thesis_body() {
+  WorkerBody b;
+  b.shank = Segment{"shank", 0.425646566, 37.78811582 / 9.81, 0.371, {}};
+  b.thigh = Segment{"thigh", 0.423916295, 90.51571928 / 9.81, 0.372, {}};
+  b.torso = Segment{"torso", 0.498317931, 445.5482493 / 9.81, 0.38, {}};
+  b.upper_arm = Segment{"upper_arm", 0.32183033, 22.84862817 / 9.81, 0.513, {}};
+  b.forearm = Segment{"forearm", 0.252619506, 14.06069426 / 9.81, 0.39, {}};
+  b.neck_head = Segment{"neck_head", 0.314909248, 64.15191755 / 9.81, 0.466, {}};
+  b.foot.mass = 13.18190087 / 9.81;
+  return b;
+}
+
+PostureTask task(double height, double fx, double fy) {
+  PostureTask t;
+  t.hand_height = height;
+  t.load_r << fx, fy;
+  t.load_l << fx, fy;
+  return t;
+}
+
+}  // namespace
+
+TEST(PostureProblem, GradientsMatchFiniteDifferences) {
+  const WorkerModel model(thesis_body());
+  PostureOptions o;
+  o.optimize_split = true;
+  o.criteria.total_torque = 0.3;
+  o.criteria.strength = 100.0;
+  o.criteria.strength_positive = Eigen::VectorXd::Constant(12, 80.0);
+  o.criteria.strength_negative = Eigen::VectorXd::Constant(12, 60.0);
+  o.constraints.stability_margin = 0.01;
+  PostureTask t = task(1.1, 20.0, -35.0);
+  t.hand_distance = 0.4;
+  t.left_hand_offset << 0.02, -0.03;
+  PostureProblem p(model, t, o), q(model, t, o);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd x(p.size());
+    for (int i = 0; i < p.size(); ++i) x[i] = p.lower()[i] + (p.upper()[i] - p.lower()[i]) * u(rng);
+    p.evaluate(x);
+    const double h = 1e-6;
+    for (int i = 0; i < p.size(); ++i) {
+      Eigen::VectorXd xp = x, xm = x;
+      xp[i] += h;
+      xm[i] -= h;
+      q.evaluate(xp);
+      const double fp = q.objective();
+      const Eigen::VectorXd cp = q.inequalities(), hp = q.equalities();
+      q.evaluate(xm);
+      const double fd = (fp - q.objective()) / (2 * h);
+      EXPECT_NEAR(fd, p.gradient()[i], 1e-6 * (1.0 + std::abs(fd))) << "objective, variable " << i;
+      const Eigen::VectorXd dc = (cp - q.inequalities()) / (2 * h), dh = (hp - q.equalities()) / (2 * h);
+      EXPECT_LT((dc - p.inequality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6) << "inequalities, variable " << i;
+      EXPECT_LT((dh - p.equality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6) << "equalities, variable " << i;
+    }
+  }
+}
+
+TEST(PostureProblem, CentreOfPressureOfTheConstraintIsTheStaticsOne) {
+  const WorkerModel model(thesis_body());
+  PostureOptions o;
+  o.constraints.stability_smoothing = 1e-9;
+  PostureProblem p(model, task(1.0, 30.0, -20.0), o);
+  Eigen::VectorXd x = p.initial();
+  p.evaluate(x);
+  // stability.backward = rear − p; with both heels at the same x, the rear is the heel.
+  const auto& s = p.statics();
+  const double rear = std::min(s.ankle_r.x(), s.ankle_l.x()) + model.body().foot.heel_x;
+  const Index k = static_cast<Index>(p.inequality_count()) - 4;
+  EXPECT_NEAR(rear - p.inequalities()[k], s.cop.x(), 1e-6);
+}
+
+TEST(PredictPosture, ThesisTaskIsSolvedFeasiblyAndDeterministically) {
+  const WorkerModel model(thesis_body());
+  SolverOptions so;
+  so.starts = 20;
+  so.seed = 42;
+  const PostureResult a = predict_posture(model, task(1.0, 0.0, -50.0), {}, so);
+  ASSERT_TRUE(a.success) << a.reason;
+  EXPECT_LE(a.max_violation, 1e-6);
+  EXPECT_NEAR(a.hand_r.y(), 1.0, 1e-6);
+  EXPECT_NEAR(a.ankle_l.y(), -model.body().foot.sole_y, 1e-6);
+  EXPECT_GE(a.balance_margin, -1e-6);
+  EXPECT_GE(a.n_starts_at_best, 1);
+  EXPECT_GE(a.n_local_optima, 1);
+  const PostureResult b = predict_posture(model, task(1.0, 0.0, -50.0), {}, so);
+  EXPECT_EQ(a.x, b.x);  // bit for bit
+  EXPECT_EQ(a.objective, b.objective);
+  const auto batch = predict_postures(model, {task(1.0, 0.0, -50.0), task(1.5, 35.35, 35.35)}, {}, so, 2);
+  EXPECT_EQ(batch[0].x, a.x);
+}
+
+TEST(PredictPosture, InfeasibleTasksSayWhy) {
+  const WorkerModel model(thesis_body());
+  const PostureResult high = predict_posture(model, task(2.6, 0.0, 0.0));
+  EXPECT_FALSE(high.success);
+  EXPECT_NE(high.reason.find("out of reach"), std::string::npos) << high.reason;
+  const PostureResult lifted = predict_posture(model, task(1.0, 0.0, 600.0));
+  EXPECT_FALSE(lifted.success);
+  EXPECT_NE(lifted.reason.find("lift"), std::string::npos) << lifted.reason;
+  SolverOptions so;
+  so.starts = 10;
+  PostureTask far = task(1.0, 0.0, 0.0);
+  far.hand_distance = 2.5;
+  const PostureResult r = predict_posture(model, far, {}, so);
+  EXPECT_FALSE(r.success);
+  EXPECT_FALSE(r.reason.empty());
+  const PostureResult push = predict_posture(model, task(1.0, 900.0, 0.0), {}, so);
+  EXPECT_FALSE(push.success);
+  EXPECT_NE(push.reason.find("tips over"), std::string::npos) << push.reason;
+}
+
+TEST(PredictPosture, BadInputThrows) {
+  const WorkerModel model(thesis_body());
+  EXPECT_THROW(predict_posture(model, task(NAN, 0, 0)), manikin::InvalidArgument);
+  SolverOptions so;
+  so.starts = 0;
+  EXPECT_THROW(predict_posture(model, task(1.0, 0, 0), {}, so), manikin::InvalidArgument);
+  EXPECT_THROW(predict_postures(model, {}, {}, {}), manikin::InvalidArgument);
+  PostureOptions o;
+  o.criteria.strength = 1.0;
+  EXPECT_THROW(predict_posture(model, task(1.0, 0, 0), o), manikin::InvalidArgument);
+}
