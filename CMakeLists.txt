@@ -68,6 +68,7 @@ if(MANIKIN_BUILD_PYTHON)
     python/bindings/bind_body.cpp
     python/bindings/bind_kinematics.cpp
     python/bindings/bind_dynamics.cpp
+    python/bindings/bind_predict.cpp
     python/bindings/bind_posture.cpp)
   target_link_libraries(_core PRIVATE manikin)
   target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")

@@ -8,13 +8,19 @@ import pytest
 from conftest import ROOT
 
 EXAMPLES = sorted((ROOT / "examples" / "python").glob("*.py"))
+# Arguments that keep a long example short here (its full run has its own test).
+EXAMPLE_ARGS = {"thesis_reproduction.py": ["--cases", "2,5", "--starts", "3"]}
 NOTEBOOKS = sorted((ROOT / "notebooks").glob("*.ipynb"))
 
 
 @pytest.mark.parametrize("script", EXAMPLES, ids=lambda p: p.name)
 def test_python_example_runs(script, tmp_path):
     result = subprocess.run(
-        [sys.executable, str(script)], cwd=tmp_path, capture_output=True, text=True, timeout=300
+        [sys.executable, str(script), *EXAMPLE_ARGS.get(script.name, [])],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
     )
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip()
@@ -85,3 +91,23 @@ def test_readme_python_snippets_run(tmp_path, monkeypatch):
     assert blocks
     for block in blocks:
         exec(compile(block, "README.md", "exec"), {"__name__": "__main__"})
+
+
+def test_cli_demo_prints_the_postures_and_writes_a_figure(tmp_path):
+    pytest.importorskip("matplotlib")
+    png = tmp_path / "demo.png"
+    result = subprocess.run(
+        ["manikin", "demo", "--heights", "1.0", "--starts", "3", "--png", str(png)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode in (0, 1), result.stderr  # 1: some task infeasible (said in the table)
+    rows = [ln for ln in result.stdout.splitlines() if ln.strip()[:1].isdigit()]
+    assert len(rows) == 8
+    assert png.stat().st_size > 1000
+
+
+def test_cli_demo_rejects_bad_options():
+    result = run_cli("demo", "--heights", "1.0,nan")
+    assert result.returncode == 2 and "hand_height" in result.stderr

@@ -9,4 +9,5 @@ PYBIND11_MODULE(_core, m) {
   manikin::python::bind_kinematics(m);
   manikin::python::bind_dynamics(m);
   manikin::python::bind_posture(m);
+  manikin::python::bind_predict(m);
 }

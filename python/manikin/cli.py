@@ -1,7 +1,9 @@
 """The ``manikin`` command line.
 
-``manikin body TABLE [--stature M] [--mass KG]`` prints the segments of a body scaled from a shipped
-anthropometric table (or a CSV file); ``manikin tables`` lists the shipped tables.
+``manikin demo`` predicts the postures of the thesis's 24 tasks (Dendamrongvit 2002) on the corrected model,
+prints a table and writes a PNG of the postures; ``manikin body TABLE [--stature M] [--mass KG]`` prints the
+segments of a body scaled from a shipped anthropometric table (or a CSV file); ``manikin tables`` lists the
+shipped tables.
 """
 
 from __future__ import annotations
@@ -39,6 +41,92 @@ def _body(args) -> int:
     return 0
 
 
+def _demo(args) -> int:
+    import math
+
+    import numpy as np
+
+    from . import posture as mp
+
+    try:
+        from tqdm import tqdm
+    except ImportError:  # pragma: no cover - tqdm is a dependency; keep working without it
+
+        def tqdm(x, **_):
+            return x
+
+    heights = [float(h) for h in args.heights.split(",")]
+    foot = None
+    if args.table != "dendamrongvit2002":
+        # The thesis's foot geometry (Table 4.3), scaled with the shank length.
+        ref = mp.WorkerBody.from_anthropometry()
+        other = mp.WorkerBody.from_anthropometry(
+            args.table,
+            mass=args.mass,
+            stature=args.stature,
+            foot={"heel_x": -0.05, "ball_x": 0.17, "sole_y": -0.07, "com_x": 0.06},
+        )
+        k = other.shank.length / ref.shank.length
+        foot = {key: v * k if key != "mass" else other.foot["mass"] for key, v in ref.foot.items()}
+    body = mp.WorkerBody.from_anthropometry(args.table, mass=args.mass, stature=args.stature, foot=foot)
+    directions = [(math.cos(math.radians(a)), math.sin(math.radians(a))) for a in range(0, 360, 45)]
+    tasks = [mp.Task(h, (args.load * c, args.load * s)) for h in heights for c, s in directions]
+    print(
+        f"manikin {__version__}: {len(tasks)} tasks (hand heights {heights} m, {args.load:g} N per hand in 8 "
+        f"directions), table {args.table}, {body.total_mass:.1f} kg, {args.starts} starts per task"
+    )
+    results = [
+        mp.predict(t, body=body, starts=args.starts, seed=args.seed)
+        for t in tqdm(tasks, desc="predicting", unit="task")
+    ]
+    header = (
+        f"{'task':>4} {'height':>6} {'Fx':>7} {'Fy':>7}  {'torso':>6} {'thigh_r':>7} {'shank_r':>7} "
+        f"{'upper_arm':>9} {'forearm':>7}  {'peak joint':>10} {'N·m':>7} {'margin m':>8}  ok"
+    )
+    print(header)
+    print("-" * len(header))
+    for i, r in enumerate(results, 1):
+        a = r.angles_deg
+        joint, m = r.peak_moment
+        print(
+            f"{i:>4} {r.task.hand_height:>6.2f} {r.task.load_r[0]:>7.1f} {r.task.load_r[1]:>7.1f}  "
+            f"{a['torso']:>6.1f} {a['thigh_r']:>7.1f} {a['shank_r']:>7.1f} {a['upper_arm_r']:>9.1f} "
+            f"{a['forearm_r']:>7.1f}  {joint:>10} {m:>7.1f} {r.balance_margin:>8.3f}  "
+            f"{'yes' if r.success else 'no: ' + r.reason}"
+        )
+    print(
+        "angles: degrees, counter-clockwise from forward; loads: N on each hand (x forward, y up); margin: "
+        "centre of pressure to the nearer edge of the feet"
+    )
+    try:
+        import matplotlib
+    except ImportError:
+        matplotlib = None
+        if args.png:
+            print("(no figure: matplotlib is not installed; pip install 'manikin[plot]')")
+    if args.png and matplotlib is not None:
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        cols = 8
+        rows = int(np.ceil(len(results) / cols))
+        fig, axes = plt.subplots(rows, cols, figsize=(2.0 * cols, 2.6 * rows), squeeze=False)
+        for ax, r in zip(axes.flat, results):
+            r.plot(ax=ax)
+            ax.set_title(
+                f"{r.task.hand_height:g} m, ({r.task.load_r[0]:.0f}, {r.task.load_r[1]:.0f}) N", fontsize=8
+            )
+            ax.set_xlabel("")
+            ax.set_ylabel("")
+            ax.tick_params(labelsize=6)
+        for ax in list(axes.flat)[len(results) :]:
+            ax.axis("off")
+        fig.tight_layout()
+        fig.savefig(args.png, dpi=90)
+        print(f"postures written to {args.png}")
+    return 0 if all(r.success for r in results) else 1
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="manikin", description="Occupational biomechanics engine")
     parser.add_argument("--version", action="version", version=f"manikin {__version__}")
@@ -49,12 +137,25 @@ def main(argv=None) -> int:
     body.add_argument("--mass", type=float, help="body mass, kg (default: the table's reference subject)")
     body.add_argument("--segments", help="comma-separated segments to build (default: the whole body)")
     sub.add_parser("tables", help="list the shipped anthropometric tables")
+    demo = sub.add_parser("demo", help="predict the postures of the thesis's 24 tasks and plot them")
+    demo.add_argument(
+        "--table", default="dendamrongvit2002", help="anthropometric table (default: the thesis's)"
+    )
+    demo.add_argument("--stature", type=float, help="stature, m (default: the table's reference)")
+    demo.add_argument("--mass", type=float, help="body mass, kg (default: the table's reference)")
+    demo.add_argument("--load", type=float, default=50.0, help="force per hand, N (default 50)")
+    demo.add_argument("--heights", default="1.5,1.0,0.5", help="hand heights, m (default 1.5,1.0,0.5)")
+    demo.add_argument("--starts", type=int, default=20, help="multistart starts per task (default 20)")
+    demo.add_argument("--seed", type=int, default=0)
+    demo.add_argument("--png", default="manikin-demo.png", help="figure of the postures ('' for none)")
     args = parser.parse_args(argv)
     try:
         if args.command == "tables":
             for name in anthropometry.names():
                 print(name)
             return 0
+        if args.command == "demo":
+            return _demo(args)
         return _body(args)
     except (ValueError, TypeError) as exc:
         print(f"manikin: error: {exc}", file=sys.stderr)

@@ -6,7 +6,7 @@ import numpy as np
 
 from ._validation import float_array
 
-__all__ = ["moments", "stick_figure"]
+__all__ = ["moments", "posture", "stick_figure"]
 
 
 def _pyplot():
@@ -65,6 +65,27 @@ def stick_figure(tree, theta, *, ax=None, com=True, **line):
             )
         if com:
             ax.plot(total[f, 0], total[f, 1], "x", color=(0.8, 0.1, 0.1, shade))
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m, forward)")
+    ax.set_ylabel("y (m, up)")
+    return ax
+
+
+def posture(result, *, ax=None, color=(0.1, 0.3, 0.6), label=None, **line):
+    """Stick figure of a :class:`~manikin.posture.PostureResult` (or a :class:`~manikin.posture.WorkerStatics`):
+    the right side solid, the left dashed, the floor, the COM (x) and the centre of pressure (^). Returns
+    the axes."""
+    ax = ax or _pyplot().subplots(figsize=(4, 5))[1]
+    for seg, p in result.proximal.items():
+        d = result.distal[seg]
+        style = "--" if seg.endswith("_l") else "-"
+        ax.plot([p[0], d[0]], [p[1], d[1]], style, color=color, lw=2, **line)
+    ax.plot([], [], "-", color=color, label=label)
+    ax.plot(*result.com, "x", color=(0.8, 0.1, 0.1))
+    ax.plot(result.cop[0], 0.0, "^", color=(0.1, 0.6, 0.2))
+    xs = [p[0] for p in result.proximal.values()] + [d[0] for d in result.distal.values()]
+    ax.axhline(0.0, color="0.5", lw=1)
+    ax.set_xlim(min(xs) - 0.3, max(xs) + 0.3)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m, forward)")
     ax.set_ylabel("y (m, up)")

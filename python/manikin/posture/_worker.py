@@ -16,9 +16,9 @@ from typing import Optional, Union
 
 import numpy as np
 
-from . import _core, anthropometry
-from ._validation import check_finite, float_array, real_number
-from .body import Segment
+from .. import _core, anthropometry
+from .._validation import check_finite, float_array, real_number
+from ..body import Segment
 
 __all__ = ["JOINTS", "SEGMENTS", "WorkerBody", "WorkerStatics", "statics"]
 

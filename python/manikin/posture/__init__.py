@@ -1,0 +1,67 @@
+"""The two-sided sagittal worker of Dendamrongvit (2002): statics of a posture, and posture prediction.
+
+- :func:`statics`: the statics of one posture by the general Newton–Euler pass (``posture/worker.hpp``).
+- :func:`predict`: the posture a worker takes for a :class:`Task` (hand positions and loads), minimising
+  the :mod:`~manikin.posture.criteria` under the :class:`Constraints`, with NLopt (``posture/
+  predict_posture.hpp``).
+- :mod:`~manikin.posture.thesis`: the thesis's angle convention and its 24 published cases.
+
+Frame: x forward (the direction the worker faces), y up, m; angles absolute, counter-clockwise from +x, of
+the vector from each segment's anatomically proximal to its distal joint, rad (degrees where a name says
+so). Joint loads act on the anatomically distal segment, counter-clockwise positive.
+"""
+
+from . import criteria, thesis
+from ._worker import JOINTS, SEGMENTS, WorkerBody, WorkerStatics, statics
+from .criteria import (
+    Balance,
+    Criteria,
+    PercentStrength,
+    PostureState,
+    PythonTerm,
+    SquaredMoments,
+    Term,
+    TotalTorque,
+    thesis_criteria,
+)
+from .predict import (
+    JOINT_ANGLES,
+    Constraints,
+    ExtraVariable,
+    PostureEvaluation,
+    PostureResult,
+    PythonConstraint,
+    Task,
+    evaluate,
+    predict,
+    results_dataframe,
+)
+
+__all__ = [
+    "JOINTS",
+    "JOINT_ANGLES",
+    "SEGMENTS",
+    "Balance",
+    "Constraints",
+    "Criteria",
+    "ExtraVariable",
+    "PercentStrength",
+    "PostureEvaluation",
+    "PostureResult",
+    "PostureState",
+    "PythonConstraint",
+    "PythonTerm",
+    "SquaredMoments",
+    "Task",
+    "Term",
+    "TotalTorque",
+    "WorkerBody",
+    "WorkerStatics",
+    "criteria",
+    "evaluate",
+    "predict",
+    "results_dataframe",
+    "statics",
+    "thesis",
+    "thesis_criteria",
+]

@@ -1,0 +1,296 @@
+"""Objective terms of posture prediction, combinable with ``+`` and scalable with ``*`` (after iminuit's cost
+classes): ``SquaredMoments() + Balance()`` is the thesis's objective, ``0.5 * TotalTorque()`` a weighted term.
+
+Native terms (:class:`SquaredMoments`, :class:`Balance`, :class:`TotalTorque`, :class:`PercentStrength`) run in
+C++ with analytic gradients; a :class:`PythonTerm` is a callable of the :class:`PostureState` (the solve then
+calls back into Python, with the GIL, for that term only).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass, replace
+from typing import Callable, Optional
+
+import numpy as np
+
+from .._validation import real_number
+from ._worker import JOINTS, SEGMENTS
+
+__all__ = [
+    "Balance",
+    "Criteria",
+    "PercentStrength",
+    "PostureState",
+    "PythonTerm",
+    "SquaredMoments",
+    "Term",
+    "TotalTorque",
+    "thesis_criteria",
+]
+
+#: The thesis's ten moments: every joint but the per-leg hips (its "hip" is the lumbar joint).
+THESIS_MOMENT_JOINTS = tuple(j for j in JOINTS if j not in ("hip_r", "hip_l"))
+
+
+@dataclass(frozen=True)
+class PostureState:
+    """What a :class:`PythonTerm` or :class:`~manikin.posture.PythonConstraint` sees at one point x.
+
+    ``x``: the variables (the ten angles in rad, then the split when optimised, then the extra variables);
+    ``theta``: the ten absolute angles (rad); ``extra``: dict of the extra variables; ``moments``: (12,)
+    joint moments (N·m, :data:`~manikin.posture.JOINTS` order) and ``moments_dx`` (12, n) their derivatives;
+    ``heel_ball``: (4,) heel/ball moments (right heel, right ball, left heel, left ball) and ``heel_ball_dx``;
+    ``com``: (2,) whole-body COM and ``com_dx`` (2, n); ``hand_r``, ``hand_l``, ``hip``, ``ankle_l``, ``cop``:
+    (2,) points (m, the right ankle at x = 0, the floor at y = 0); ``proximal``, ``distal``: (10, 2).
+    """
+
+    x: np.ndarray
+    theta: np.ndarray
+    split: float
+    extra: dict
+    moments: np.ndarray
+    moments_dx: np.ndarray
+    heel_ball: np.ndarray
+    heel_ball_dx: np.ndarray
+    com: np.ndarray
+    com_dx: np.ndarray
+    hand_r: np.ndarray
+    hand_l: np.ndarray
+    hip: np.ndarray
+    ankle_l: np.ndarray
+    cop: np.ndarray
+    proximal: np.ndarray
+    distal: np.ndarray
+
+    @classmethod
+    def _from_raw(cls, raw, split_index, extra_names):
+        x = np.asarray(raw["x"])
+        n = x.size
+
+        def to_x(d, columns):  # derivative columns (θ [, split]) → columns of x
+            out = np.zeros((d.shape[0], n))
+            out[:, :10] = d[:, :10]
+            if split_index is not None and columns == 11:
+                out[:, split_index] = d[:, 10]
+            return out
+
+        start = n - len(extra_names)
+        return cls(
+            x=x,
+            theta=x[:10],
+            split=float(raw["split"]),
+            extra={name: float(x[start + i]) for i, name in enumerate(extra_names)},
+            moments=np.asarray(raw["moment"]),
+            moments_dx=to_x(np.asarray(raw["dmoment"]), 11),
+            heel_ball=np.asarray(raw["heel_ball"]),
+            heel_ball_dx=to_x(np.asarray(raw["dheel_ball"]), 11),
+            com=np.asarray(raw["com"]),
+            com_dx=to_x(np.asarray(raw["dcom"]), 10),
+            hand_r=np.asarray(raw["hand_r"]),
+            hand_l=np.asarray(raw["hand_l"]),
+            hip=np.asarray(raw["hip"]),
+            ankle_l=np.asarray(raw["ankle_l"]),
+            cop=np.asarray(raw["cop"]),
+            proximal=np.asarray(raw["proximal"]),
+            distal=np.asarray(raw["distal"]),
+        )
+
+
+class Term:
+    """One weighted objective term. ``a + b`` gives :class:`Criteria`; ``w * a`` scales the weight."""
+
+    weight: float = 1.0
+
+    def __add__(self, other):
+        return Criteria((self,)) + other
+
+    def __radd__(self, other):
+        if other == 0:  # sum([...])
+            return Criteria((self,))
+        return NotImplemented
+
+    def __mul__(self, w):
+        w = real_number(w, "weight")
+        if w < 0:
+            raise ValueError(f"weight is {w}; objective weights must be >= 0")
+        return replace(self, weight=self.weight * w)
+
+    __rmul__ = __mul__
+
+
+@dataclass(frozen=True)
+class Criteria:
+    """A sum of :class:`Term` s (at most one of each native kind)."""
+
+    terms: tuple
+
+    def __add__(self, other):
+        if isinstance(other, Term):
+            other = Criteria((other,))
+        if not isinstance(other, Criteria):
+            return NotImplemented
+        return Criteria(self.terms + other.terms)
+
+    def __mul__(self, w):
+        return Criteria(tuple(t * w for t in self.terms))
+
+    __rmul__ = __mul__
+
+    def __iter__(self):
+        return iter(self.terms)
+
+
+def _joint_weights(weights, name):
+    w = np.array([1.0 if j in THESIS_MOMENT_JOINTS else 0.0 for j in JOINTS])
+    if weights is None:
+        return w
+    if not isinstance(weights, Mapping):
+        raise TypeError(f"{name} must be a mapping of joint name to weight, not {type(weights).__name__}")
+    for j, v in weights.items():
+        if j not in JOINTS:
+            raise ValueError(f"{name} names an unknown joint {j!r}; the joints are {list(JOINTS)}")
+        v = real_number(v, f"{name}[{j!r}]")
+        if v < 0:
+            raise ValueError(f"{name}[{j!r}] is {v}; weights must be >= 0")
+        w[JOINTS.index(j)] = v
+    return w
+
+
+@dataclass(frozen=True)
+class SquaredMoments(Term):
+    """Σ w_j M_j² (N²·m²). ``weights``: joint → weight; unnamed joints keep the thesis's (1 for its ten
+    moments, 0 for the per-leg hips)."""
+
+    weights: Optional[Mapping] = None
+    weight: float = 1.0
+
+
+@dataclass(frozen=True)
+class Balance(Term):
+    """The thesis's balance term: (sum of the heel and ball moments of both feet)², N²·m²."""
+
+    weight: float = 1.0
+
+
+@dataclass(frozen=True)
+class TotalTorque(Term):
+    """Dysart's total torque Σ w_j |M_j|, smoothed as Σ w_j (√(M_j² + δ²) − δ) so that it has gradients;
+    ``smoothing`` δ in N·m (the error is below δ per joint)."""
+
+    smoothing: float = 1.0
+    weights: Optional[Mapping] = None
+    weight: float = 1.0
+
+
+@dataclass(frozen=True)
+class PercentStrength(Term):
+    """Dysart's percent strength: the largest ratio of a joint's moment to its strength in that direction.
+
+    ``strength``: joint → S (N·m, both directions) or (S_ccw, S_cw) for counter-clockwise and clockwise
+    moments (on the distal segment, x forward: + is flexion at the elbow, shoulder and hip, extension at
+    the knee, lumbar joint and neck, dorsiflexion at the ankle). Joints not named are left out. No default
+    table is shipped: we found no published one we could check. Smoothed: ratios with √(M² + δ²) and the
+    maximum as τ log Σ exp(r/τ) (over by at most τ·log 12).
+    """
+
+    strength: Mapping = None
+    temperature: float = 0.01
+    smoothing: float = 1.0
+    weight: float = 1.0
+
+
+@dataclass(frozen=True)
+class PythonTerm(Term):
+    """A term written in Python: ``fn(state) -> float`` (:class:`PostureState`), and optionally
+    ``gradient(state) -> (n,)`` with respect to ``state.x``; without it the gradient is taken by central
+    differences (10⁻⁶) in C++, at 2n extra calls per evaluation."""
+
+    fn: Callable = None
+    gradient: Optional[Callable] = None
+    name: Optional[str] = None
+    weight: float = 1.0
+
+
+def thesis_criteria() -> Criteria:
+    """The thesis's objective: :class:`SquaredMoments` + :class:`Balance`."""
+    return SquaredMoments() + Balance()
+
+
+def _apply(criteria, native, split_index, extra_names):
+    """Writes the terms into a native PostureOptions."""
+    if isinstance(criteria, Term):
+        criteria = Criteria((criteria,))
+    if not isinstance(criteria, Criteria):
+        raise TypeError(f"criteria must be a Term or a sum of Terms, not {type(criteria).__name__}")
+    c = native.criteria
+    c.squared_moments = c.balance = c.total_torque = c.strength = 0.0
+    seen = set()
+    weights = None
+    for t in criteria:
+        kind = type(t).__name__
+        if not isinstance(t, PythonTerm):
+            if kind in seen:
+                raise ValueError(f"criteria has {kind} twice; give it once with the combined weight")
+            seen.add(kind)
+        w = real_number(t.weight, f"{kind}.weight")
+        if w < 0:
+            raise ValueError(f"{kind}.weight is {w}; weights must be >= 0")
+        if isinstance(t, (SquaredMoments, TotalTorque)) and t.weights is not None:
+            jw = _joint_weights(t.weights, f"{kind}.weights")
+            if weights is not None and not np.array_equal(weights, jw):
+                raise ValueError("SquaredMoments and TotalTorque must share the same joint weights")
+            weights = jw
+        if isinstance(t, SquaredMoments):
+            c.squared_moments = w
+        elif isinstance(t, Balance):
+            c.balance = w
+        elif isinstance(t, TotalTorque):
+            c.total_torque = w
+            c.torque_smoothing = real_number(t.smoothing, "TotalTorque.smoothing")
+        elif isinstance(t, PercentStrength):
+            if not isinstance(t.strength, Mapping) or not t.strength:
+                raise ValueError(
+                    "PercentStrength needs strength={joint: N·m or (ccw, cw)}; no default is shipped"
+                )
+            pos, neg = np.zeros(len(JOINTS)), np.zeros(len(JOINTS))
+            for j, s in t.strength.items():
+                if j not in JOINTS:
+                    raise ValueError(f"PercentStrength.strength names an unknown joint {j!r}")
+                pair = (s, s) if np.ndim(s) == 0 else tuple(s)
+                if len(pair) != 2:
+                    raise ValueError(f"PercentStrength.strength[{j!r}] must be S or (S_ccw, S_cw)")
+                for k, v in enumerate(pair):
+                    v = real_number(v, f"PercentStrength.strength[{j!r}]")
+                    if not v > 0:
+                        raise ValueError(f"PercentStrength.strength[{j!r}] is {v}; strengths must be > 0 N·m")
+                    (pos if k == 0 else neg)[JOINTS.index(j)] = v
+            c.strength = w
+            c.strength_positive, c.strength_negative = pos, neg
+            c.strength_temperature = real_number(t.temperature, "PercentStrength.temperature")
+            c.torque_smoothing = real_number(t.smoothing, "PercentStrength.smoothing")
+        elif isinstance(t, PythonTerm):
+            if not callable(t.fn):
+                raise TypeError("PythonTerm needs a callable fn(state) -> float")
+            name = t.name or getattr(t.fn, "__name__", "python_term")
+            fn, grad = t.fn, t.gradient
+
+            def call(raw, need, fn=fn, grad=grad, name=name):
+                state = PostureState._from_raw(raw, split_index, extra_names)
+                value = float(fn(state))
+                if not math.isfinite(value):
+                    raise ValueError(f"PythonTerm {name!r} returned {value}")
+                if need:
+                    return value, np.asarray(grad(state), dtype=float)
+                return value
+
+            native.add_custom_term(name, w, call, grad is not None)
+        else:
+            raise TypeError(f"unknown objective term {t!r}")
+    if weights is not None:
+        c.moment_weights = weights
+    return native
+
+
+SEGMENT_NAMES = SEGMENTS

@@ -1,0 +1,562 @@
+"""Posture prediction (Dendamrongvit 2002) on the two-sided worker: tasks, constraints, results, predict().
+
+Frame of the results: x forward, y up, m; the right ankle at x = 0, the floor at y = 0. Angles: rad in
+the engine, degrees in ``angles_deg`` / ``joint_angles_deg`` and where a name says ``_deg``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Callable, Optional, Union
+
+import numpy as np
+
+from .. import _core
+from .._validation import check_finite, float_array, real_number
+from ._worker import JOINTS, SEGMENTS, WorkerBody
+from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
+
+__all__ = [
+    "Constraints",
+    "ExtraVariable",
+    "PostureEvaluation",
+    "PostureResult",
+    "PythonConstraint",
+    "Task",
+    "evaluate",
+    "predict",
+]
+
+#: Names of the relative joint angles (the ranges of motion of the thesis, Table 3.2).
+JOINT_ANGLES = tuple(r.name for r in _core.thesis_joint_ranges())
+_MAX_LOAD = 1e6  # N: a load above this is treated as malformed input, not as a task
+
+
+class Task:
+    """One task: where the hands are and what they hold.
+
+    Args:
+        hand_height: the right hand's height above the floor, m.
+        load: force on each hand (Fx, Fy), N, x forward, y up (a 5 kg mass held still: (0, −49.05)); or
+            ((Fx, Fy) right, (Fx, Fy) left).
+        hand_distance: the right hand's horizontal distance ahead of the right ankle, m; None leaves the
+            feet free (the optimiser places them), as in the thesis.
+        left_hand: (dx, height) of the left hand: dx ahead of the right hand, height above the floor, m;
+            None: at the right hand (both hands on one load, as in the thesis).
+    """
+
+    __slots__ = ("hand_height", "load_r", "load_l", "hand_distance", "left_hand")
+
+    def __init__(self, hand_height, load=(0.0, 0.0), *, hand_distance=None, left_hand=None):
+        h = real_number(hand_height, "hand_height")
+        if not math.isfinite(h) or h < 0:
+            raise ValueError(f"hand_height is {h} m; it must be >= 0 (above the floor)")
+        f = float_array(load, "load")
+        if f.shape == (2,):
+            f = np.stack([f, f])
+        if f.shape != (2, 2):
+            raise ValueError(f"load has shape {f.shape}; expected (Fx, Fy) or ((Fx, Fy), (Fx, Fy))")
+        check_finite(f, "load")
+        if np.abs(f).max() > _MAX_LOAD:
+            raise ValueError(
+                f"load has {np.abs(f).max():.3g} N; loads above {_MAX_LOAD:.0e} N are not a task"
+            )
+        d = None if hand_distance is None else real_number(hand_distance, "hand_distance")
+        if d is not None and not math.isfinite(d):
+            raise ValueError(f"hand_distance is {d}; it must be finite (or None: the feet are free)")
+        if left_hand is not None:
+            lh = float_array(left_hand, "left_hand")
+            if lh.shape != (2,):
+                raise ValueError(f"left_hand has shape {lh.shape}; expected (dx, height)")
+            check_finite(lh, "left_hand")
+            if lh[1] < 0:
+                raise ValueError(f"left_hand height is {lh[1]} m; it must be >= 0")
+            left_hand = (float(lh[0]), float(lh[1]))
+        object.__setattr__(self, "hand_height", h)
+        object.__setattr__(self, "load_r", tuple(map(float, f[0])))
+        object.__setattr__(self, "load_l", tuple(map(float, f[1])))
+        object.__setattr__(self, "hand_distance", d)
+        object.__setattr__(self, "left_hand", left_hand)
+
+    def __setattr__(self, name, value):
+        raise AttributeError("Task is immutable")
+
+    def __repr__(self):
+        load = self.load_r if self.load_r == self.load_l else (self.load_r, self.load_l)
+        extra = "" if self.hand_distance is None else f", hand_distance={self.hand_distance}"
+        extra += "" if self.left_hand is None else f", left_hand={self.left_hand}"
+        return f"Task(hand_height={self.hand_height}, load={load}{extra})"
+
+    def __eq__(self, other):
+        return isinstance(other, Task) and all(getattr(self, s) == getattr(other, s) for s in self.__slots__)
+
+    def __hash__(self):
+        return hash(tuple(getattr(self, s) for s in self.__slots__))
+
+    def _native(self):
+        t = _core.PostureTask()
+        t.hand_height = self.hand_height
+        t.load_r = np.array(self.load_r)
+        t.load_l = np.array(self.load_l)
+        t.hand_distance = self.hand_distance
+        if self.left_hand is not None:
+            t.left_hand_offset = np.array([self.left_hand[0], self.left_hand[1] - self.hand_height])
+        return t
+
+
+@dataclass(frozen=True)
+class PythonConstraint:
+    """A constraint block written in Python: ``fn(state) -> (size,)`` values, ≤ 0 (``kind="ineq"``) or = 0
+    (``kind="eq"``), in units that make 10⁻⁶ a negligible violation; ``jacobian(state) -> (size, n)`` with
+    respect to ``state.x``, or None for central differences."""
+
+    fn: Callable
+    size: int = 1
+    kind: str = "ineq"
+    jacobian: Optional[Callable] = None
+    name: Optional[str] = None
+
+
+@dataclass(frozen=True)
+class ExtraVariable:
+    """An extra optimisation variable for Python terms and constraints (appended to ``state.x``)."""
+
+    name: str
+    lower: float = -math.inf
+    upper: float = math.inf
+    initial: float = 0.0
+
+
+@dataclass(frozen=True)
+class Constraints:
+    """The constraints of the prediction; the defaults are the thesis's (Appendix C).
+
+    ``ranges``: relative joint-angle limits, name → (lower, upper) in degrees (names of
+    :data:`JOINT_ANGLES`; unnamed ranges keep the thesis's). ``bounds``: absolute segment-angle limits,
+    segment → (lower, upper) in degrees (engine angles). ``stability_margin``: m kept between the centre of
+    pressure and the rear heel / front ball. ``sight_cone``: (above, below) the line of sight, degrees
+    (Pheasant 1986: 10, 24); ``eye_fraction``: where along the neck_head the eye is (1: its end, as the
+    thesis). ``extra``: :class:`PythonConstraint` s.
+    """
+
+    feet_on_floor: bool = True
+    hands: bool = True
+    range_of_motion: bool = True
+    ranges: Optional[Mapping] = None
+    bounds: Optional[Mapping] = None
+    stability: bool = True
+    stability_margin: float = 0.0
+    line_of_sight: bool = True
+    sight_cone: tuple = (10.0, 24.0)
+    eye_fraction: float = 1.0
+    extra: Sequence = ()
+
+    def _apply(self, native, split_index, extra_names):
+        k = native.constraints
+        k.feet_on_floor = bool(self.feet_on_floor)
+        k.hands = bool(self.hands)
+        k.range_of_motion = bool(self.range_of_motion)
+        k.stability = bool(self.stability)
+        k.line_of_sight = bool(self.line_of_sight)
+        if self.ranges is not None:
+            ranges = {r.name: r for r in _core.thesis_joint_ranges()}
+            for name, lim in dict(self.ranges).items():
+                if name not in ranges:
+                    raise ValueError(
+                        f"ranges names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
+                    )
+                lo, hi = _pair(lim, f"ranges[{name!r}]")
+                r = ranges[name]
+                ranges[name] = _core.JointRange(
+                    name, r.segment, r.reference, r.offset, math.radians(lo), math.radians(hi)
+                )
+            k.ranges = list(ranges.values())
+        if self.bounds is not None:
+            lo, hi = (np.array(v) for v in _core.thesis_segment_bounds())
+            for name, lim in dict(self.bounds).items():
+                if name not in SEGMENTS:
+                    raise ValueError(f"bounds names an unknown segment {name!r}; they are {list(SEGMENTS)}")
+                a, b = _pair(lim, f"bounds[{name!r}]")
+                lo[SEGMENTS.index(name)], hi[SEGMENTS.index(name)] = math.radians(a), math.radians(b)
+            k.lower, k.upper = lo, hi
+        k.stability_margin = real_number(self.stability_margin, "stability_margin")
+        up, down = _pair(self.sight_cone, "sight_cone")
+        k.sight_up, k.sight_down = math.radians(up), math.radians(down)
+        k.eye_fraction = real_number(self.eye_fraction, "eye_fraction")
+        for c in self.extra:
+            if not isinstance(c, PythonConstraint):
+                raise TypeError(f"Constraints.extra holds {type(c).__name__}; expected PythonConstraint")
+            if c.kind not in ("ineq", "eq"):
+                raise ValueError(f"PythonConstraint.kind is {c.kind!r}; expected 'ineq' or 'eq'")
+            if not isinstance(c.size, (int, np.integer)) or c.size < 1:
+                raise ValueError(f"PythonConstraint.size is {c.size!r}; it must be an int >= 1")
+            name = c.name or getattr(c.fn, "__name__", "python_constraint")
+
+            def call(raw, need, c=c, name=name):
+                state = PostureState._from_raw(raw, split_index, extra_names)
+                values = np.asarray(c.fn(state), dtype=float).reshape(-1)
+                if values.shape != (c.size,):
+                    raise ValueError(
+                        f"PythonConstraint {name!r} returned {values.shape[0]} values; size is {c.size}"
+                    )
+                if need:
+                    return values, np.asarray(c.jacobian(state), dtype=float).reshape(c.size, -1)
+                return values
+
+            native.add_custom_constraint(name, int(c.size), c.kind == "eq", call, c.jacobian is not None)
+
+
+def _pair(value, name):
+    a = float_array(value, name)
+    if a.shape != (2,):
+        raise ValueError(f"{name} must be a pair (lower, upper); got shape {a.shape}")
+    check_finite(a, name)
+    return float(a[0]), float(a[1])
+
+
+@dataclass(frozen=True)
+class PostureResult:
+    """The predicted posture for one task.
+
+    ``success``: a feasible posture was found (``reason`` says why not otherwise: out of reach, tips over,
+    no line of sight, ...). ``angles_deg``: absolute segment angles by name (degrees, counter-clockwise
+    from +x); ``joint_angles_deg``: relative joint angles (:data:`JOINT_ANGLES`); ``joint_moments``: N·m
+    on the distal segment by joint name; ``joint_forces``: (2,) N likewise; ``heel_moments`` /
+    ``ball_moments``: (right, left), N·m; ``com``, ``cop``: (2,) m; ``balance_margin``: m from the centre of
+    pressure to the nearer end of the base of support (< 0: outside); ``terms``: each objective term's
+    value (unweighted); ``n_starts_at_best``: starts whose objective is within 0.1 % of the best;
+    ``n_local_optima``: distinct feasible optima among the starts (postures differing by ≥ 0.5° in some
+    angle).
+    """
+
+    task: Task
+    success: bool
+    reason: str
+    status: str
+    objective: float
+    terms: dict
+    theta: np.ndarray
+    angles_deg: dict
+    joint_angles_deg: dict
+    joint_moments: dict
+    joint_forces: dict
+    heel_moments: tuple
+    ball_moments: tuple
+    com: np.ndarray
+    cop: np.ndarray
+    hand_r: np.ndarray
+    hand_l: np.ndarray
+    hip: np.ndarray
+    ankle_l: np.ndarray
+    proximal: dict
+    distal: dict
+    balance_margin: float
+    split: float
+    extra: dict
+    max_violation: float
+    worst_constraint: str
+    starts: int
+    starts_feasible: int
+    n_starts_at_best: int
+    n_local_optima: int
+    evaluations: int
+    solve_time_s: float
+    x: np.ndarray = field(repr=False, default=None)
+
+    @property
+    def peak_moment(self) -> tuple:
+        """(joint, N·m) of the largest absolute joint moment."""
+        j = max(self.joint_moments, key=lambda k: abs(self.joint_moments[k]))
+        return j, self.joint_moments[j]
+
+    def to_dataframe(self):
+        """One row: the task, success and reason, objective and terms, angles (deg), moments (N·m), COM,
+        COP, balance margin and the solve figures."""
+        import pandas as pd
+
+        return pd.DataFrame([self._row()])
+
+    def _row(self):
+        row = {
+            "hand_height": self.task.hand_height,
+            "load_r_x": self.task.load_r[0],
+            "load_r_y": self.task.load_r[1],
+            "load_l_x": self.task.load_l[0],
+            "load_l_y": self.task.load_l[1],
+            "hand_distance": self.task.hand_distance,
+            "success": self.success,
+            "reason": self.reason,
+            "objective": self.objective,
+        }
+        row.update({f"term_{k}": v for k, v in self.terms.items()})
+        row.update({f"{k}_deg": v for k, v in self.angles_deg.items()})
+        row.update({f"{k}_joint_deg": v for k, v in self.joint_angles_deg.items()})
+        row.update({f"{k}_moment": v for k, v in self.joint_moments.items()})
+        row.update(
+            {
+                "peak_joint": self.peak_moment[0],
+                "peak_moment": self.peak_moment[1],
+                "com_x": self.com[0],
+                "com_y": self.com[1],
+                "cop_x": self.cop[0],
+                "balance_margin": self.balance_margin,
+                "split": self.split,
+                "max_violation": self.max_violation,
+                "starts": self.starts,
+                "n_starts_at_best": self.n_starts_at_best,
+                "n_local_optima": self.n_local_optima,
+                "evaluations": self.evaluations,
+                "solve_time_s": self.solve_time_s,
+            }
+        )
+        return row
+
+    def plot(self, ax=None, **line):
+        """Stick figure of the posture (both sides, feet, hands, COM and COP). Returns the axes."""
+        from ..plot import posture as plot_posture
+
+        return plot_posture(self, ax=ax, **line)
+
+
+def _result(raw, task, extra_names):
+    theta = np.asarray(raw["theta"])
+    x = np.asarray(raw["x"])
+    rel = {}
+    for r in _core.thesis_joint_ranges():
+        ref = theta[r.reference] if r.reference >= 0 else 0.0
+        rel[r.name] = math.degrees(theta[r.segment] - ref + r.offset)
+    moment = np.asarray(raw["moment"])
+    hb = np.asarray(raw["heel_ball"])
+    start = x.size - len(extra_names)
+    return PostureResult(
+        task=task,
+        success=bool(raw["success"]),
+        reason=str(raw["reason"]),
+        status=str(raw["status"]),
+        objective=float(raw["objective"]),
+        terms={n: float(v) for n, v in zip(raw["term_names"], raw["terms"])},
+        theta=theta,
+        angles_deg={s: math.degrees(v) for s, v in zip(SEGMENTS, theta)},
+        joint_angles_deg=rel,
+        joint_moments=dict(zip(JOINTS, moment.tolist())),
+        joint_forces={j: np.asarray(raw["force"])[i] for i, j in enumerate(JOINTS)},
+        heel_moments=(float(hb[0]), float(hb[2])),
+        ball_moments=(float(hb[1]), float(hb[3])),
+        com=np.asarray(raw["com"]),
+        cop=np.asarray(raw["cop"]),
+        hand_r=np.asarray(raw["hand_r"]),
+        hand_l=np.asarray(raw["hand_l"]),
+        hip=np.asarray(raw["hip"]),
+        ankle_l=np.asarray(raw["ankle_l"]),
+        proximal={s: np.asarray(raw["proximal"])[i] for i, s in enumerate(SEGMENTS)},
+        distal={s: np.asarray(raw["distal"])[i] for i, s in enumerate(SEGMENTS)},
+        balance_margin=float(raw["balance_margin"]),
+        split=float(raw["split"]),
+        extra={n: float(x[start + i]) for i, n in enumerate(extra_names)},
+        max_violation=float(raw["max_violation"]),
+        worst_constraint=str(raw["worst_constraint"]),
+        starts=int(raw["starts"]),
+        starts_feasible=int(raw["starts_feasible"]),
+        n_starts_at_best=int(raw["n_starts_at_best"]),
+        n_local_optima=int(raw["n_local_optima"]),
+        evaluations=int(raw["evaluations"]),
+        solve_time_s=float(raw["solve_time_s"]),
+        x=x,
+    )
+
+
+def _options(criteria, constraints, split, optimize_split, extra_variables, gravity):
+    constraints = Constraints() if constraints is None else constraints
+    if not isinstance(constraints, Constraints):
+        raise TypeError(f"constraints must be manikin.posture.Constraints, not {type(constraints).__name__}")
+    criteria = thesis_criteria() if criteria is None else criteria
+    options = _core.PostureOptions()
+    options.split = real_number(split, "split")
+    options.optimize_split = bool(optimize_split)
+    options.gravity = real_number(gravity, "gravity")
+    extra_names = []
+    for e in extra_variables:
+        if not isinstance(e, ExtraVariable):
+            raise TypeError(f"extra_variables holds {type(e).__name__}; expected ExtraVariable")
+        options.add_extra_variable(e.name, float(e.lower), float(e.upper), float(e.initial))
+        extra_names.append(e.name)
+    split_index = 10 if optimize_split else None
+    _apply(criteria, options, split_index, extra_names)
+    constraints._apply(options, split_index, extra_names)
+
+    return options, extra_names
+
+
+_ALGORITHMS = {"slsqp": _core.PostureAlgorithm.slsqp, "auglag_lbfgs": _core.PostureAlgorithm.auglag_lbfgs}
+
+
+def predict(
+    tasks: Union[Task, Sequence[Task]],
+    *,
+    body: Optional[WorkerBody] = None,
+    criteria: Union[Term, Criteria, None] = None,
+    constraints: Optional[Constraints] = None,
+    split: float = 0.5,
+    optimize_split: bool = False,
+    extra_variables: Sequence[ExtraVariable] = (),
+    starts: int = 1,
+    seed: int = 0,
+    threads: int = 1,
+    warm_start: bool = False,
+    initial=None,
+    algorithm: str = "slsqp",
+    max_evaluations: int = 3000,
+    max_time: float = 30.0,
+    gravity: float = 9.81,
+):
+    """Predict the posture for one task (returns a :class:`PostureResult`) or a sequence of tasks (a list,
+    solved in C++ on ``threads`` threads with the GIL released).
+
+    Args:
+        body: the worker (default: the thesis's, :meth:`WorkerBody.from_anthropometry`).
+        criteria: objective terms (default the thesis's: ``SquaredMoments() + Balance()``).
+        constraints: :class:`Constraints` (default: the thesis's).
+        split: the right leg's share of the upper-body load; ``optimize_split``: make it a variable.
+        extra_variables: :class:`ExtraVariable` s for Python terms and constraints.
+        starts: local solves per task: the initial posture, then ``starts − 1`` seeded uniform draws in the
+            bounds; ``seed``: the same seed gives the same answer, bit for bit.
+        warm_start: for a sequence, start each task from the previous task's answer (in blocks of 16, so
+            the answers do not depend on ``threads``).
+        initial: the first start: a mapping segment → degrees (engine angles), or the full variable vector
+            x (rad); default the thesis's INIT posture.
+        algorithm: ``"slsqp"`` (NLopt LD_SLSQP) or ``"auglag_lbfgs"`` (NLopt AUGLAG + LD_LBFGS).
+        max_evaluations: per start; ``max_time``: s per task over all starts (no solve hangs).
+    """
+    single = isinstance(tasks, Task)
+    task_list = [tasks] if single else list(tasks)
+    if not task_list:
+        raise ValueError("tasks is empty; give a Task or a non-empty sequence of them")
+    for i, t in enumerate(task_list):
+        if not isinstance(t, Task):
+            raise TypeError(f"tasks[{i}] is {type(t).__name__}; expected manikin.posture.Task")
+    body = WorkerBody.from_anthropometry() if body is None else body
+    if not isinstance(body, WorkerBody):
+        raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
+    if algorithm not in _ALGORITHMS:
+        raise ValueError(f"algorithm is {algorithm!r}; expected one of {list(_ALGORITHMS)}")
+    for name, v in (
+        ("starts", starts),
+        ("threads", threads),
+        ("max_evaluations", max_evaluations),
+        ("seed", seed),
+    ):
+        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
+            raise TypeError(f"{name} must be an int, not {type(v).__name__}")
+    if starts < 1 or threads < 1 or max_evaluations < 1:
+        raise ValueError(
+            f"starts, threads and max_evaluations must be >= 1 (got {starts}, {threads}, {max_evaluations})"
+        )
+    if seed < 0:
+        raise ValueError(f"seed is {seed}; it must be >= 0")
+
+    options, extra_names = _options(criteria, constraints, split, optimize_split, extra_variables, gravity)
+    solver = _core.SolverOptions()
+    solver.algorithm = _ALGORITHMS[algorithm]
+    solver.starts = int(starts)
+    solver.seed = int(seed)
+    solver.max_evaluations = int(max_evaluations)
+    solver.max_time = real_number(max_time, "max_time")
+    if initial is not None:
+        n = 10 + bool(optimize_split) + len(extra_names)
+        if isinstance(initial, Mapping):
+            x0 = np.zeros(n)
+            x0[:10] = _core.thesis_initial_posture()
+            for name, v in initial.items():
+                if name not in SEGMENTS:
+                    raise ValueError(f"initial names an unknown segment {name!r}; they are {list(SEGMENTS)}")
+                x0[SEGMENTS.index(name)] = math.radians(real_number(v, f"initial[{name!r}]"))
+            if optimize_split:
+                x0[10] = options.split
+            for i, e in enumerate(extra_variables):
+                x0[n - len(extra_names) + i] = e.initial
+        else:
+            x0 = float_array(initial, "initial")
+            if x0.shape != (n,):
+                raise ValueError(f"initial has shape {x0.shape}; the problem has {n} variables")
+            check_finite(x0, "initial")
+        solver.initial = x0
+    model = body._native()
+    if single:
+        raw = _core.predict_posture(model, task_list[0]._native(), options, solver)
+        return _result(raw, task_list[0], extra_names)
+    raws = _core.predict_postures(
+        model, [t._native() for t in task_list], options, solver, int(threads), bool(warm_start), 16
+    )
+    return [_result(r, t, extra_names) for r, t in zip(raws, task_list)]
+
+
+def results_dataframe(results):
+    """One row per result (see :meth:`PostureResult.to_dataframe`)."""
+    import pandas as pd
+
+    return pd.DataFrame([r._row() for r in results])
+
+
+@dataclass(frozen=True)
+class PostureEvaluation:
+    """Objective and constraints of a given posture (no solve): ``objective``, ``terms`` (dict),
+    ``max_violation`` (m, rad, or the units of a Python constraint) and ``worst_constraint``;
+    ``equalities`` / ``inequalities``: dicts of constraint name → value (= 0 / ≤ 0 when met)."""
+
+    objective: float
+    terms: dict
+    max_violation: float
+    worst_constraint: str
+    equalities: dict
+    inequalities: dict
+
+
+def evaluate(
+    task: Task,
+    x,
+    *,
+    body: Optional[WorkerBody] = None,
+    criteria=None,
+    constraints: Optional[Constraints] = None,
+    split: float = 0.5,
+    optimize_split: bool = False,
+    extra_variables: Sequence[ExtraVariable] = (),
+    gravity: float = 9.81,
+) -> PostureEvaluation:
+    """Scores a posture under the same options as :func:`predict`: ``x`` is a mapping segment → degrees
+    (engine angles) or the variable vector (rad; the ten angles, the split if optimised, the extras)."""
+    if not isinstance(task, Task):
+        raise TypeError(f"task is {type(task).__name__}; expected manikin.posture.Task")
+    body = WorkerBody.from_anthropometry() if body is None else body
+    options, extra_names = _options(criteria, constraints, split, optimize_split, extra_variables, gravity)
+    n = 10 + bool(optimize_split) + len(extra_names)
+    if isinstance(x, Mapping):
+        missing = [s for s in SEGMENTS if s not in x]
+        if missing:
+            raise ValueError(f"x misses the segments {missing}")
+        v = np.array([math.radians(real_number(x[s], f"x[{s!r}]")) for s in SEGMENTS])
+        v = np.concatenate([v, [split] if optimize_split else [], [e.initial for e in extra_variables]])
+    else:
+        v = float_array(x, "x")
+    if v.shape != (n,):
+        raise ValueError(f"x has shape {v.shape}; the problem has {n} variables")
+    check_finite(v, "x")
+    problem = _core.PostureProblem(body._native(), task._native(), options)
+    raw = problem.evaluate(v)
+    eq = dict(zip(problem.equality_names, np.asarray(raw["equalities"]).tolist()))
+    ineq = dict(zip(problem.inequality_names, np.asarray(raw["inequalities"]).tolist()))
+    worst, worst_v = "", 0.0
+    for name, val in list(eq.items()) + list(ineq.items()):
+        viol = abs(val) if name in eq else val
+        if viol > worst_v:
+            worst, worst_v = name, viol
+    return PostureEvaluation(
+        objective=float(raw["objective"]),
+        terms=dict(zip(problem.term_names, np.asarray(raw["terms"]).tolist())),
+        max_violation=float(raw["max_violation"]),
+        worst_constraint=worst,
+        equalities=eq,
+        inequalities=ineq,
+    )

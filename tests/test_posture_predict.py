@@ -1,0 +1,222 @@
+"""Posture prediction (manikin.posture.predict): solutions, options, determinism, infeasible tasks, bad input."""
+
+import math
+import threading
+
+import numpy as np
+import pytest
+
+import manikin.posture as mp
+
+
+@pytest.fixture(scope="module")
+def body():
+    return mp.WorkerBody.from_anthropometry()
+
+
+def test_thesis_task_is_feasible_and_self_consistent(body):
+    task = mp.Task(1.0, (0.0, -50.0))
+    r = mp.predict(task, body=body, starts=10)
+    assert r.success, r.reason
+    assert r.max_violation < 1e-6
+    assert r.hand_r[1] == pytest.approx(1.0, abs=1e-6)
+    assert r.hand_l == pytest.approx(r.hand_r, abs=1e-6)
+    assert r.ankle_l[1] == pytest.approx(-body.foot["sole_y"], abs=1e-6)
+    assert r.balance_margin >= -1e-6
+    assert 1 <= r.n_starts_at_best <= r.starts_feasible <= r.starts == 10
+    assert r.n_local_optima >= 1
+    # The reported objective is the thesis's: Σ ten moments² + (Σ heel/ball)².
+    ten = [m for j, m in r.joint_moments.items() if j not in ("hip_r", "hip_l")]
+    balance = sum(r.heel_moments) + sum(r.ball_moments)
+    assert r.objective == pytest.approx(sum(m * m for m in ten) + balance**2, rel=1e-9)
+    # Scoring the answer again gives the same numbers.
+    e = mp.evaluate(task, r.angles_deg, body=body)
+    assert e.objective == pytest.approx(r.objective, rel=1e-9)
+    assert e.max_violation < 1e-6
+    # Within the ranges of motion.
+    for name, (lo, hi) in {"knee_r": (0, 174), "elbow_r": (0, 180), "neck": (-70, 30)}.items():
+        assert lo - 1e-4 <= r.joint_angles_deg[name] <= hi + 1e-4
+    df = r.to_dataframe()
+    assert df.shape[0] == 1 and {"objective", "torso_deg", "lumbar_moment", "balance_margin"} <= set(
+        df.columns
+    )
+
+
+def test_multistart_is_deterministic_and_thread_independent(body):
+    tasks = mp.thesis.appendix_d_tasks()[:6]
+    a = mp.predict(tasks, body=body, starts=8, seed=5, threads=1)
+    b = mp.predict(tasks, body=body, starts=8, seed=5, threads=2)
+    for ra, rb in zip(a, b):
+        assert np.array_equal(ra.x, rb.x)
+        assert ra.objective == rb.objective
+    c = mp.predict(tasks[0], body=body, starts=8, seed=6)
+    assert not np.array_equal(c.x, a[0].x) or c.objective == a[0].objective
+    w1 = mp.predict(tasks, body=body, warm_start=True, threads=1)
+    w2 = mp.predict(tasks, body=body, warm_start=True, threads=2)
+    assert all(np.array_equal(p.x, q.x) for p, q in zip(w1, w2))
+
+
+def test_python_threads_give_the_serial_answers(body):
+    tasks = mp.thesis.appendix_d_tasks()[:4]
+    serial = [mp.predict(t, body=body, starts=3).x for t in tasks]
+    out = [None] * len(tasks)
+
+    def run(i):
+        out[i] = mp.predict(tasks[i], body=body, starts=3).x
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(tasks))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert all(np.array_equal(s, o) for s, o in zip(serial, out))
+
+
+def test_infeasible_tasks_are_answers_with_reasons(body):
+    high = mp.predict(mp.Task(2.5), body=body)
+    assert not high.success and "out of reach" in high.reason
+    lifted = mp.predict(mp.Task(1.0, (0.0, 600.0)), body=body)
+    assert not lifted.success and "lift" in lifted.reason
+    push = mp.predict(mp.Task(1.0, (900.0, 0.0)), body=body, starts=5)
+    assert not push.success and "tips over" in push.reason
+    far = mp.predict(mp.Task(1.0, hand_distance=2.5), body=body, starts=5)
+    assert not far.success and far.reason
+    for r in (high, lifted, push, far):
+        assert all(math.isfinite(v) for v in r.joint_moments.values())
+
+
+def test_criteria_combine_and_change_the_answer(body):
+    task = mp.Task(1.2, (20.0, -40.0))
+    default = mp.predict(task, body=body, starts=5)
+    same = mp.predict(task, body=body, starts=5, criteria=mp.SquaredMoments() + mp.Balance())
+    assert np.array_equal(default.x, same.x)
+    crit = mp.SquaredMoments() + 0.0 * mp.Balance() + 200.0 * mp.TotalTorque()
+    assert [type(t).__name__ for t in crit] == ["SquaredMoments", "Balance", "TotalTorque"]
+    other = mp.predict(task, body=body, starts=5, criteria=crit)
+    assert other.success and other.terms["total_torque"] > 0
+    strength = {j: (100.0, 80.0) for j in mp.JOINTS}
+    ps = mp.predict(
+        task, body=body, starts=5, criteria=mp.PercentStrength(strength) + 1e-6 * mp.SquaredMoments()
+    )
+    assert ps.success
+    ratio = max(max(m / 100.0, -m / 80.0) for m in ps.joint_moments.values())
+    assert ps.terms["strength"] == pytest.approx(ratio, abs=0.01 * math.log(12) + 0.02)
+    assert ratio <= max(max(m / 100.0, -m / 80.0) for m in default.joint_moments.values()) + 1e-6
+
+
+def test_python_terms_match_native_ones(body):
+    """A Python term equal to the native squared moments gives the native answer (with its gradient,
+    and by finite differences)."""
+    task = mp.Task(1.0, (0.0, -50.0))
+    w = np.array([0.0 if j in ("hip_r", "hip_l") else 1.0 for j in mp.JOINTS])
+
+    def sq(state):
+        return float(np.sum(w * state.moments**2))
+
+    def sq_grad(state):
+        return 2 * (w * state.moments) @ state.moments_dx
+
+    native = mp.predict(task, body=body, criteria=mp.SquaredMoments() + mp.Balance())
+    py = mp.predict(task, body=body, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance())
+    fd = mp.predict(task, body=body, criteria=mp.PythonTerm(sq) + mp.Balance())
+    assert py.objective == pytest.approx(native.objective, rel=1e-9)
+    assert np.abs(py.theta - native.theta).max() < 1e-4  # same optimum; iterates differ by rounding
+    assert fd.objective == pytest.approx(native.objective, rel=1e-5)
+
+
+def test_python_constraints_and_extra_variables(body):
+    task = mp.Task(0.8, (0.0, -30.0))
+    free = mp.predict(task, body=body, starts=5)
+    limit = free.angles_deg["torso"] + 5.0  # more upright than the free answer: the constraint is active
+    upright = mp.PythonConstraint(lambda s: [math.radians(limit) - s.theta[4]], name="torso_upright")
+    r = mp.predict(task, body=body, starts=5, constraints=mp.Constraints(extra=(upright,)))
+    assert r.success and r.angles_deg["torso"] >= limit - 1e-4
+    # An extra variable pulled to 0.3 by a Python term, kept in [0, 1].
+    extra = mp.ExtraVariable("z", 0.0, 1.0, 0.9)
+    term = mp.PythonTerm(lambda s: (s.extra["z"] - 0.3) ** 2, name="pull")
+    r2 = mp.predict(task, body=body, criteria=mp.thesis_criteria() + term, extra_variables=(extra,))
+    assert r2.extra["z"] == pytest.approx(0.3, abs=1e-4)
+
+
+def test_optimised_split_is_no_worse(body):
+    task = mp.Task(1.0, (30.0, -30.0))
+    fixed = mp.predict(task, body=body, starts=10)
+    free = mp.predict(
+        task,
+        body=body,
+        starts=10,
+        optimize_split=True,
+        criteria=mp.SquaredMoments(weights={"hip_r": 1.0, "hip_l": 1.0, "lumbar": 0.0}) + mp.Balance(),
+    )
+    assert 0.0 <= free.split <= 1.0
+    fixed_same = mp.predict(
+        task,
+        body=body,
+        starts=10,
+        criteria=mp.SquaredMoments(weights={"hip_r": 1.0, "hip_l": 1.0, "lumbar": 0.0}) + mp.Balance(),
+    )
+    assert free.objective <= fixed_same.objective * (1 + 1e-6)
+    assert fixed.split == 0.5
+
+
+def test_thesis_angle_conversion_round_trips():
+    df = mp.thesis.appendix_d()
+    row = df.iloc[0].to_dict()
+    theta = mp.thesis.from_thesis_angles({k: row[k] for k in mp.thesis.APPENDIX_D_COLUMNS})
+    back = mp.thesis.to_thesis_angles(theta)
+    for k, v in back.items():
+        assert v == pytest.approx(row[k], abs=1e-9)
+    assert len(mp.thesis.appendix_d_tasks()) == 24
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        (lambda: mp.Task(float("nan")), "hand_height"),
+        (lambda: mp.Task(-1.0), "hand_height"),
+        (lambda: mp.Task(1.0, (1.0, 2.0, 3.0)), "load"),
+        (lambda: mp.Task(1.0, (float("inf"), 0.0)), "load"),
+        (lambda: mp.Task(1.0, (1e9, 0.0)), "load"),
+        (lambda: mp.Task(1.0, left_hand=(0.0, -1.0)), "left_hand"),
+        (lambda: mp.predict([]), "empty"),
+        (lambda: mp.predict(mp.Task(1.0), starts=0), "starts"),
+        (lambda: mp.predict(mp.Task(1.0), algorithm="newton"), "algorithm"),
+        (lambda: mp.predict(mp.Task(1.0), criteria=mp.PercentStrength()), "strength"),
+        (lambda: mp.predict(mp.Task(1.0), criteria=mp.SquaredMoments(weights={"wrist": 1.0})), "wrist"),
+        (lambda: mp.predict(mp.Task(1.0), criteria=-1.0 * mp.Balance()), "weight"),
+        (lambda: mp.predict(mp.Task(1.0), split=1.5), "split"),
+        (
+            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(stability_margin=-0.1)),
+            "stability_margin",
+        ),
+        (
+            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(ranges={"elbow_r": (10.0, 0.0)})),
+            "elbow_r",
+        ),
+        (lambda: mp.predict(mp.Task(1.0), initial={"tail": 3.0}), "tail"),
+    ],
+)
+def test_bad_input_raises_naming_the_argument(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_wrong_types_raise_type_error():
+    with pytest.raises(TypeError):
+        mp.predict("1.0 m")
+    with pytest.raises(TypeError):
+        mp.predict(mp.Task(1.0), body="thesis")
+    with pytest.raises(TypeError):
+        mp.predict(mp.Task(1.0), starts=2.5)
+
+
+def test_errors_in_python_terms_propagate():
+    def broken(state):
+        raise RuntimeError("boom")
+
+    with pytest.raises(RuntimeError, match="boom"):
+        mp.predict(mp.Task(1.0), criteria=mp.PythonTerm(broken, gradient=lambda s: np.zeros(10)))
+    with pytest.raises(ValueError, match="returned"):
+        mp.predict(
+            mp.Task(1.0), criteria=mp.PythonTerm(lambda s: float("nan"), gradient=lambda s: np.zeros(10))
+        )
