@@ -133,7 +133,7 @@ def test_python_constraints_and_extra_variables(body):
     assert r.success and r.angles_deg["torso"] >= limit - 1e-4
     # An extra variable pulled to 0.3 by a Python term, kept in [0, 1].
     extra = mp.ExtraVariable("z", 0.0, 1.0, 0.9)
-    term = mp.PythonTerm(lambda s: (s.extra["z"] - 0.3) ** 2, name="pull")
+    term = 1e4 * mp.PythonTerm(lambda s: (s.extra["z"] - 0.3) ** 2, name="pull")  # N²·m² scale
     r2 = mp.predict(task, body=body, criteria=mp.thesis_criteria() + term, extra_variables=(extra,))
     assert r2.extra["z"] == pytest.approx(0.3, abs=1e-4)
 

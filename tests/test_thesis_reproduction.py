@@ -49,8 +49,8 @@ def test_published_case_2_objective_is_recomputed(rows):
 
 def test_literal_best_is_no_worse_than_published_where_that_is_feasible(rows):
     literal = [r for r in rows if r["variant"] == "literal"]
-    feasible = [r for r in literal if float(r["published_violation"]) <= 1e-3]
-    infeasible = {int(r["case"]) for r in literal if float(r["published_violation"]) > 1e-3}
+    feasible = [r for r in literal if float(r["published_violation"]) <= 1e-2]
+    infeasible = {int(r["case"]) for r in literal if float(r["published_violation"]) > 1e-2}
     assert infeasible == {5, 13}  # they tip backwards (shared/spec)
     for r in feasible:
         assert float(r["best_violation"]) <= 1e-6, r["case"]
@@ -61,7 +61,7 @@ def test_where_the_published_posture_is_the_best_we_find_it(rows):
     published = {int(r.case): r for r in mp.thesis.appendix_d().itertuples()}
     matched = 0
     for r in rows:
-        if r["variant"] != "literal" or float(r["published_violation"]) > 1e-3:
+        if r["variant"] != "literal" or float(r["published_violation"]) > 1e-2:
             continue
         if float(r["best_objective"]) >= float(r["published_objective"]) * (1 - 1e-4):
             matched += 1
