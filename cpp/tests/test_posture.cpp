@@ -7,21 +7,9 @@
 #include "test_util.hpp"
 
 using namespace manikin::posture;
-using manikin::body::Segment;
+using manikin::test::thesis_worker_body;
 
 namespace {
-
-WorkerBody thesis_body() {
-  WorkerBody b;
-  b.shank = Segment{"shank", 0.425646566, 37.78811582 / 9.81, 0.371, {}};
-  b.thigh = Segment{"thigh", 0.423916295, 90.51571928 / 9.81, 0.372, {}};
-  b.torso = Segment{"torso", 0.498317931, 445.5482493 / 9.81, 0.38, {}};
-  b.upper_arm = Segment{"upper_arm", 0.32183033, 22.84862817 / 9.81, 0.513, {}};
-  b.forearm = Segment{"forearm", 0.252619506, 14.06069426 / 9.81, 0.39, {}};
-  b.neck_head = Segment{"neck_head", 0.314909248, 64.15191755 / 9.81, 0.466, {}};
-  b.foot.mass = 13.18190087 / 9.81;
-  return b;
-}
 
 PostureTask task(double height, double fx, double fy) {
   PostureTask t;
@@ -34,7 +22,7 @@ PostureTask task(double height, double fx, double fy) {
 }  // namespace
 
 TEST(PostureProblem, GradientsMatchFiniteDifferences) {
-  const WorkerModel model(thesis_body());
+  const WorkerModel model(thesis_worker_body());
   PostureOptions o;
   o.optimize_split = true;
   o.criteria.total_torque = 0.3;
@@ -71,7 +59,7 @@ TEST(PostureProblem, GradientsMatchFiniteDifferences) {
 }
 
 TEST(PostureProblem, CentreOfPressureOfTheConstraintIsTheStaticsOne) {
-  const WorkerModel model(thesis_body());
+  const WorkerModel model(thesis_worker_body());
   PostureOptions o;
   o.constraints.stability_smoothing = 1e-9;
   PostureProblem p(model, task(1.0, 30.0, -20.0), o);
@@ -85,7 +73,7 @@ TEST(PostureProblem, CentreOfPressureOfTheConstraintIsTheStaticsOne) {
 }
 
 TEST(PredictPosture, ThesisTaskIsSolvedFeasiblyAndDeterministically) {
-  const WorkerModel model(thesis_body());
+  const WorkerModel model(thesis_worker_body());
   SolverOptions so;
   so.starts = 20;
   so.seed = 42;
@@ -105,7 +93,7 @@ TEST(PredictPosture, ThesisTaskIsSolvedFeasiblyAndDeterministically) {
 }
 
 TEST(PredictPosture, InfeasibleTasksSayWhy) {
-  const WorkerModel model(thesis_body());
+  const WorkerModel model(thesis_worker_body());
   const PostureResult high = predict_posture(model, task(2.6, 0.0, 0.0));
   EXPECT_FALSE(high.success);
   EXPECT_NE(high.reason.find("out of reach"), std::string::npos) << high.reason;
@@ -125,7 +113,7 @@ TEST(PredictPosture, InfeasibleTasksSayWhy) {
 }
 
 TEST(PredictPosture, BadInputThrows) {
-  const WorkerModel model(thesis_body());
+  const WorkerModel model(thesis_worker_body());
   EXPECT_THROW(predict_posture(model, task(NAN, 0, 0)), manikin::InvalidArgument);
   SolverOptions so;
   so.starts = 0;

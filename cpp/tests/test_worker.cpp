@@ -7,25 +7,12 @@
 #include "test_util.hpp"
 
 using namespace manikin::posture;
-using manikin::body::Segment;
+using manikin::test::thesis_worker_body;
 using manikin::test::error_of;
 
 namespace {
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-WorkerBody thesis_like_body() {
-  // Dendamrongvit (2002) Tables 4.1-4.2 (one side), masses from weights / 9.81.
-  WorkerBody b;
-  b.shank = Segment{"shank", 0.425646566, 37.78811582 / 9.81, 0.371, {}};
-  b.thigh = Segment{"thigh", 0.423916295, 90.51571928 / 9.81, 0.372, {}};
-  b.torso = Segment{"torso", 0.498317931, 445.5482493 / 9.81, 0.38, {}};
-  b.upper_arm = Segment{"upper_arm", 0.32183033, 22.84862817 / 9.81, 0.513, {}};
-  b.forearm = Segment{"forearm", 0.252619506, 14.06069426 / 9.81, 0.39, {}};
-  b.neck_head = Segment{"neck_head", 0.314909248, 64.15191755 / 9.81, 0.466, {}};
-  b.foot.mass = 13.18190087 / 9.81;
-  return b;
-}
 
 Eigen::VectorXd upright() {
   Eigen::VectorXd q(10);
@@ -37,7 +24,7 @@ Eigen::VectorXd upright() {
 }  // namespace
 
 TEST(Worker, UprightWithoutLoadsHasNoJointMoments) {
-  const WorkerModel model(thesis_like_body());
+  const WorkerModel model(thesis_worker_body());
   WorkerStatics s(model);
   worker_statics(model, s, upright(), Eigen::Vector2d(0.0, 0.0694));
   EXPECT_LT(s.moment.cwiseAbs().maxCoeff(), 1e-12);
@@ -47,7 +34,7 @@ TEST(Worker, UprightWithoutLoadsHasNoJointMoments) {
 }
 
 TEST(Worker, WholeBodyEquilibriumLegShareAndFootMoments) {
-  const WorkerModel model(thesis_like_body());
+  const WorkerModel model(thesis_worker_body());
   WorkerStatics s(model);
   std::mt19937 rng(2002);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -86,7 +73,7 @@ TEST(Worker, WholeBodyEquilibriumLegShareAndFootMoments) {
 }
 
 TEST(Worker, SymmetricPostureAndLoadsGiveSymmetricSides) {
-  const WorkerModel model(thesis_like_body());
+  const WorkerModel model(thesis_worker_body());
   WorkerStatics s(model);
   Eigen::VectorXd q(10);
   q << -1.3, -1.3, -1.9, -1.9, 1.2, -0.6, -0.6, 0.2, 0.2, 1.4;
@@ -104,7 +91,7 @@ TEST(Worker, SymmetricPostureAndLoadsGiveSymmetricSides) {
 }
 
 TEST(Worker, BadInputIsAnError) {
-  const WorkerModel model(thesis_like_body());
+  const WorkerModel model(thesis_worker_body());
   WorkerStatics s(model);
   Eigen::VectorXd q = upright();
   q[4] = std::nan("");
@@ -114,13 +101,13 @@ TEST(Worker, BadInputIsAnError) {
   loads.split = 1.5;
   EXPECT_EQ(error_of([&] { worker_statics(model, s, upright(), Eigen::Vector2d::Zero(), loads); }),
             "split is 1.5; it must be in [0, 1]");
-  WorkerBody bad = thesis_like_body();
+  WorkerBody bad = thesis_worker_body();
   bad.foot.heel_x = 0.3;
   EXPECT_NE(error_of([&] { WorkerModel m(bad); }).find("the heel must be behind the ball"), std::string::npos);
 }
 
 TEST(Worker, AnalyticDerivativesMatchFiniteDifferences) {
-  WorkerBody body = thesis_like_body();
+  WorkerBody body = thesis_worker_body();
   body.shoulder_attach = 0.93;  // exercise the attach fractions too
   body.neck_attach = 0.97;
   body.foot.com_y = 0.01;
