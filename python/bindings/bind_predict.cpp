@@ -208,6 +208,7 @@ void bind_predict(py::module_& m) {
         d["equality_jacobian"] = p.equality_jacobian();
         d["terms"] = p.terms();
         d["max_violation"] = p.max_violation();
+        d["worst_constraint"] = p.worst_constraint();
         return d;
       });
   m.def(

@@ -218,13 +218,17 @@ void PostureProblem::add_gradient(double weight, const Eigen::Ref<const WorkerRo
   if (split_index_ >= 0) grad_[split_index_] += weight * g[worker_segment_count];
 }
 
+void PostureProblem::statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const {
+  const double split = split_index_ >= 0 ? std::clamp(x[split_index_], 0.0, 1.0) : options_.split;
+  worker_statics(model_, statics, x.head(worker_segment_count), Eigen::Vector2d(0.0, ankle_height()),
+                 WorkerLoads{task_.load_r, task_.load_l, split, options_.gravity});
+  worker_statics_derivatives(model_, statics, derivatives);
+}
+
 const PostureState& PostureProblem::perturbed(const Eigen::VectorXd& x, Index i, double step) {
   xp_ = x;
   xp_[i] += step;
-  const double split = split_index_ >= 0 ? std::clamp(xp_[split_index_], 0.0, 1.0) : options_.split;
-  worker_statics(model_, statics_fd_, xp_.head(worker_segment_count), Eigen::Vector2d(0.0, ankle_height()),
-                 WorkerLoads{task_.load_r, task_.load_l, split, options_.gravity});
-  worker_statics_derivatives(model_, statics_fd_, deriv_fd_);
+  statics_at(xp_, statics_fd_, deriv_fd_);
   fd_state_.emplace(PostureState{xp_, statics_fd_, deriv_fd_});
   return *fd_state_;
 }
@@ -269,11 +273,8 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   for (Index i = 0; i < n_; ++i)
     if (!std::isfinite(x[i])) throw InvalidArgument("x[" + std::to_string(i) + "] is " + format_number(x[i]));
   const auto& o = options_;
-  const double split = split_index_ >= 0 ? std::clamp(x[split_index_], 0.0, 1.0) : o.split;
   const auto theta = x.head(worker_segment_count);
-  worker_statics(model_, statics_, theta, Eigen::Vector2d(0.0, ankle_height()),
-                 WorkerLoads{task_.load_r, task_.load_l, split, o.gravity});
-  worker_statics_derivatives(model_, statics_, deriv_);
+  statics_at(x, statics_, deriv_);
   const auto& s = statics_;
   const auto& d = deriv_;
   const auto& cr = o.criteria;

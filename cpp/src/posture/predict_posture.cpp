@@ -141,9 +141,8 @@ LocalSolve solve_from(PostureProblem& problem, const Eigen::VectorXd& x0, const 
   return out;
 }
 
-std::string describe(const PostureProblem& problem, const PostureResult& r) {
+std::string describe(const PostureResult& r) {
   const std::string& w = r.worst_constraint;
-  const auto& t = problem.task();
   char buf[256];
   if (w.rfind("hand", 0) == 0 || w.rfind("left_hand", 0) == 0) {
     std::snprintf(buf, sizeof buf, "out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)",
@@ -162,7 +161,6 @@ std::string describe(const PostureProblem& problem, const PostureResult& r) {
   }
   if (w == "feet_on_floor") return "the feet cannot both stay on the floor";
   if (w.rfind("range_of_motion", 0) == 0) return "no posture within the ranges of motion (" + w + ")";
-  (void)t;
   return "no feasible posture found (most violated: " + (w.empty() ? std::string("bounds") : w) + ", by " +
          format_number(r.max_violation) + ")";
 }
@@ -325,7 +323,7 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   }
   r.n_local_optima = static_cast<int>(optima.size());
   if (!r.success) {
-    r.reason = describe(problem, r);
+    r.reason = describe(r);
     if (timed_out) r.reason += " (time limit reached after " + std::to_string(r.starts) + " starts)";
   }
   r.solve_time_s = std::chrono::duration<double>(Clock::now() - t0).count();

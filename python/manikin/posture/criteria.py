@@ -16,7 +16,7 @@ from typing import Callable, Optional
 import numpy as np
 
 from .._validation import real_number
-from ._worker import JOINTS, SEGMENTS
+from ._worker import JOINTS
 
 __all__ = [
     "Balance",
@@ -292,5 +292,3 @@ def _apply(criteria, native, split_index, extra_names):
         c.moment_weights = weights
     return native
 
-
-SEGMENT_NAMES = SEGMENTS

@@ -547,16 +547,11 @@ def evaluate(
     raw = problem.evaluate(v)
     eq = dict(zip(problem.equality_names, np.asarray(raw["equalities"]).tolist()))
     ineq = dict(zip(problem.inequality_names, np.asarray(raw["inequalities"]).tolist()))
-    worst, worst_v = "", 0.0
-    for name, val in list(eq.items()) + list(ineq.items()):
-        viol = abs(val) if name in eq else val
-        if viol > worst_v:
-            worst, worst_v = name, viol
     return PostureEvaluation(
         objective=float(raw["objective"]),
         terms=dict(zip(problem.term_names, np.asarray(raw["terms"]).tolist())),
         max_violation=float(raw["max_violation"]),
-        worst_constraint=worst,
+        worst_constraint=str(raw["worst_constraint"]),
         equalities=eq,
         inequalities=ineq,
     )

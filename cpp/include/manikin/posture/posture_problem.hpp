@@ -177,6 +177,8 @@ class PostureProblem {
   double custom_term(std::size_t k, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad);
   void custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values,
                          Eigen::Ref<Eigen::MatrixXd> jacobian);
+  /// Statics and derivatives at x (the split clamped to [0, 1]) into the given scratch.
+  void statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const;
   const PostureState& perturbed(const Eigen::VectorXd& x, Index i, double step);
   const WorkerModel& model_;
   PostureTask task_;
