@@ -194,6 +194,7 @@ def test_thesis_angle_conversion_round_trips():
             "elbow_r",
         ),
         (lambda: mp.predict(mp.Task(1.0), initial={"tail": 3.0}), "tail"),
+        (lambda: mp.predict(mp.Task(1.0), closure_steps=-1), "closure_steps"),
     ],
 )
 def test_bad_input_raises_naming_the_argument(call, message):
@@ -208,6 +209,8 @@ def test_wrong_types_raise_type_error():
         mp.predict(mp.Task(1.0), body="thesis")
     with pytest.raises(TypeError):
         mp.predict(mp.Task(1.0), starts=2.5)
+    with pytest.raises(TypeError):
+        mp.predict(mp.Task(1.0), closure_steps=1.5)
 
 
 def test_errors_in_python_terms_propagate():
@@ -255,3 +258,20 @@ def test_postures_grid_plot(body):
         postures(rs, reference=[None])
     with pytest.raises(ValueError, match="empty"):
         postures([])
+
+
+def test_solver_reductions_change_the_work_not_the_answer(body):
+    # The left arm tied to the right (8 variables), ranges of motion handed to NLopt when reached, and
+    # Gauss-Newton steps onto the closures; switched off, NLopt sees the whole problem (10 variables).
+    # Both reach the same posture (within 1e-3 rad) and objective on these tasks.
+    for task in (mp.Task(1.5, (-50.0, 0.0)), mp.Task(1.0, (-50.0, 0.0)), mp.Task(0.5, (0.0, -50.0))):
+        on = mp.predict(task, body=body, starts=20)
+        off = mp.predict(task, body=body, starts=20, tie_arms=False, defer_ranges=False, closure_steps=0)
+        assert on.success and off.success, (on.reason, off.reason)
+        assert (on.solver_variables, off.solver_variables) == (8, 10)
+        assert on.objective == pytest.approx(off.objective, rel=1e-6)
+        assert np.max(np.abs(on.theta - off.theta)) < 1e-3
+        assert on.angles_deg["upper_arm_l"] == on.angles_deg["upper_arm_r"]
+    apart = mp.predict(mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)), body=body)
+    assert apart.success and apart.solver_variables == 10
+    assert apart.hand_l - apart.hand_r == pytest.approx([0.0, 0.1], abs=1e-6)

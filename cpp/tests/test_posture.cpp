@@ -142,3 +142,68 @@ TEST(PredictPosture, ProjectedStartsFindTheSameOptimaFaster) {
   }
   EXPECT_LT(evaluations_projected, evaluations_plain);
 }
+
+TEST(PredictPosture, ArmsAreTiedOnlyWhenTheHandsCoincide) {
+  const WorkerModel model(thesis_worker_body());
+  const PostureResult tied = predict_posture(model, task(1.0, 0.0, -50.0));
+  ASSERT_TRUE(tied.success) << tied.reason;
+  EXPECT_EQ(tied.solver_variables, 8);
+  EXPECT_EQ(tied.theta[upper_arm_l], tied.theta[upper_arm_r]);
+  EXPECT_EQ(tied.theta[forearm_l], tied.theta[forearm_r]);
+  EXPECT_NEAR((tied.hand_l - tied.hand_r).norm(), 0.0, 1e-9);
+  // The hands apart: the arms are solved for separately.
+  PostureTask apart = task(1.0, 0.0, -50.0);
+  apart.left_hand_offset << 0.0, 0.12;
+  const PostureResult two = predict_posture(model, apart);
+  ASSERT_TRUE(two.success) << two.reason;
+  EXPECT_EQ(two.solver_variables, 10);
+  EXPECT_NEAR((two.hand_l - two.hand_r - apart.left_hand_offset).norm(), 0.0, 1e-6);
+  EXPECT_GT(std::abs(two.theta[upper_arm_l] - two.theta[upper_arm_r]), 1e-3);
+  // Elbows free to bend either way: the inverse kinematics is no longer unique, no tie.
+  PostureOptions o;
+  for (auto& r : o.constraints.ranges)
+    if (r.name.rfind("elbow", 0) == 0) r.lower = -r.upper;
+  EXPECT_EQ(predict_posture(model, task(1.0, 0.0, -50.0), o).solver_variables, 10);
+  SolverOptions off;
+  off.tie_arms = false;
+  EXPECT_EQ(predict_posture(model, task(1.0, 0.0, -50.0), {}, off).solver_variables, 10);
+}
+
+TEST(PredictPosture, ReductionsKeepTheOptimaOfTheWholeProblem) {
+  // Tasks whose optima have a range of motion at its limit (straight elbows at 1.5 m, the neck at its
+  // flexion limit at 1.0 m) and one without: with and without the reductions, from the same start,
+  // the same posture. Each answer is checked on the whole problem (success = all constraints met).
+  const WorkerModel model(thesis_worker_body());
+  SolverOptions off;
+  off.tie_arms = off.defer_ranges = false;
+  off.closure_steps = 0;
+  off.starts = 30;
+  SolverOptions on;
+  on.starts = 30;
+  for (const auto& t : {task(1.5, -50, 0), task(1.0, 35.35, 35.35), task(1.0, -50, 0), task(0.5, 0, -50)}) {
+    const PostureResult a = predict_posture(model, t, {}, off);
+    const PostureResult b = predict_posture(model, t, {}, on);
+    ASSERT_TRUE(a.success && b.success) << a.reason << " / " << b.reason;
+    EXPECT_NEAR(b.objective, a.objective, 1e-6 * a.objective);
+    EXPECT_LT((b.theta - a.theta).cwiseAbs().maxCoeff(), 1e-3);
+  }
+  // The ranges at their limits are honoured although they were handed to NLopt only when reached.
+  const PostureResult r = predict_posture(model, task(1.5, -50, 0), {}, on);
+  EXPECT_NEAR(r.theta[forearm_r] - r.theta[upper_arm_r], 0.0, 1e-6);  // elbows straight
+  const PostureResult s = predict_posture(model, task(1.0, -50, 0), {}, on);
+  EXPECT_NEAR(s.theta[neck_head] - s.theta[torso], -70 * 3.14159265358979323846 / 180, 1e-6);  // neck limit
+}
+
+TEST(PredictPosture, TinyEvaluationBudgetsEndWithAnAnswer) {
+  const WorkerModel model(thesis_worker_body());
+  for (int budget : {1, 2, 3, 4, 6}) {
+    SolverOptions so;
+    so.max_evaluations = budget;
+    const PostureResult r = predict_posture(model, task(1.0, 0.0, -50.0), {}, so);
+    EXPECT_LE(r.evaluations, 2 * budget) << budget;  // the start, and at most one more solve from it
+    EXPECT_TRUE(r.success || !r.reason.empty());
+  }
+  SolverOptions bad;
+  bad.closure_steps = -1;
+  EXPECT_THROW(predict_posture(model, task(1.0, 0.0, 0.0), {}, bad), manikin::InvalidArgument);
+}

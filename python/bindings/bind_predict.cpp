@@ -59,6 +59,7 @@ py::dict result_dict(const PostureResult& r) {
   d["starts_feasible"] = r.starts_feasible;
   d["n_starts_at_best"] = r.n_starts_at_best;
   d["n_local_optima"] = r.n_local_optima;
+  d["solver_variables"] = r.solver_variables;
   d["solve_time_s"] = r.solve_time_s;
   return d;
 }
@@ -188,7 +189,10 @@ void bind_predict(py::module_& m) {
       .def_readwrite("feasibility_tolerance", &SolverOptions::feasibility_tolerance)
       .def_readwrite("same_optimum", &SolverOptions::same_optimum)
       .def_readwrite("best_tolerance", &SolverOptions::best_tolerance)
-      .def_readwrite("project_starts", &SolverOptions::project_starts);
+      .def_readwrite("project_starts", &SolverOptions::project_starts)
+      .def_readwrite("tie_arms", &SolverOptions::tie_arms)
+      .def_readwrite("defer_ranges", &SolverOptions::defer_ranges)
+      .def_readwrite("closure_steps", &SolverOptions::closure_steps);
   py::class_<PostureProblem>(m, "PostureProblem")
       .def(py::init<const WorkerModel&, const PostureTask&, const PostureOptions&>(), py::keep_alive<1, 2>())
       .def_property_readonly("size", &PostureProblem::size)

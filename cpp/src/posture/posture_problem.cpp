@@ -51,7 +51,7 @@ Eigen::VectorXd thesis_initial_posture() {
 }
 
 PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task, const PostureOptions& options)
-    : model_(model), task_(task), options_(options), statics_(model), statics_fd_(model) {
+    : model_(model), task_(task), options_(options), statics_(model) {
   check_finite(task.hand_height, "hand_height");
   check_vector(task.left_hand_offset, "left_hand_offset");
   if (task.hand_distance) check_finite(*task.hand_distance, "hand_distance");
@@ -162,6 +162,7 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   // Constraint and term names (the order of evaluate()).
   if (k.feet_on_floor) eq_names_.push_back("feet_on_floor");
   if (k.hands) {
+    left_hand_row_ = static_cast<int>(eq_names_.size()) + 1;
     eq_names_.insert(eq_names_.end(), {"hand_height", "left_hand_x", "left_hand_y"});
     if (task.hand_distance) eq_names_.push_back("hand_distance");
   }
@@ -183,10 +184,13 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
     k.ranges = relative;
   }
   if (k.range_of_motion)
-    for (const auto& r : k.ranges) {
-      ineq_names_.push_back("range_of_motion." + r.name + ".lower");
-      ineq_names_.push_back("range_of_motion." + r.name + ".upper");
-    }
+    for (const auto& r : k.ranges)
+      for (const char* end : {".lower", ".upper"}) {
+        std::string name;  // one allocation per name (a solve builds a problem per task)
+        name.reserve(22 + r.name.size());
+        ineq_names_.push_back(std::move(name.append("range_of_motion.").append(r.name).append(end)));
+      }
+  range_rows_ = static_cast<int>(ineq_names_.size());
   if (k.stability) ineq_names_.insert(ineq_names_.end(), {"stability.backward", "stability.forward"});
   if (k.line_of_sight) ineq_names_.insert(ineq_names_.end(), {"line_of_sight.above", "line_of_sight.below"});
   for (const auto& c : o.custom_constraints)
@@ -228,8 +232,12 @@ void PostureProblem::statics_at(const Eigen::VectorXd& x, WorkerStatics& statics
 const PostureState& PostureProblem::perturbed(const Eigen::VectorXd& x, Index i, double step) {
   xp_ = x;
   xp_[i] += step;
-  statics_at(xp_, statics_fd_, deriv_fd_);
-  fd_state_.emplace(PostureState{xp_, statics_fd_, deriv_fd_});
+  if (!statics_fd_) {
+    statics_fd_.emplace(model_);
+    deriv_fd_.emplace();
+  }
+  statics_at(xp_, *statics_fd_, *deriv_fd_);
+  fd_state_.emplace(PostureState{xp_, *statics_fd_, *deriv_fd_});
   return *fd_state_;
 }
 

@@ -5,8 +5,10 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <Eigen/Cholesky>
 #include <nlopt.hpp>
 #include <tuple>
+#include <utility>
 
 #include "manikin/core/check.hpp"
 #include "manikin/core/parallel.hpp"
@@ -15,28 +17,131 @@ namespace manikin::posture {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double pi = 3.14159265358979323846;
 
-/// The NLopt callbacks: one problem, exceptions kept for rethrowing after the solve.
+/// What NLopt sees of a PostureProblem: variables y with x = expand(y), and a subset of the rows. Both
+/// reductions are exact (the answer is a local solution of the whole problem, checked on all of it):
+/// - tied arms: when the hands must coincide and both elbows bend the same way, the two-link inverse
+///   kinematics from the common shoulder is unique, so every feasible posture has the left arm equal to
+///   the right; the left arm's angles are then the right arm's, and the left hand's two equalities,
+///   identically zero, are left out (10 → 8 variables, 5 → 3 equalities on the thesis's tasks);
+/// - deferred ranges of motion: a range-of-motion row (linear in x) is handed to NLopt only once it is
+///   near (within deferred_margin) or past its limit; a solve whose answer breaks a row it did not
+///   carry is continued from there with that row added. SLSQP's subproblem grows with every row it
+///   carries, and at the thesis's optima at most 2 of the 18 are active (docs/benchmarks.md).
+struct Reduction {
+  std::vector<int> of;              // full variable i → reduced variable of[i]
+  std::vector<int> representative;  // reduced variable j → one full variable it stands for
+  std::vector<int> equalities;      // equality rows handed to NLopt
+  std::vector<int> inequalities;    // inequality rows handed to NLopt
+  std::vector<int> deferred;        // inequality rows not (yet) handed to NLopt
+  Eigen::VectorXd lower, upper;     // bounds of y
+  int size() const { return static_cast<int>(representative.size()); }
+  void expand(const double* y, Eigen::VectorXd& x) const {
+    for (std::size_t i = 0; i < of.size(); ++i) x[static_cast<Index>(i)] = y[of[i]];
+  }
+  /// Hands NLopt the deferred rows whose value (c ≤ 0 feasible) is above `above`; true if any.
+  bool carry(const Eigen::VectorXd& values, double above) {
+    const auto moved = std::stable_partition(deferred.begin(), deferred.end(), [&](int c) { return !(values[c] > above); });
+    if (moved == deferred.end()) return false;
+    inequalities.insert(inequalities.end(), moved, deferred.end());
+    deferred.erase(moved, deferred.end());
+    return true;
+  }
+};
+
+constexpr double deferred_margin = 0.1;  // rad: a range-of-motion row this close to its limit is carried
+
+/// Whether [a, b] lies inside [lo, hi].
+bool inside(double a, double b, double lo, double hi) { return a >= lo && b <= hi; }
+
+/// The arms may be tied when the hands coincide and both elbows are confined to the same bend (the
+/// relative angle θ_forearm − θ_upper_arm within [0, π] on both sides, or within [−π, 0]), with each
+/// arm segment's two bounds spanning less than a turn (so that an angle is fixed by its direction).
+bool arms_tie(const PostureProblem& p) {
+  const auto& k = p.options().constraints;
+  if (!k.hands || !k.range_of_motion || p.task().left_hand_offset != Eigen::Vector2d::Zero()) return false;
+  double lo[2] = {-1e300, -1e300}, hi[2] = {1e300, 1e300};
+  for (const auto& r : k.ranges)
+    for (int s = 0; s < 2; ++s)
+      if (r.segment == (s ? forearm_l : forearm_r) && r.reference == (s ? upper_arm_l : upper_arm_r)) {
+        lo[s] = std::max(lo[s], r.lower - r.offset);
+        hi[s] = std::min(hi[s], r.upper - r.offset);
+      }
+  const bool flexed = inside(lo[0], hi[0], 0.0, pi) && inside(lo[1], hi[1], 0.0, pi);
+  const bool extended = inside(lo[0], hi[0], -pi, 0.0) && inside(lo[1], hi[1], -pi, 0.0);
+  if (!flexed && !extended) return false;
+  for (auto [a, b] : {std::pair{upper_arm_r, upper_arm_l}, std::pair{forearm_r, forearm_l}}) {
+    const double span = std::max(p.upper()[a], p.upper()[b]) - std::min(p.lower()[a], p.lower()[b]);
+    if (!(span < 2 * pi) || std::max(p.lower()[a], p.lower()[b]) > std::min(p.upper()[a], p.upper()[b])) return false;
+  }
+  return true;
+}
+
+Reduction reduction(const PostureProblem& p, const SolverOptions& so) {
+  Reduction r;
+  const int n = p.size();
+  const bool tie = so.tie_arms && arms_tie(p);
+  r.of.assign(static_cast<std::size_t>(n), -1);
+  for (int i = 0; i < n; ++i) {
+    if (tie && (i == upper_arm_l || i == forearm_l)) continue;
+    r.of[static_cast<std::size_t>(i)] = r.size();
+    r.representative.push_back(i);
+  }
+  if (tie) {
+    r.of[upper_arm_l] = r.of[upper_arm_r];
+    r.of[forearm_l] = r.of[forearm_r];
+  }
+  r.lower.setConstant(r.size(), -HUGE_VAL);
+  r.upper.setConstant(r.size(), HUGE_VAL);
+  for (int i = 0; i < n; ++i) {
+    const int j = r.of[static_cast<std::size_t>(i)];
+    r.lower[j] = std::max(r.lower[j], p.lower()[i]);
+    r.upper[j] = std::min(r.upper[j], p.upper()[i]);
+  }
+  for (int e = 0; e < p.equality_count(); ++e)
+    if (!tie || (e != p.left_hand_row() && e != p.left_hand_row() + 1)) r.equalities.push_back(e);
+  for (int c = 0; c < p.inequality_count(); ++c)
+    (so.defer_ranges && c < p.range_of_motion_rows() ? r.deferred : r.inequalities).push_back(c);
+  return r;
+}
+
+/// The NLopt callbacks: one problem seen through a reduction; exceptions kept for rethrowing after the
+/// solve.
 struct Callbacks {
   PostureProblem& problem;
+  const Reduction& reduced;
   Eigen::VectorXd x;
   std::exception_ptr error;
   int evaluations = 0;
   double scale = 1.0;  // the objective is handed to NLopt divided by this
+  bool stop_on_broken = false;  // stop at an iterate that breaks a deferred row by more than deferred_margin
+  bool deferred_broken = false;
 
-  void at(unsigned n, const double* xs) {
-    x = Eigen::Map<const Eigen::VectorXd>(xs, n);
+  void at(const double* ys) {
+    reduced.expand(ys, x);
     // SLSQP can step to a non-finite point from a degenerate subproblem: that ends this local solve (a
     // failed start), not the prediction.
     if (!x.allFinite()) throw nlopt::forced_stop();
     problem.evaluate(x);
+    if (stop_on_broken)
+      for (int c : reduced.deferred)
+        if (problem.inequalities()[c] > deferred_margin) {
+          deferred_broken = true;
+          throw nlopt::forced_stop();
+        }
   }
-  static double objective(unsigned n, const double* xs, double* grad, void* data) {
+  /// out[of[i]] += row[i] / divisor: a gradient or Jacobian row of x mapped to y.
+  void gather(const double* row, Index stride, double* out, unsigned n, double divisor) const {
+    std::fill(out, out + n, 0.0);
+    for (std::size_t i = 0; i < reduced.of.size(); ++i) out[reduced.of[i]] += row[static_cast<Index>(i) * stride] / divisor;
+  }
+  static double objective(unsigned n, const double* ys, double* grad, void* data) {
     auto* cb = static_cast<Callbacks*>(data);
     try {
-      cb->at(n, xs);
+      cb->at(ys);
       ++cb->evaluations;
-      if (grad) Eigen::Map<Eigen::VectorXd>(grad, n) = cb->problem.gradient() / cb->scale;
+      if (grad) cb->gather(cb->problem.gradient().data(), 1, grad, n, cb->scale);
       return cb->problem.objective() / cb->scale;
     } catch (const nlopt::forced_stop&) {
       throw;
@@ -45,16 +150,20 @@ struct Callbacks {
       throw nlopt::forced_stop();
     }
   }
-  static void block(unsigned m, double* result, unsigned n, const double* xs, double* grad, void* data, bool equality) {
+  static void block(unsigned m, double* result, unsigned n, const double* ys, double* grad, void* data, bool equality) {
     auto* cb = static_cast<Callbacks*>(data);
     try {
-      cb->at(n, xs);
+      cb->at(ys);
       const auto& p = cb->problem;
-      Eigen::Map<Eigen::VectorXd>(result, m) = equality ? p.equalities() : p.inequalities();
-      // NLopt's layout: grad[i * n + j] = ∂c_i/∂x_j (row-major m × n).
-      if (grad)
-        Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(grad, m, n) =
-            equality ? p.equality_jacobian() : p.inequality_jacobian();
+      const std::vector<int>& rows = equality ? cb->reduced.equalities : cb->reduced.inequalities;
+      const Eigen::VectorXd& values = equality ? p.equalities() : p.inequalities();
+      const Eigen::MatrixXd& jacobian = equality ? p.equality_jacobian() : p.inequality_jacobian();
+      for (unsigned r = 0; r < m; ++r) {
+        const Index k = rows[r];
+        result[r] = values[k];
+        // NLopt's layout: grad[r * n + j] = ∂c_r/∂y_j (row-major m × n); the Jacobian is column-major.
+        if (grad) cb->gather(jacobian.data() + k, jacobian.rows(), grad + static_cast<std::size_t>(r) * n, n, 1.0);
+      }
     } catch (const nlopt::forced_stop&) {
       throw;
     } catch (...) {
@@ -89,62 +198,131 @@ struct LocalSolve {
   int evaluations = 0;
 };
 
-LocalSolve solve_from(PostureProblem& problem, const Eigen::VectorXd& x0, const SolverOptions& so, double time_left) {
-  const unsigned n = static_cast<unsigned>(problem.size());
+/// The automatic objective scale: the square of a tenth of the body's weight times its height, so that
+/// the objective of a typical posture is of order 1 (SLSQP's steps and stopping tests are scale
+/// sensitive).
+double objective_scale(const PostureProblem& problem, const SolverOptions& so) {
+  if (so.objective_scale > 0) return so.objective_scale;
+  const auto& b = problem.model().body();
+  const double height = b.shank.length + b.thigh.length + b.torso.length + b.neck_head.length;
+  const double w = 0.1 * problem.model().total_mass() * problem.options().gravity * height;
+  return std::max(w * w, 1e-12);
+}
+
+/// One NLopt run on the reduced problem from y (clamped into the bounds), y overwritten by the answer.
+nlopt::result run_nlopt(PostureProblem& problem, const Reduction& red, std::vector<double>& y, const SolverOptions& so,
+                        double time_left, int max_evaluations, int& evaluations, bool stop_on_broken, bool& broken) {
+  const unsigned n = static_cast<unsigned>(red.size());
   const nlopt::algorithm algo = so.algorithm == PostureAlgorithm::slsqp ? nlopt::LD_SLSQP : nlopt::AUGLAG;
   nlopt::opt opt(algo, n);
   if (so.algorithm == PostureAlgorithm::auglag_lbfgs) {
     nlopt::opt local(nlopt::LD_LBFGS, n);
     local.set_ftol_rel(so.ftol_rel);
     local.set_xtol_rel(so.xtol_rel);
-    local.set_maxeval(so.max_evaluations);
+    local.set_maxeval(max_evaluations);
     opt.set_local_optimizer(local);
   }
-  Callbacks cb{problem, Eigen::VectorXd(n), nullptr, 0, so.objective_scale > 0 ? so.objective_scale : 1.0};
-  if (so.objective_scale == 0) {
-    // Automatic: the square of a tenth of the body's weight times its height, so that the objective of
-    // a typical posture is of order 1 (SLSQP's steps and stopping tests are scale sensitive).
-    const auto& b = problem.model().body();
-    const double height = b.shank.length + b.thigh.length + b.torso.length + b.neck_head.length;
-    const double w = 0.1 * problem.model().total_mass() * problem.options().gravity * height;
-    cb.scale = std::max(w * w, 1e-12);
-  }
-  std::vector<double> lo(problem.lower().data(), problem.lower().data() + n);
-  std::vector<double> hi(problem.upper().data(), problem.upper().data() + n);
+  Callbacks cb{problem, red, Eigen::VectorXd(problem.size()), nullptr, 0, objective_scale(problem, so), stop_on_broken, false};
+  std::vector<double> lo(red.lower.data(), red.lower.data() + n), hi(red.upper.data(), red.upper.data() + n);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_min_objective(&Callbacks::objective, &cb);
-  if (problem.inequality_count())
-    opt.add_inequality_mconstraint(&Callbacks::inequalities, &cb,
-                                   std::vector<double>(static_cast<std::size_t>(problem.inequality_count()), 1e-10));
-  if (problem.equality_count())
-    opt.add_equality_mconstraint(&Callbacks::equalities, &cb,
-                                 std::vector<double>(static_cast<std::size_t>(problem.equality_count()), 1e-10));
+  if (!red.inequalities.empty())
+    opt.add_inequality_mconstraint(&Callbacks::inequalities, &cb, std::vector<double>(red.inequalities.size(), 1e-10));
+  if (!red.equalities.empty())
+    opt.add_equality_mconstraint(&Callbacks::equalities, &cb, std::vector<double>(red.equalities.size(), 1e-10));
   opt.set_ftol_rel(so.ftol_rel);
   opt.set_xtol_rel(so.xtol_rel);
-  opt.set_maxeval(so.max_evaluations);
+  opt.set_maxeval(max_evaluations);
   opt.set_maxtime(std::max(time_left, 1e-3));
-  std::vector<double> x(x0.data(), x0.data() + n);
-  for (unsigned i = 0; i < n; ++i) x[i] = std::clamp(x[i], lo[i], hi[i]);
+  for (unsigned j = 0; j < n; ++j) y[j] = std::clamp(y[j], lo[j], hi[j]);
   double f = 0.0;
-  LocalSolve out;
+  nlopt::result status = nlopt::FAILURE;
   try {
-    out.status = opt.optimize(x, f);
+    status = opt.optimize(y, f);
   } catch (const nlopt::roundoff_limited&) {
-    out.status = nlopt::ROUNDOFF_LIMITED;
+    status = nlopt::ROUNDOFF_LIMITED;
   } catch (const nlopt::forced_stop&) {
-    out.status = nlopt::FORCED_STOP;
+    status = nlopt::FORCED_STOP;
   } catch (const std::runtime_error&) {
-    out.status = nlopt::FAILURE;
+    status = nlopt::FAILURE;
   }
   if (cb.error) std::rethrow_exception(cb.error);
-  out.x = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
-  bool finite = out.x.allFinite();
-  if (!finite) out.x = Eigen::Map<const Eigen::VectorXd>(x0.data(), n);
+  evaluations += cb.evaluations;
+  broken = cb.deferred_broken;
+  return status;
+}
+
+/// A local solve from x0: NLopt on the reduced problem, continued with any deferred row its answer
+/// breaks (at most once per row, within the start's evaluation and time budgets).
+LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eigen::VectorXd& x0, const SolverOptions& so,
+                      double time_left, bool random_start = false, bool on_closures = false) {
+  const auto t0 = Clock::now();
+  Reduction red = base;
+  const int n = red.size();
+  std::vector<double> y(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) y[static_cast<std::size_t>(j)] = std::clamp(x0[red.representative[static_cast<std::size_t>(j)]], red.lower[j], red.upper[j]);
+  Eigen::VectorXd x(problem.size());
+  auto carry_at_y = [&](double above) {  // the deferred rows above `above` at y
+    red.expand(y.data(), x);
+    if (!x.allFinite()) return false;
+    problem.evaluate(x);
+    return red.carry(problem.inequalities(), above);
+  };
+  LocalSolve out;
+  // Minimum-norm Gauss–Newton steps toward the equalities (the closures) before SLSQP, kept while they
+  // reduce |h|: a start near the closures needs fewer SLSQP iterations (docs/benchmarks.md).
+  // They use at most closure_steps + 1 evaluations, and leave NLopt at least one.
+  if (!on_closures && so.closure_steps > 0 && so.max_evaluations > so.closure_steps + 1 && !red.equalities.empty()) {
+    const Index meq = static_cast<Index>(red.equalities.size());
+    Eigen::MatrixXd jacobian(meq, n);
+    Eigen::VectorXd h(meq), step(n);
+    std::vector<double> previous = y;
+    double norm_before = HUGE_VAL;
+    for (int k = 0;; ++k) {
+      red.expand(y.data(), x);
+      problem.evaluate(x);
+      ++out.evaluations;
+      for (Index r = 0; r < meq; ++r) {
+        const Index e = red.equalities[static_cast<std::size_t>(r)];
+        h[r] = problem.equalities()[e];
+        for (int j = 0; j < n; ++j) jacobian(r, j) = 0.0;
+        for (std::size_t i = 0; i < red.of.size(); ++i) jacobian(r, red.of[i]) += problem.equality_jacobian()(e, static_cast<Index>(i));
+      }
+      const double norm = h.norm();
+      if (!(norm < norm_before)) {  // no progress (or not finite): back to the last point
+        y = previous;
+        break;
+      }
+      if (k == so.closure_steps || norm < 1e-12) break;
+      norm_before = norm;
+      step = -jacobian.transpose() * (jacobian * jacobian.transpose()).ldlt().solve(h);
+      if (!step.allFinite()) break;
+      previous = y;
+      for (int j = 0; j < n; ++j)
+        y[static_cast<std::size_t>(j)] = std::clamp(y[static_cast<std::size_t>(j)] + step[j], red.lower[j], red.upper[j]);
+    }
+  }
+  carry_at_y(-deferred_margin);
+  for (;;) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    bool broken = false;  // a random start stopped at an iterate that breaks a deferred row
+    // NLopt reads a budget of 0 as "no limit": every run gets at least one evaluation.
+    out.status = run_nlopt(problem, red, y, so, time_left - elapsed, std::max(so.max_evaluations - out.evaluations, 1),
+                           out.evaluations, random_start, broken);
+    // The problem still holds the breaking iterate: hand over the rows it breaks, go on from the best point.
+    if (broken) red.carry(problem.inequalities(), 1e-10);
+    if ((out.status == nlopt::FORCED_STOP && !broken) || out.status == nlopt::MAXTIME_REACHED ||
+        out.evaluations >= so.max_evaluations || std::chrono::duration<double>(Clock::now() - t0).count() >= time_left)
+      break;
+    if (!broken && !carry_at_y(1e-10)) break;  // the answer breaks no deferred row: done
+  }
+  out.x.resize(problem.size());
+  red.expand(y.data(), out.x);
+  if (!out.x.allFinite()) out.x = x0;
   problem.evaluate(out.x);
   out.objective = problem.objective();
   out.violation = problem.max_violation();
-  out.evaluations = cb.evaluations;
   return out;
 }
 
@@ -260,6 +438,8 @@ void check_solver(const SolverOptions& so, const PostureProblem& p) {
   check_positive(so.max_time, "max_time");
   check_positive(so.ftol_rel, "ftol_rel");
   check_positive(so.xtol_rel, "xtol_rel");
+  if (so.closure_steps < 0 || so.closure_steps > 100)
+    throw InvalidArgument("closure_steps is " + std::to_string(so.closure_steps) + "; it must be in [0, 100]");
   check_positive(so.feasibility_tolerance, "feasibility_tolerance");
   check_positive(so.same_optimum, "same_optimum");
   check_positive(so.best_tolerance, "best_tolerance");
@@ -334,10 +514,13 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   }
   StartGenerator rng(so.seed);
   const Index n = problem.size();
+  const Reduction reduced = reduction(problem, so);
+  r.solver_variables = reduced.size();
   std::vector<LocalSolve> solves;
   solves.reserve(static_cast<std::size_t>(so.starts));
   Eigen::VectorXd x0(n);
   bool timed_out = false;
+  const bool project = so.project_starts && options.constraints.hands && options.constraints.feet_on_floor;
   for (int start = 0; start < so.starts; ++start) {
     if (start == 0) {
       x0 = so.initial.size() ? so.initial : problem.initial();
@@ -346,14 +529,14 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
         const double lo = std::max(problem.lower()[i], -10.0), hi = std::min(problem.upper()[i], 10.0);
         x0[i] = lo + (hi - lo) * rng.uniform();
       }
-      if (so.project_starts && options.constraints.hands && options.constraints.feet_on_floor) project_start(problem, x0);
+      if (project) project_start(problem, x0);
     }
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     if (elapsed >= so.max_time) {
       timed_out = true;
       break;
     }
-    solves.push_back(solve_from(problem, x0, so, so.max_time - elapsed));
+    solves.push_back(solve_from(problem, reduced, x0, so, so.max_time - elapsed, start > 0, start > 0 && project));
     r.evaluations += solves.back().evaluations;
     // SLSQP can stop on a small objective change while a constraint is still off by a little (seen at
     // 1e-6 to 1e-4 m from starts put on the closures): one more solve from there finishes the job.
@@ -361,7 +544,7 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
     if (last.violation > so.feasibility_tolerance && last.violation < 1e-2) {
       const double now = std::chrono::duration<double>(Clock::now() - t0).count();
       if (now < so.max_time) {
-        LocalSolve again = solve_from(problem, last.x, so, so.max_time - now);
+        LocalSolve again = solve_from(problem, reduced, last.x, so, so.max_time - now);
         r.evaluations += again.evaluations;
         if (again.violation < last.violation) {
           again.evaluations += last.evaluations;

@@ -229,8 +229,9 @@ class PostureResult:
     pressure to the nearer end of the base of support (< 0: outside); ``terms``: each objective term's
     value (unweighted); ``n_starts_at_best``: starts whose objective is within 0.1 % of the best;
     ``n_local_optima``: distinct feasible optima among the starts (postures differing by ≥ 0.5° in some
-    angle). ``feet``: ``{"right": (3, 2), "left": (3, 2)}`` heel, ankle and ball points, m. Positions are in
-    the right ankle's frame (x = 0 at the right ankle, y = 0 the floor).
+    angle); ``solver_variables``: the variables NLopt solved for (10, or 8 with the arms tied; 0 when no
+    solve was needed). ``feet``: ``{"right": (3, 2), "left": (3, 2)}`` heel, ankle and ball points, m.
+    Positions are in the right ankle's frame (x = 0 at the right ankle, y = 0 the floor).
     """
 
     task: Task
@@ -266,6 +267,7 @@ class PostureResult:
     n_local_optima: int
     evaluations: int
     solve_time_s: float
+    solver_variables: int
     x: np.ndarray = field(repr=False, default=None)
 
     @property
@@ -368,6 +370,7 @@ def _result(raw, task, extra_names, foot):
         n_local_optima=int(raw["n_local_optima"]),
         evaluations=int(raw["evaluations"]),
         solve_time_s=float(raw["solve_time_s"]),
+        solver_variables=int(raw["solver_variables"]),
         x=x,
     )
 
@@ -423,6 +426,9 @@ def predict(
     max_time: float = 30.0,
     gravity: float = 9.81,
     project_starts: bool = True,
+    tie_arms: bool = True,
+    defer_ranges: bool = True,
+    closure_steps: int = 2,
 ):
     """Predict the posture for one task (returns a :class:`PostureResult`) or a sequence of tasks (a list,
     solved in C++ on ``threads`` threads with the GIL released).
@@ -444,6 +450,12 @@ def predict(
         project_starts: put each random start on the hand and feet closures (two-link inverse kinematics
             of the arms and the left leg) before its solve: 2.6 times faster multistart, the same optima
             (docs/benchmarks.md); only with the hands and feet constraints on.
+        tie_arms, defer_ranges: exact reductions of what NLopt is handed (the answer is checked on the
+            whole problem): the left arm's angles are the right arm's when the hands coincide and both
+            elbows bend the same way (every feasible posture then has equal arms); range-of-motion rows
+            are handed to NLopt only once they are near or past their limits.
+        closure_steps: minimum-norm Gauss–Newton steps toward the hand and feet closures before a local
+            solve (not for random starts already put on them), each kept only if it brings them closer.
     """
     single = isinstance(tasks, Task)
     task_list = [tasks] if single else list(tasks)
@@ -480,6 +492,13 @@ def predict(
     solver.max_evaluations = int(max_evaluations)
     solver.max_time = real_number(max_time, "max_time")
     solver.project_starts = bool(project_starts)
+    solver.tie_arms = bool(tie_arms)
+    solver.defer_ranges = bool(defer_ranges)
+    if isinstance(closure_steps, bool) or not isinstance(closure_steps, (int, np.integer)):
+        raise TypeError(f"closure_steps must be an int, not {type(closure_steps).__name__}")
+    if not 0 <= closure_steps <= 100:
+        raise ValueError(f"closure_steps is {closure_steps}; it must be in [0, 100]")
+    solver.closure_steps = int(closure_steps)
     if initial is not None:
         n = 10 + bool(optimize_split) + len(extra_names)
         if isinstance(initial, Mapping):

@@ -147,6 +147,11 @@ class PostureProblem {
   int equality_count() const { return static_cast<int>(eq_names_.size()); }
   const std::vector<std::string>& inequality_names() const { return ineq_names_; }
   const std::vector<std::string>& equality_names() const { return eq_names_; }
+  /// The first range_of_motion_rows() inequalities are the ranges of motion (two rows per range, lower
+  /// then upper), linear in x.
+  int range_of_motion_rows() const { return range_rows_; }
+  /// The index of the equality left_hand_x (left_hand_y follows it), −1 without the hands constraint.
+  int left_hand_row() const { return left_hand_row_; }
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
   Eigen::VectorXd initial() const;
@@ -183,11 +188,15 @@ class PostureProblem {
   const WorkerModel& model_;
   PostureTask task_;
   PostureOptions options_;
-  int n_ = 10, split_index_ = -1;
+  int n_ = 10, split_index_ = -1, range_rows_ = 0, left_hand_row_ = -1;
   Eigen::VectorXd lower_, upper_, moment_w_;
   std::vector<std::string> ineq_names_, eq_names_, term_names_;
-  WorkerStatics statics_, statics_fd_;
-  WorkerDerivatives deriv_, deriv_fd_;
+  WorkerStatics statics_;
+  WorkerDerivatives deriv_;
+  // The scratch of central differences (custom terms or constraints without derivatives), made on
+  // first use.
+  std::optional<WorkerStatics> statics_fd_;
+  std::optional<WorkerDerivatives> deriv_fd_;
   Eigen::VectorXd x_last_;
   bool evaluated_ = false;
   double f_ = 0.0;

@@ -25,7 +25,10 @@ struct SolverOptions {
   Eigen::VectorXd initial; ///< the first start (problem variables); empty: the thesis's INIT posture
   int max_evaluations = 3000;    ///< per start
   double max_time = 30.0;        ///< s, per task over all starts (> 0)
-  double ftol_rel = 1e-12, xtol_rel = 1e-10;
+  /// NLopt's relative stopping tolerances on the objective and the variables. At 1e-10 / 1e-8 the
+  /// thesis's 24 tasks land within 3.4e-6 rad and 1e-10 (relative objective) of a solve at 1e-14 / 1e-13
+  /// (docs/benchmarks.md).
+  double ftol_rel = 1e-10, xtol_rel = 1e-8;
   /// The objective is divided by this for NLopt; 0: automatic, (0.1 × body weight × height)², N²·m².
   double objective_scale = 0.0;
   double feasibility_tolerance = 1e-6;  ///< max constraint violation (m, rad) of a feasible posture
@@ -34,6 +37,20 @@ struct SolverOptions {
   /// Put each random start on the hand and feet closures (arms and left leg by two-link inverse
   /// kinematics, the anatomical bend) before its solve; only with the hands and feet constraints on.
   bool project_starts = true;
+  /// Exact reductions of what NLopt is handed (the answer is checked on the whole problem):
+  /// - tie_arms: the left arm's angles are the right arm's when the hands coincide and both elbows bend
+  ///   the same way (the arms' inverse kinematics from the common shoulder is then unique, so every
+  ///   feasible posture has equal arms): 8 variables and 3 equalities instead of 10 and 5;
+  /// - defer_ranges: a range-of-motion row is handed to NLopt only once it is within 0.1 rad of its
+  ///   limit or broken; a solve whose answer breaks a row it did not carry continues from there with it
+  ///   (a random start stops as soon as an iterate breaks one by more than 0.1 rad).
+  /// Fewer variables and rows make each SLSQP iteration cheaper (docs/benchmarks.md).
+  bool tie_arms = true;
+  bool defer_ranges = true;
+  /// Minimum-norm Gauss–Newton steps toward the equality constraints (the closures) before a local
+  /// solve, each kept only if it brings them closer (0: none); not for random starts already put on
+  /// the closures by project_starts.
+  int closure_steps = 2;
 };
 
 /// The answer for one task. Positions in the right ankle's frame (x = 0 at the right ankle, y = 0 the
@@ -58,6 +75,7 @@ struct PostureResult {
   /// ball); negative when outside.
   double balance_margin = 0.0;
   int evaluations = 0, starts = 0, starts_feasible = 0, n_starts_at_best = 0, n_local_optima = 0;
+  int solver_variables = 0;  ///< variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve)
   double solve_time_s = 0.0;
 };
 
