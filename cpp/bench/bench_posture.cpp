@@ -1,9 +1,11 @@
 // Posture prediction benchmarks: the thesis's worker (Dendamrongvit 2002, Tables 4.1-4.3) and its 24
 // Appendix D tasks (three hand heights × eight directions of a 50 N load per hand), corrected model.
 //   BM_PostureEvaluate         one evaluation: statics, analytic derivatives, objective, all constraints
-//   BM_PostureLocalSolve       one local SLSQP solve from the thesis's INIT, cycling over the 24 tasks;
-//                              counters: median_us (median over the 24 tasks of each solve's own time)
-//                              and evaluations (median)
+//   BM_PostureLocalSolve       one local SLSQP solve from the thesis's INIT, cycling over the 24 tasks,
+//                              at ftol_rel 1e-ftol, xtol_rel 1e-xtol (8/6: the defaults), with the
+//                              solver's reductions (tied arms, deferred ranges, closure steps) on or
+//                              off; counters: median_us (median over the 24 tasks of each solve's own
+//                              time) and evaluations (median)
 //   BM_PostureStudy            the 24 tasks × 200 seeded starts, on 1 and 2 threads, random starts put on
 //                              the closures (the default) or not
 #include <benchmark/benchmark.h>
@@ -63,6 +65,10 @@ void BM_PostureLocalSolve(benchmark::State& state) {
   SolverOptions so;
   so.ftol_rel = std::pow(10.0, -static_cast<double>(state.range(0)));
   so.xtol_rel = std::pow(10.0, -static_cast<double>(state.range(1)));
+  if (state.range(2) == 0) {
+    so.tie_arms = so.defer_ranges = false;
+    so.closure_steps = 0;
+  }
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     const PostureResult r = predict_posture(model(), tasks[i % tasks.size()], PostureOptions{}, so);
@@ -79,7 +85,14 @@ void BM_PostureLocalSolve(benchmark::State& state) {
   state.counters["evaluations"] = median(evals);
   state.counters["feasible_fraction"] = static_cast<double>(feasible) / static_cast<double>(i);
 }
-BENCHMARK(BM_PostureLocalSolve)->Args({12, 10})->Args({10, 8})->Args({8, 6})->Args({6, 5})->Iterations(24 * 40);
+BENCHMARK(BM_PostureLocalSolve)
+    ->Args({8, 6, 1})
+    ->Args({8, 6, 0})
+    ->Args({12, 10, 1})
+    ->Args({12, 10, 0})
+    ->Args({10, 8, 1})
+    ->ArgNames({"ftol", "xtol", "reductions"})
+    ->Iterations(24 * 40);
 
 void BM_PostureStudy(benchmark::State& state) {
   const auto tasks = appendix_d_tasks();

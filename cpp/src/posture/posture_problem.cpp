@@ -13,9 +13,10 @@ constexpr double deg = pi / 180.0;
 
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-void check_vector(const Eigen::Vector2d& v, const std::string& name) {
-  check_finite(v.x(), name + "[0]");
-  check_finite(v.y(), name + "[1]");
+void check_vector(const Eigen::Vector2d& v, const char* name) {
+  // The messages are built only on error: a problem is built per task, and per task counts.
+  if (!std::isfinite(v.x())) check_finite(v.x(), std::string(name) + "[0]");
+  if (!std::isfinite(v.y())) check_finite(v.y(), std::string(name) + "[1]");
 }
 
 }  // namespace
@@ -95,7 +96,7 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
       throw InvalidArgument("criteria.strength_positive and strength_negative are all 0; give at least one joint strength");
   }
   for (const auto& c : cr.custom) {
-    check_finite(c.weight, "criteria.custom['" + c.name + "'].weight");
+    if (!std::isfinite(c.weight)) check_finite(c.weight, "criteria.custom['" + c.name + "'].weight");
     if (!c.term) throw InvalidArgument("criteria.custom['" + c.name + "'] has no function");
   }
   auto& k = o.constraints;
@@ -108,8 +109,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   if (k.lower.size() != worker_segment_count || k.upper.size() != worker_segment_count)
     throw InvalidArgument("constraints.lower/upper need 10 entries (one per segment)");
   for (int i = 0; i < worker_segment_count; ++i) {
-    check_finite(k.lower[i], std::string("constraints.lower[") + worker_segment_names()[i] + "]");
-    check_finite(k.upper[i], std::string("constraints.upper[") + worker_segment_names()[i] + "]");
+    if (!std::isfinite(k.lower[i])) check_finite(k.lower[i], std::string("constraints.lower[") + worker_segment_names()[i] + "]");
+    if (!std::isfinite(k.upper[i])) check_finite(k.upper[i], std::string("constraints.upper[") + worker_segment_names()[i] + "]");
     if (k.lower[i] > k.upper[i])
       throw InvalidArgument(std::string("constraints.lower[") + worker_segment_names()[i] + "] is " +
                             format_number(k.lower[i]) + " > upper " + format_number(k.upper[i]));
@@ -118,9 +119,9 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
     if (r.segment < 0 || r.segment >= worker_segment_count || r.reference < -1 || r.reference >= worker_segment_count)
       throw InvalidArgument("range '" + r.name + "' refers to segment " + std::to_string(r.segment) + " / reference " +
                             std::to_string(r.reference) + "; segments are 0..9, the floor -1");
-    check_finite(r.offset, "range '" + r.name + "'.offset");
-    check_finite(r.lower, "range '" + r.name + "'.lower");
-    check_finite(r.upper, "range '" + r.name + "'.upper");
+    if (!std::isfinite(r.offset)) check_finite(r.offset, "range '" + r.name + "'.offset");
+    if (!std::isfinite(r.lower)) check_finite(r.lower, "range '" + r.name + "'.lower");
+    if (!std::isfinite(r.upper)) check_finite(r.upper, "range '" + r.name + "'.upper");
     if (r.lower > r.upper)
       throw InvalidArgument("range '" + r.name + "' has lower " + format_number(r.lower) + " > upper " + format_number(r.upper));
   }
@@ -130,6 +131,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   check_positive(k.stability_smoothing, "constraints.stability_smoothing");
   check_in_range(k.sight_up, 0.0, pi / 2 - 1e-6, "constraints.sight_up");
   check_in_range(k.sight_down, 0.0, pi / 2 - 1e-6, "constraints.sight_down");
+  tan_up_ = std::tan(k.sight_up);
+  tan_down_ = std::tan(k.sight_down);
   check_finite(k.eye_fraction, "constraints.eye_fraction");
   for (const auto& e : o.extra_variables) {
     if (std::isnan(e.lower) || std::isnan(e.upper) || !std::isfinite(e.initial) || e.lower > e.upper ||
@@ -170,6 +173,7 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   // the number of general constraints).
   if (k.range_of_motion) {
     std::vector<JointRange> relative;
+    relative.reserve(k.ranges.size());
     for (const auto& r : k.ranges) {
       if (r.reference >= 0) {
         relative.push_back(r);
@@ -417,7 +421,7 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
     Eigen::Matrix<double, 1, worker_segment_count> d_along = u.transpose() * J_d, d_up = nv.transpose() * J_d;
     d_along[neck_head] += dv.dot(nv);
     d_up[neck_head] -= dv.dot(u);
-    const double tu = std::tan(k.sight_up), td = std::tan(k.sight_down);
+    const double tu = tan_up_, td = tan_down_;
     c_[i] = up - tu * along;
     jc_.row(i++).head(worker_segment_count) = d_up - tu * d_along;
     c_[i] = -up - td * along;

@@ -199,7 +199,7 @@ class PostureProblem {
   std::optional<WorkerDerivatives> deriv_fd_;
   Eigen::VectorXd x_last_;
   bool evaluated_ = false;
-  double f_ = 0.0;
+  double f_ = 0.0, tan_up_ = 0.0, tan_down_ = 0.0;
   Eigen::VectorXd grad_, c_, h_, terms_, scratch_grad_, xp_, empty_, fd_plus_, fd_minus_;
   Eigen::MatrixXd empty_matrix_;
   std::optional<PostureState> fd_state_;

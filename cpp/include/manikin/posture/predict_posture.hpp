@@ -28,7 +28,7 @@ struct SolverOptions {
   /// NLopt's relative stopping tolerances on the objective and the variables. At 1e-10 / 1e-8 the
   /// thesis's 24 tasks land within 3.4e-6 rad and 1e-10 (relative objective) of a solve at 1e-14 / 1e-13
   /// (docs/benchmarks.md).
-  double ftol_rel = 1e-10, xtol_rel = 1e-8;
+  double ftol_rel = 1e-8, xtol_rel = 1e-6;
   /// The objective is divided by this for NLopt; 0: automatic, (0.1 × body weight × height)², N²·m².
   double objective_scale = 0.0;
   double feasibility_tolerance = 1e-6;  ///< max constraint violation (m, rad) of a feasible posture
