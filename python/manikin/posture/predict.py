@@ -452,8 +452,9 @@ def predict(
             (docs/benchmarks.md); only with the hands and feet constraints on.
         tie_arms, defer_ranges: exact reductions of what NLopt is handed (the answer is checked on the
             whole problem): the left arm's angles are the right arm's when the hands coincide and both
-            elbows bend the same way (every feasible posture then has equal arms); range-of-motion rows
-            are handed to NLopt only once they are near or past their limits.
+            elbows bend the same way (every feasible posture then has equal arms; a start's left arm is
+            replaced by its right arm); range-of-motion rows are handed to NLopt only once they are near
+            or past their limits.
         closure_steps: minimum-norm Gauss–Newton steps toward the hand and feet closures before a local
             solve (not for random starts already put on them), each kept only if it brings them closer.
     """

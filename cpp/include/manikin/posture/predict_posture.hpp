@@ -40,7 +40,8 @@ struct SolverOptions {
   /// Exact reductions of what NLopt is handed (the answer is checked on the whole problem):
   /// - tie_arms: the left arm's angles are the right arm's when the hands coincide and both elbows bend
   ///   the same way (the arms' inverse kinematics from the common shoulder is then unique, so every
-  ///   feasible posture has equal arms): 8 variables and 3 equalities instead of 10 and 5;
+  ///   feasible posture has equal arms): 8 variables and 3 equalities instead of 10 and 5 (a start's
+  ///   left arm is then replaced by its right arm);
   /// - defer_ranges: a range-of-motion row is handed to NLopt only once it is within 0.1 rad of its
   ///   limit or broken; a solve whose answer breaks a row it did not carry continues from there with it
   ///   (a random start stops as soon as an iterate breaks one by more than 0.1 rad).
