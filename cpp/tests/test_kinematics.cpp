@@ -80,6 +80,31 @@ TEST(Kinematics, TreeAttachesChildrenAlongTheParent) {
   EXPECT_EQ(model.index("head"), 4);
 }
 
+TEST(Kinematics, AStaticPostureAfterAMovingOneHasNoStaleMotion) {
+  // Zero velocities and accelerations take the positions-only path; the same data used for a moving
+  // posture just before must come back with every velocity and acceleration exactly zero.
+  std::mt19937 rng(3);
+  const auto model = small_tree();
+  const Eigen::Index n = model.size();
+  PlanarTreeData data(model), fresh(model);
+  const Eigen::VectorXd q = random_vector(n, rng, M_PI), zero = Eigen::VectorXd::Zero(n);
+  BaseMotion moving;
+  moving.velocity << 0.4, 0.2;
+  moving.acceleration << -1.0, 0.3;
+  forward_kinematics(model, data, q, random_vector(n, rng, 3.0), random_vector(n, rng, 10.0), moving);
+  forward_kinematics(model, data, q, zero, zero, BaseMotion{});
+  forward_kinematics(model, fresh, q);
+  EXPECT_EQ(data.distal, fresh.distal);
+  EXPECT_EQ(data.com_total, fresh.com_total);
+  for (const Eigen::Matrix2Xd* m : {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity,
+                                    &data.proximal_acceleration, &data.distal_acceleration, &data.com_acceleration})
+    EXPECT_TRUE(m->isZero(0.0));
+  EXPECT_TRUE(data.com_total_velocity.isZero(0.0) && data.com_total_acceleration.isZero(0.0));
+  // A moving base alone is motion: it is not skipped.
+  forward_kinematics(model, data, q, zero, zero, moving);
+  EXPECT_EQ(data.com_acceleration.col(0), moving.acceleration);
+}
+
 TEST(Kinematics, VelocitiesAndAccelerationsMatchFiniteDifferences) {
   std::mt19937 rng(7);
   for (const auto& model : {three_link_chain(), small_tree()}) {

@@ -55,8 +55,20 @@ void forward_kinematics(const PlanarTree& model, PlanarTreeData& data,
                         const Eigen::Ref<const Eigen::VectorXd>& theta,
                         const Eigen::Ref<const Eigen::VectorXd>& omega,
                         const Eigen::Ref<const Eigen::VectorXd>& alpha, const BaseMotion& base) {
-  forward_kinematics(model, data, theta, omega, base);
+  model.check_segment_vector(omega, "omega");
   model.check_segment_vector(alpha, "alpha");
+  if (omega.isZero(0.0) && alpha.isZero(0.0) && base.velocity.isZero(0.0) && base.acceleration.isZero(0.0)) {
+    // A static posture (statics, the posture solver's inner loop): every velocity and acceleration is
+    // exactly zero, so the two recursions below would only add zeros.
+    forward_kinematics(model, data, theta);
+    for (Eigen::Matrix2Xd* m : {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity,
+                                &data.proximal_acceleration, &data.distal_acceleration, &data.com_acceleration})
+      m->setZero();
+    data.com_total_velocity.setZero();
+    data.com_total_acceleration.setZero();
+    return;
+  }
+  forward_kinematics(model, data, theta, omega, base);
   const auto& L = model.lengths();
   const auto& c = model.com_fractions();
   const auto& m = model.masses();
