@@ -14,7 +14,7 @@ constexpr double deg = pi / 180.0;
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 void check_vector(const Eigen::Vector2d& v, const char* name) {
-  // The messages are built only on error: a problem is built per task, and per task counts.
+  // The message is built only on error: a problem is built for every task of a batch.
   if (!std::isfinite(v.x())) check_finite(v.x(), std::string(name) + "[0]");
   if (!std::isfinite(v.y())) check_finite(v.y(), std::string(name) + "[1]");
 }
