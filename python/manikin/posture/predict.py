@@ -230,8 +230,9 @@ class PostureResult:
     value (unweighted); ``n_starts_at_best``: starts whose objective is within 0.1 % of the best;
     ``n_local_optima``: distinct feasible optima among the starts (postures differing by ≥ 0.5° in some
     angle); ``solver_variables``: the variables NLopt solved for (the problem's, less two when the arms
-    are tied: 8 for a thesis task; 0 when no solve was needed). ``feet``: ``{"right": (3, 2), "left": (3, 2)}`` heel, ankle and ball points, m.
-    Positions are in the right ankle's frame (x = 0 at the right ankle, y = 0 the floor).
+    are tied: 8 for a thesis task; 0 when no solve was needed). ``feet``: ``{"right": (3, 2), "left":
+    (3, 2)}`` heel, ankle and ball points, m. Positions are in the right ankle's frame (x = 0 at the right
+    ankle, y = 0 the floor).
     """
 
     task: Task
