@@ -40,6 +40,11 @@ struct Reduction {
   void expand(const double* y, Eigen::VectorXd& x) const {
     for (std::size_t i = 0; i < of.size(); ++i) x[static_cast<Index>(i)] = y[of[i]];
   }
+  /// out[of[i]] = Σ row[i · stride] / divisor: a gradient or Jacobian row in x mapped to y (size() entries).
+  void gather(const double* row, Index stride, double* out, double divisor = 1.0) const {
+    std::fill(out, out + size(), 0.0);
+    for (std::size_t i = 0; i < of.size(); ++i) out[of[i]] += row[static_cast<Index>(i) * stride] / divisor;
+  }
   /// Hands NLopt the deferred rows whose value (c ≤ 0 feasible) is above `above`; true if any.
   bool carry(const Eigen::VectorXd& values, double above) {
     const auto moved = std::stable_partition(deferred.begin(), deferred.end(), [&](int c) { return !(values[c] > above); });
@@ -131,17 +136,12 @@ struct Callbacks {
           throw nlopt::forced_stop();
         }
   }
-  /// out[of[i]] += row[i] / divisor: a gradient or Jacobian row of x mapped to y.
-  void gather(const double* row, Index stride, double* out, unsigned n, double divisor) const {
-    std::fill(out, out + n, 0.0);
-    for (std::size_t i = 0; i < reduced.of.size(); ++i) out[reduced.of[i]] += row[static_cast<Index>(i) * stride] / divisor;
-  }
-  static double objective(unsigned n, const double* ys, double* grad, void* data) {
+  static double objective(unsigned /*n: reduced.size()*/, const double* ys, double* grad, void* data) {
     auto* cb = static_cast<Callbacks*>(data);
     try {
       cb->at(ys);
       ++cb->evaluations;
-      if (grad) cb->gather(cb->problem.gradient().data(), 1, grad, n, cb->scale);
+      if (grad) cb->reduced.gather(cb->problem.gradient().data(), 1, grad, cb->scale);
       return cb->problem.objective() / cb->scale;
     } catch (const nlopt::forced_stop&) {
       throw;
@@ -162,7 +162,7 @@ struct Callbacks {
         const Index k = rows[r];
         result[r] = values[k];
         // NLopt's layout: grad[r * n + j] = ∂c_r/∂y_j (row-major m × n); the Jacobian is column-major.
-        if (grad) cb->gather(jacobian.data() + k, jacobian.rows(), grad + static_cast<std::size_t>(r) * n, n, 1.0);
+        if (grad) cb->reduced.gather(jacobian.data() + k, jacobian.rows(), grad + static_cast<std::size_t>(r) * n);
       }
     } catch (const nlopt::forced_stop&) {
       throw;
@@ -275,7 +275,7 @@ LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eige
   // They use at most closure_steps + 1 evaluations, and leave NLopt at least one.
   if (!on_closures && so.closure_steps > 0 && so.max_evaluations > so.closure_steps + 1 && !red.equalities.empty()) {
     const Index meq = static_cast<Index>(red.equalities.size());
-    Eigen::MatrixXd jacobian(meq, n);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(meq, n);
     Eigen::VectorXd h(meq), step(n);
     std::vector<double> previous = y;
     double norm_before = HUGE_VAL;
@@ -286,8 +286,8 @@ LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eige
       for (Index r = 0; r < meq; ++r) {
         const Index e = red.equalities[static_cast<std::size_t>(r)];
         h[r] = problem.equalities()[e];
-        for (int j = 0; j < n; ++j) jacobian(r, j) = 0.0;
-        for (std::size_t i = 0; i < red.of.size(); ++i) jacobian(r, red.of[i]) += problem.equality_jacobian()(e, static_cast<Index>(i));
+        const Eigen::MatrixXd& jh = problem.equality_jacobian();
+        red.gather(jh.data() + e, jh.rows(), jacobian.row(r).data());
       }
       const double norm = h.norm();
       if (!(norm < norm_before)) {  // no progress (or not finite): back to the last point
