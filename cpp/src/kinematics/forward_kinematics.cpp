@@ -55,12 +55,13 @@ void forward_kinematics(const PlanarTree& model, PlanarTreeData& data,
                         const Eigen::Ref<const Eigen::VectorXd>& theta,
                         const Eigen::Ref<const Eigen::VectorXd>& omega,
                         const Eigen::Ref<const Eigen::VectorXd>& alpha, const BaseMotion& base) {
-  model.check_segment_vector(omega, "omega");
-  model.check_segment_vector(alpha, "alpha");
   if (omega.isZero(0.0) && alpha.isZero(0.0) && base.velocity.isZero(0.0) && base.acceleration.isZero(0.0)) {
     // A static posture (statics, the posture solver's inner loop): every velocity and acceleration is
-    // exactly zero, so the two recursions below would only add zeros.
+    // exactly zero, so the two recursions below would only add zeros. The inputs are checked in the
+    // same order as on the moving path (theta, omega, alpha).
     forward_kinematics(model, data, theta);
+    model.check_segment_vector(omega, "omega");
+    model.check_segment_vector(alpha, "alpha");
     for (Eigen::Matrix2Xd* m : {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity,
                                 &data.proximal_acceleration, &data.distal_acceleration, &data.com_acceleration})
       m->setZero();
@@ -69,6 +70,7 @@ void forward_kinematics(const PlanarTree& model, PlanarTreeData& data,
     return;
   }
   forward_kinematics(model, data, theta, omega, base);
+  model.check_segment_vector(alpha, "alpha");
   const auto& L = model.lengths();
   const auto& c = model.com_fractions();
   const auto& m = model.masses();
