@@ -33,6 +33,7 @@ endif()
 # ---- core library ---------------------------------------------------------------------------------------
 add_library(manikin
   cpp/src/core/error.cpp
+  cpp/src/core/interrupt.cpp
   cpp/src/body/segment.cpp
   cpp/src/body/anthropometry.cpp
   cpp/src/kinematics/planar_tree.cpp

@@ -275,3 +275,142 @@ def test_solver_reductions_change_the_work_not_the_answer(body):
     apart = mp.predict(mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)), body=body)
     assert apart.success and apart.solver_variables == 10
     assert apart.hand_l - apart.hand_r == pytest.approx([0.0, 0.1], abs=1e-6)
+
+
+# ---- hardening: threads with Python callables, clocks, limits, non-finite results --------------------------
+def test_python_terms_on_native_threads_do_not_crash():
+    """Python terms and constraints are copied and destroyed by native worker threads without the GIL:
+    they are held so that no Python object is touched there (SharedCallable). Repeated batches with
+    out-of-reach tasks (early returns) and tiny budgets used to abort the interpreter."""
+    tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(60)]
+    term = mp.criteria.PythonTerm(fn=lambda s: 0.0, name="zero")
+    extra = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="torso_cap")
+    for threads in (1, 2, 3, 4):
+        for _ in range(3):
+            rs = mp.predict(tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
+                            constraints=mp.Constraints(extra=(extra,)), max_evaluations=30)
+            assert len(rs) == len(tasks)
+            assert all(not r.success and "out of reach" in r.reason for r in rs[1::2])
+
+
+def test_errors_raised_in_python_terms_on_threads_propagate():
+    def bad(state):
+        raise RuntimeError("term failed on purpose")
+
+    with pytest.raises(RuntimeError, match="on purpose"):
+        mp.predict([mp.Task(1.0, (0.0, -50.0))] * 8, criteria=mp.criteria.thesis_criteria()
+                   + mp.criteria.PythonTerm(fn=bad), threads=2)
+
+
+@pytest.mark.parametrize(
+    "gradient, message",
+    [
+        (lambda s: np.zeros((2, 5)), r"gradient has shape \(2, 5\); expected \(10,\)"),
+        (lambda s: np.zeros(3), r"gradient has shape \(3,\); expected \(10,\)"),
+        (lambda s: np.full(10, np.nan), "gradient has nan"),
+        (lambda s: "abc", "gradient"),
+    ],
+)
+def test_python_term_gradients_are_checked(gradient, message):
+    criteria = mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lambda s: 0.0, gradient=gradient)
+    with pytest.raises(ValueError, match=message):
+        mp.predict(mp.Task(1.0, (0.0, -50.0)), criteria=criteria)
+
+
+def test_python_constraint_jacobians_are_checked():
+    c = mp.PythonConstraint(fn=lambda s: [0.0], jacobian=lambda s: np.zeros((2, 10)), name="c")
+    with pytest.raises(ValueError, match=r"'c' jacobian has shape \(2, 10\); expected \(1, 10\)"):
+        mp.predict(mp.Task(1.0, (0.0, -50.0)), constraints=mp.Constraints(extra=(c,)))
+
+
+def test_a_tiny_max_time_still_gives_an_answer_and_says_so():
+    # It used to read solves[best] from an empty list (undefined behaviour). The first start always runs
+    # (within a 1 ms grace); the others are skipped, and the result says so.
+    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=5)
+    assert r.starts == 1 and r.time_limited
+    assert "time limit" in r.reason and "1 of 5 starts" in r.reason and np.isfinite(r.x).all()
+    assert r.to_dataframe()["time_limited"].iloc[0]
+    assert np.isfinite(mp.predict(mp.Task(1.0, (0.0, -50.0)), max_time=1e-300).x).all()
+    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
+    assert not r.time_limited and r.reason == ""
+
+
+def test_max_time_holds_with_a_slow_python_term():
+    """The clock is checked before every evaluation and between a term's central differences: a 0.2 s
+    term without a gradient (21 calls an evaluation) ends within max_time plus a few calls."""
+    import time
+
+    def slow(state):
+        time.sleep(0.2)
+        return 0.0
+
+    t0 = time.perf_counter()
+    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), criteria=mp.criteria.thesis_criteria()
+                   + mp.criteria.PythonTerm(fn=slow), max_time=1.0, starts=3)
+    elapsed = time.perf_counter() - t0
+    assert r.time_limited and "time limit" in r.reason
+    assert elapsed < 1.0 + 6 * 0.2, elapsed
+
+
+@pytest.mark.parametrize(
+    "kwargs, error, message",
+    [
+        ({"starts": 2**31}, ValueError, r"starts is 2147483648; it must be in \[1, 1000000\]"),
+        ({"starts": 2**63}, ValueError, "starts is"),
+        ({"starts": -1}, ValueError, "starts is -1"),
+        ({"threads": 1000}, ValueError, r"threads is 1000; it must be in \[1, 256\]"),
+        ({"threads": 2**64}, ValueError, "threads is"),
+        ({"max_evaluations": 2**40}, ValueError, "max_evaluations is"),
+        ({"seed": 2**64}, ValueError, "seed is"),
+        ({"seed": -1}, ValueError, "seed is -1"),
+        ({"max_time": 1e300}, ValueError, "max_time is"),
+        ({"max_time": 0.0}, ValueError, "max_time is"),
+        ({"closure_steps": 10**20}, ValueError, "closure_steps is"),
+        ({"starts": 2.0}, TypeError, "starts must be an integer"),
+        ({"gravity": 10**400}, ValueError, "gravity is an integer of 401 digits"),
+        ({"gravity": 1e154}, ValueError, "not finite"),
+        ({"criteria": 1e308 * mp.criteria.SquaredMoments()}, ValueError, "not finite"),
+    ],
+)
+def test_counts_and_extremes_are_bounded(kwargs, error, message):
+    with pytest.raises(error, match=message):
+        mp.predict(mp.Task(1.0, (0.0, -50.0)), **kwargs)
+
+
+def test_foot_geometry_is_checked_when_the_body_is_made():
+    import dataclasses
+
+    body = mp.WorkerBody.from_anthropometry()
+    with pytest.raises(ValueError, match="foot misses"):
+        dataclasses.replace(body, foot={})
+    with pytest.raises(ValueError, match="unknown keys"):
+        dataclasses.replace(body, foot={**body.foot, "toe": 1.0})
+    with pytest.raises(TypeError, match="foot must be a mapping"):
+        dataclasses.replace(body, foot=3)
+
+
+def test_ctrl_c_interrupts_a_long_native_call(tmp_path):
+    """SIGINT during a long multistart (the GIL released) raises KeyboardInterrupt within the poll
+    interval (50 ms) plus one local solve, instead of running to the end."""
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    code = (
+        "import time, manikin.posture as mp\n"
+        "print('start', flush=True)\n"
+        "t = time.perf_counter()\n"
+        "try:\n"
+        "    mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=1000000, max_time=600)\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted after', time.perf_counter() - t, flush=True)\n"
+    )
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "start"
+    time.sleep(1.5)
+    sent = time.perf_counter()
+    proc.send_signal(signal.SIGINT)
+    out, _ = proc.communicate(timeout=60)
+    assert "interrupted after" in out, out
+    assert time.perf_counter() - sent < 5

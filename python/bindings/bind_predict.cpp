@@ -35,6 +35,7 @@ py::dict result_dict(const PostureResult& r) {
   py::dict d;
   d["success"] = r.success;
   d["reason"] = r.reason;
+  d["time_limited"] = r.time_limited;
   d["status"] = r.status;
   d["x"] = r.x;
   d["theta"] = r.theta;
@@ -92,6 +93,12 @@ void bind_predict(py::module_& m) {
     return py::make_tuple(lo, hi);
   });
   m.def("thesis_initial_posture", &thesis_initial_posture);
+  // The solver's documented bounds (predict_posture.hpp), read by the Python edge's checks.
+  py::dict limits;
+  limits["starts"] = max_starts;
+  limits["max_evaluations"] = max_evaluations_limit;
+  limits["max_time"] = max_time_limit;
+  m.attr("posture_limits") = limits;
   py::class_<PostureConstraints>(m, "PostureConstraints")
       .def(py::init<>())
       .def_readwrite("feet_on_floor", &PostureConstraints::feet_on_floor)
@@ -130,45 +137,41 @@ void bind_predict(py::module_& m) {
              o.extra_variables.push_back({std::move(name), lower, upper, initial});
            })
       // A Python term: fn(state: dict, need_gradient: bool) -> value, or (value, gradient) when asked.
-      // It runs with the GIL taken back from the solve that released it.
+      // It runs with the GIL taken back from the solve that released it. The options (and so the term)
+      // are copied and destroyed by the native worker threads of a batch without the GIL: the callable is
+      // held by a SharedCallable, whose copies touch no Python object.
       .def("add_custom_term",
            [](PostureOptions& o, std::string name, double weight, py::function fn, bool has_gradient) {
-             auto term = [fn](const PostureState& s, Eigen::Ref<Eigen::VectorXd> gradient) -> double {
+             auto term = [fn = SharedCallable(std::move(fn)), name](const PostureState& s,
+                                                                    Eigen::Ref<Eigen::VectorXd> gradient) -> double {
                py::gil_scoped_acquire gil;
                const bool need = gradient.size() > 0;
                py::object r = fn(state_dict(s), need);
-               if (!need) return r.cast<double>();
+               if (!need) return callback_number(r, "PythonTerm '" + name + "' value");
+               if (!py::isinstance<py::tuple>(r) || py::len(r) != 2)
+                 throw manikin::InvalidArgument("PythonTerm '" + name + "' must return (value, gradient) when asked for a gradient");
                auto pair = r.cast<py::tuple>();
-               const Eigen::VectorXd g = pair[1].cast<Eigen::VectorXd>();
-               if (g.size() != gradient.size())
-                 throw manikin::InvalidArgument("a custom term's gradient has " + std::to_string(g.size()) + " entries; expected " +
-                                       std::to_string(gradient.size()));
-               gradient = g;
-               return pair[0].cast<double>();
+               gradient = callback_vector(pair[1], gradient.size(), "PythonTerm '" + name + "' gradient");
+               return callback_number(pair[0], "PythonTerm '" + name + "' value");
              };
              o.criteria.custom.push_back({std::move(name), weight, std::move(term), has_gradient});
            })
       // A Python constraint block: fn(state, need_jacobian) -> values, or (values, jacobian) when asked.
       .def("add_custom_constraint",
            [](PostureOptions& o, std::string name, int size, bool equality, py::function fn, bool has_jacobian) {
-             auto block = [fn, name](const PostureState& s, Eigen::Ref<Eigen::VectorXd> values,
-                                     Eigen::Ref<Eigen::MatrixXd> jacobian) {
+             // Held as in add_custom_term (copied and destroyed by worker threads without the GIL).
+             auto block = [fn = SharedCallable(std::move(fn)), name](const PostureState& s, Eigen::Ref<Eigen::VectorXd> values,
+                                                                     Eigen::Ref<Eigen::MatrixXd> jacobian) {
                py::gil_scoped_acquire gil;
                const bool need = jacobian.size() > 0;
                py::object r = fn(state_dict(s), need);
-               const Eigen::VectorXd v = (need ? r.cast<py::tuple>()[0] : r).cast<Eigen::VectorXd>();
-               if (v.size() != values.size())
-                 throw manikin::InvalidArgument("custom constraint '" + name + "' returned " + std::to_string(v.size()) +
-                                       " values; it declared " + std::to_string(values.size()));
-               values = v;
-               if (need) {
-                 const Eigen::MatrixXd J = r.cast<py::tuple>()[1].cast<Eigen::MatrixXd>();
-                 if (J.rows() != jacobian.rows() || J.cols() != jacobian.cols())
-                   throw manikin::InvalidArgument("custom constraint '" + name + "' returned a " + std::to_string(J.rows()) + " x " +
-                                         std::to_string(J.cols()) + " Jacobian; expected " + std::to_string(jacobian.rows()) +
-                                         " x " + std::to_string(jacobian.cols()));
-                 jacobian = J;
-               }
+               if (need && (!py::isinstance<py::tuple>(r) || py::len(r) != 2))
+                 throw manikin::InvalidArgument("PythonConstraint '" + name + "' must return (values, jacobian) when asked for a Jacobian");
+               values = callback_vector(need ? py::object(r.cast<py::tuple>()[0]) : r, values.size(),
+                                        "PythonConstraint '" + name + "' values");
+               if (need)
+                 jacobian = callback_matrix(r.cast<py::tuple>()[1], jacobian.rows(), jacobian.cols(),
+                                            "PythonConstraint '" + name + "' jacobian");
              };
              o.custom_constraints.push_back({std::move(name), size, equality, has_jacobian, std::move(block)});
            });
@@ -219,12 +222,9 @@ void bind_predict(py::module_& m) {
   m.def(
       "predict_posture",
       [](const WorkerModel& model, const PostureTask& task, const PostureOptions& options, const SolverOptions& solver) {
-        PostureResult r;
-        {
-          // Safe: the solve reads only C++ objects owned by the caller's frame; Python terms re-acquire the GIL.
-          py::gil_scoped_release release;
-          r = predict_posture(model, task, options, solver);
-        }
+        // Safe without the GIL: the solve reads only C++ objects owned by the caller's frame; Python terms
+        // re-acquire the GIL (SharedCallable), and Ctrl-C is polled with it.
+        const PostureResult r = without_gil([&] { return predict_posture(model, task, options, solver); });
         return result_dict(r);
       },
       py::arg("model"), py::arg("task"), py::arg("options"), py::arg("solver"));
@@ -232,18 +232,15 @@ void bind_predict(py::module_& m) {
       "predict_postures_table",
       [](const WorkerModel& model, const std::vector<PostureTask>& tasks, const PostureOptions& options,
          const SolverOptions& solver, int threads) {
-        std::vector<PostureResult> rs;
-        {
-          // Safe as in predict_postures.
-          py::gil_scoped_release release;
-          rs = predict_postures(model, tasks, options, solver, threads, false, 16);
-        }
+        // Safe as in predict_postures.
+        const std::vector<PostureResult> rs =
+            without_gil([&] { return predict_postures(model, tasks, options, solver, threads, false, 16); });
         // Stacked columns (one row per task): a few arrays instead of a dict per result, for studies.
         const Eigen::Index n = static_cast<Eigen::Index>(rs.size());
         Eigen::MatrixXd theta(n, worker_segment_count), moment(n, worker_joint_count), com(n, 2), cop(n, 2);
         Eigen::VectorXd objective(n), margin(n), violation(n);
         Eigen::VectorXi evaluations(n), optima(n), at_best(n);
-        std::vector<bool> success(rs.size());
+        std::vector<bool> success(rs.size()), time_limited(rs.size());
         std::vector<std::string> reason(rs.size());
         for (Eigen::Index i = 0; i < n; ++i) {
           const auto& r = rs[static_cast<std::size_t>(i)];
@@ -258,6 +255,7 @@ void bind_predict(py::module_& m) {
           optima[i] = r.n_local_optima;
           at_best[i] = r.n_starts_at_best;
           success[static_cast<std::size_t>(i)] = r.success;
+          time_limited[static_cast<std::size_t>(i)] = r.time_limited;
           reason[static_cast<std::size_t>(i)] = r.reason;
         }
         py::dict d;
@@ -272,6 +270,7 @@ void bind_predict(py::module_& m) {
         d["n_local_optima"] = optima;
         d["n_starts_at_best"] = at_best;
         d["success"] = success;
+        d["time_limited"] = time_limited;
         d["reason"] = reason;
         return d;
       },
@@ -280,12 +279,10 @@ void bind_predict(py::module_& m) {
       "predict_postures",
       [](const WorkerModel& model, const std::vector<PostureTask>& tasks, const PostureOptions& options,
          const SolverOptions& solver, int threads, bool warm_start, int block) {
-        std::vector<PostureResult> rs;
-        {
-          // Safe as above; each thread owns its problem and NLopt object, the model is shared read-only.
-          py::gil_scoped_release release;
-          rs = predict_postures(model, tasks, options, solver, threads, warm_start, block);
-        }
+        // Safe as above; each thread owns its problem and NLopt object, the model is shared read-only, and
+        // the options' Python callables are SharedCallables (copied and destroyed without the GIL).
+        const std::vector<PostureResult> rs =
+            without_gil([&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
         py::list out;
         for (const auto& r : rs) out.append(result_dict(r));
         return out;

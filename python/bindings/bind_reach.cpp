@@ -30,6 +30,14 @@ py::dict result_dict(const ReachResult& r) {
 void bind_reach(py::module_& m) {
   m.attr("reach_joint_names") = std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
   m.attr("reach_point_names") = std::vector<std::string>(reach_point_names().begin(), reach_point_names().end());
+  // The documented bounds (predict_reach.hpp, reach_model.hpp), read by the Python edge's checks.
+  py::dict limits;
+  limits["steps"] = max_reach_steps;
+  limits["max_iterations"] = max_reach_iterations;
+  limits["min_envelope_resolution"] = min_envelope_resolution;
+  limits["min_link_length"] = min_link_length;
+  limits["max_link_length"] = max_link_length;
+  m.attr("reach_limits") = limits;
   py::enum_<TrunkModel>(m, "TrunkModel")
       .value("two_segment", TrunkModel::two_segment)
       .value("one_segment", TrunkModel::one_segment);
@@ -87,24 +95,17 @@ void bind_reach(py::module_& m) {
   m.def(
       "predict_reach",
       [](const ReachModel& model, const Eigen::Vector3d& target, const ReachOptions& options) {
-        ReachResult r;
-        {
-          // Safe: reads only C++ objects the caller keeps alive; no Python object is touched.
-          py::gil_scoped_release release;
-          r = predict_reach(model, target, options);
-        }
+        // Safe without the GIL: reads only C++ objects the caller keeps alive; no Python object is touched
+        // (but the Ctrl-C poll, which takes the GIL).
+        const ReachResult r = without_gil([&] { return predict_reach(model, target, options); });
         return result_dict(r);
       },
       py::arg("model"), py::arg("target"), py::arg("options"));
   m.def(
       "predict_reaches",
       [](const ReachModel& model, const Eigen::MatrixXd& targets, const ReachOptions& options, int threads) {
-        std::vector<ReachResult> rs;
-        {
-          // Safe as above; the threads share the model and options read-only.
-          py::gil_scoped_release release;
-          rs = predict_reaches(model, targets, options, threads);
-        }
+        // Safe as above; the threads share the model and options read-only.
+        const std::vector<ReachResult> rs = without_gil([&] { return predict_reaches(model, targets, options, threads); });
         py::list out;
         for (const auto& r : rs) out.append(result_dict(r));
         return out;
@@ -115,8 +116,7 @@ void bind_reach(py::module_& m) {
       [](const ReachModel& model, const Eigen::MatrixXd& directions, const ReachOptions& options, int threads,
          double resolution) {
         // Safe as above.
-        py::gil_scoped_release release;
-        return reach_envelope(model, directions, options, threads, resolution);
+        return without_gil([&] { return reach_envelope(model, directions, options, threads, resolution); });
       },
       py::arg("model"), py::arg("directions"), py::arg("options"), py::arg("threads"), py::arg("resolution"));
 }

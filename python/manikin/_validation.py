@@ -8,10 +8,27 @@ import numpy as np
 
 
 def real_number(value, name: str) -> float:
-    """``value`` as a float; TypeError unless it is a real number (bool excluded)."""
+    """``value`` as a float; TypeError unless it is a real number (bool excluded), ValueError for an
+    integer too large for a double (``10**400``)."""
     if isinstance(value, bool) or not isinstance(value, numbers.Real):
         raise TypeError(f"{name} must be a real number, not {type(value).__name__} ({value!r})")
-    return float(value)
+    try:
+        return float(value)
+    except OverflowError:
+        raise ValueError(f"{name} is an integer of {len(str(abs(int(value))))} digits; it is too large for a "
+                         "double") from None
+
+
+def integer(value, name: str, lo: int, hi: int) -> int:
+    """``value`` as an int in [lo, hi]; TypeError unless it is an integer (bool excluded), ValueError
+    naming the bounds otherwise. Every count the native core takes has such a documented upper bound."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, not {type(value).__name__} ({value!r})")
+    v = int(value)
+    if not lo <= v <= hi:
+        shown = str(v) if abs(v) < 10**30 else f"an integer of {len(str(abs(v)))} digits"
+        raise ValueError(f"{name} is {shown}; it must be in [{lo}, {hi}]")
+    return v
 
 
 def float_array(value, name: str) -> np.ndarray:

@@ -179,7 +179,7 @@ def _resolve(source: TableLike, reference_mass=None, reference_stature=None):
         s = os.fspath(source)
         if isinstance(source, str) and s in names():
             native, _ = _read(_data_dir() / f"{s}.csv", f"{s}.csv")
-        elif s.endswith(".csv") or os.path.sep in s:
+        elif s.lower().endswith(".csv"):  # a user's file: only .csv, never any path (its text is quoted in errors)
             from pathlib import Path
 
             if not Path(s).is_file():
@@ -187,7 +187,8 @@ def _resolve(source: TableLike, reference_mass=None, reference_stature=None):
             native, _ = _read(Path(s), s)
         else:
             raise ValueError(
-                f"unknown anthropometric table {s!r}; the shipped tables are: {', '.join(names())}"
+                f"unknown anthropometric table {s!r}; the shipped tables are: {', '.join(names())} "
+                "(or give the path of a .csv file)"
             )
         if reference_mass is not None:
             native.reference_mass = real_number(reference_mass, "reference_mass")
@@ -249,12 +250,15 @@ def segments(
 def foot_geometry(name: str = "dendamrongvit2002") -> dict[str, float]:
     """Foot geometry of a table that has one (metres): ``dendamrongvit2002``'s Table 4.3 (after Pheasant
     1986 and Kerk 1992), with the Ankle-Ball misprint fixed (see the CSV's notes)."""
-    path = _data_dir() / f"{name}_foot.csv"
-    if not path.is_file():
-        with_feet = sorted(
-            p.name[: -len("_foot.csv")] for p in _data_dir().iterdir() if p.name.endswith("_foot.csv")
-        )
+    if not isinstance(name, str):
+        raise TypeError(f"name must be a str, not {type(name).__name__}")
+    with_feet = sorted(
+        p.name[: -len("_foot.csv")] for p in _data_dir().iterdir() if p.name.endswith("_foot.csv")
+    )
+    # Only a shipped name is looked up: a name is never turned into a path of its own.
+    if name not in with_feet:
         raise ValueError(f"table {name!r} has no foot geometry; tables with one: {', '.join(with_feet)}")
+    path = _data_dir() / f"{name}_foot.csv"
     out = {}
     for line in path.read_text(encoding="utf-8").splitlines():
         if not line or line.startswith("#") or line.startswith("quantity,"):

@@ -41,10 +41,32 @@ def _body(args) -> int:
     return 0
 
 
+class _UsageError(ValueError):
+    """A user error found before any work (exit 2, one line)."""
+
+
+def _check_writable_file(path: str, what: str) -> None:
+    """Refuses, before any work, an output file whose directory is missing or which is a directory."""
+    import os
+    from pathlib import Path
+
+    p = Path(path)
+    if p.is_dir():
+        raise _UsageError(f"{what} {path!r} is a directory; give a file name")
+    parent = p.parent if str(p.parent) else Path(".")
+    if not parent.is_dir():
+        raise _UsageError(f"{what} {path!r}: the directory {str(parent)!r} does not exist")
+    if not os.access(parent, os.W_OK):
+        raise _UsageError(f"{what} {path!r}: the directory {str(parent)!r} is not writable")
+
+
 def _demo(args) -> int:
     import math
 
     from . import posture as mp
+
+    if args.png:
+        _check_writable_file(args.png, "--png")
 
     try:
         from tqdm import tqdm
@@ -108,6 +130,8 @@ def _study(args) -> int:
 
     s = ms.load(args.config)
     output = args.output or str(Path(args.config).with_name(Path(args.config).stem + "-results"))
+    if Path(output).exists() and not Path(output).is_dir():
+        raise _UsageError(f"--output {output!r} exists and is not a directory")
     client = None
     if args.dask and args.scheduler_address:
         from dask.distributed import Client
@@ -162,6 +186,13 @@ def main(argv=None) -> int:
     except (ValueError, TypeError) as exc:
         print(f"manikin: error: {exc}", file=sys.stderr)
         return 2
+    except OSError as exc:  # a file or directory the user named cannot be read or written
+        where = f": {exc.filename}" if exc.filename else ""
+        print(f"manikin: error: {exc.strerror or exc}{where}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("manikin: interrupted", file=sys.stderr)
+        return 130
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -21,7 +21,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core, anthropometry
-from ._validation import check_finite, float_array, real_number
+from ._validation import check_finite, float_array, integer, real_number
 
 __all__ = [
     "JOINTS",
@@ -39,6 +39,7 @@ __all__ = [
 JOINTS = tuple(_core.reach_joint_names)
 #: The chain's points, in order.
 POINTS = tuple(_core.reach_point_names)
+_LIMITS = _core.reach_limits
 _TRUNK = {"two-segment": _core.TrunkModel.two_segment, "one-segment": _core.TrunkModel.one_segment}
 _HANDS = ("right", "left")
 # Half the biacromial breadth as a fraction of stature: Pheasant & Haslegrave (2006), Bodyspace, British
@@ -249,10 +250,9 @@ def _ranges(ranges, weights, centres=None):
 def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step, trunk_relations, ranges,
              weights, motion_weights=None, centres=None):
     o = _core.ReachOptions()
-    if isinstance(steps, bool) or not isinstance(steps, (int, np.integer)):
-        raise TypeError(f"steps must be an integer, not {type(steps).__name__}")
-    o.steps = int(steps)
-    o.max_iterations = int(max_iterations)
+    # The native core's documented bounds (predict_reach.hpp).
+    o.steps = integer(steps, "steps", 1, _LIMITS["steps"])
+    o.max_iterations = integer(max_iterations, "max_iterations", 1, _LIMITS["max_iterations"])
     o.tolerance = real_number(tolerance, "tolerance")
     o.reach_tolerance = real_number(reach_tolerance, "reach_tolerance")
     o.nullspace_gain = real_number(nullspace_gain, "nullspace_gain")
@@ -338,8 +338,7 @@ def predict(
     """
     if not isinstance(body, ReachBody):
         raise TypeError(f"body must be a manikin.reach.ReachBody, not {type(body).__name__}")
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"threads is {threads!r}; expected an integer >= 1")
+    threads = integer(threads, "threads", 1, _core.max_threads)
     targets, single, mirror = _targets(target, hand)
     model = body._native(trunk)
     options = _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step,
@@ -381,9 +380,12 @@ def envelope(
             ranges[j] = (start[JOINTS.index(j)], start[JOINTS.index(j)])
         relations = False
     options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges, weights, motion_weights)
-    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
-        raise ValueError(f"threads is {threads!r}; expected an integer >= 1")
-    return np.asarray(_core.reach_envelope(model, d, options, int(threads), real_number(resolution, "resolution")))
+    threads = integer(threads, "threads", 1, _core.max_threads)
+    resolution = real_number(resolution, "resolution")
+    if not (math.isfinite(resolution) and resolution >= _LIMITS["min_envelope_resolution"]):
+        raise ValueError(f"resolution is {resolution} m; it must be finite and >= "
+                         f"{_LIMITS['min_envelope_resolution']:g} m")
+    return np.asarray(_core.reach_envelope(model, d, options, threads, resolution))
 
 
 def trunk_comparison(body: ReachBody, flexion_deg=0.0, bending_deg=0.0):
@@ -399,8 +401,11 @@ def trunk_comparison(body: ReachBody, flexion_deg=0.0, bending_deg=0.0):
 
     f, b = np.broadcast_arrays(float_array(flexion_deg, "flexion_deg"), float_array(bending_deg, "bending_deg"))
     f, b = np.atleast_1d(f).astype(float).ravel(), np.atleast_1d(b).astype(float).ravel()
+    if f.size == 0:
+        raise ValueError("flexion_deg and bending_deg are empty; give at least one trunk angle")
     check_finite(f, "flexion_deg")
     check_finite(b, "bending_deg")
+    body._native("two-segment")  # the same checks of the link lengths as predict's (finite, human-sized)
     lp, lt = real_number(body.pelvis, "pelvis"), real_number(body.lumbar_thoracic, "lumbar_thoracic")
 
     def direction(flex, bend):  # eqs (4)-(5) inverted: the unit vector with these angles from the vertical

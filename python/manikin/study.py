@@ -47,12 +47,26 @@ from typing import Optional
 
 import numpy as np
 
-__all__ = ["ConfigError", "Population", "Study", "Subject", "distribution", "heatmap", "load", "postures", "run"]
+__all__ = [
+    "ConfigError", "OutputError", "Population", "Study", "Subject", "distribution", "heatmap", "load", "postures",
+    "run",
+]
 
 _POSTURE_AXES = {"hand_height", "load", "load_direction_deg", "hand_distance"}
 _REACH_AXES = {"distance", "distance_arm", "height", "azimuth_deg"}
 _OUTPUTS = {"posture": ("angles", "moments", "balance", "solver"), "reach": ("angles", "points", "trunk", "solver")}
-_STUDY_KEYS = {"kind", "seed", "starts", "outputs", "chunk_size", "name", "hand", "trunk", "steps", "table"}
+_STUDY_KEYS = {"kind", "seed", "starts", "outputs", "chunk_size", "name", "hand", "trunk", "steps", "max_rows"}
+# Options a study sets itself, with the reason.
+_STUDY_OWNS = {"seed": "use the study's seed", "threads": "pass threads to run()", "body": "bodies come from "
+               "the population", "target": "targets come from the task grid", "warm_start": "chunks are solved "
+               "independently"}
+# Limits (documented in docs/reliability.md): a study file's size, a chunk's tasks, the default rows.
+_MAX_CONFIG_BYTES = 1 << 20
+_MAX_CHUNK = 100_000
+_DEFAULT_MAX_ROWS = 10_000_000
+# A subject's stature (m) and mass (kg) must lie here: wide enough for any adult, narrow enough to catch a
+# value in the wrong unit (mm, g) before any work.
+_PLAUSIBLE = {"stature": (0.5, 3.0), "mass": (10.0, 500.0)}
 _POP_KEYS = {"table", "n", "subjects", "male", "female"}
 _SEX_KEYS = {"stature", "mass", "correlation"}
 
@@ -114,7 +128,10 @@ class Population:
 class Study:
     """A task grid (axis → values; every combination) over a population. ``kind``: "posture" or "reach";
     ``options``: keyword arguments for :func:`manikin.posture.predict` (e.g. ``starts``) or
-    :func:`manikin.reach.predict` (``hand``, ``trunk``, ``steps``); ``outputs``: column groups."""
+    :func:`manikin.reach.predict` (``hand``, ``trunk``, ``steps``, ...; all honoured, unknown ones refused;
+    ``seed`` and ``threads`` are the study's); ``outputs``: column groups. ``max_rows``: the most subject ×
+    task rows the study may have (10⁷ by default; raise it for a larger study). Everything is validated
+    when the study is made, every task as :class:`manikin.posture.Task` does, before any work."""
 
     kind: str
     tasks: Mapping
@@ -124,6 +141,7 @@ class Study:
     outputs: Optional[Sequence[str]] = None
     chunk_size: int = 64
     name: str = "study"
+    max_rows: int = _DEFAULT_MAX_ROWS
 
     def __post_init__(self):
         _validate(self, _CONFIG.get() or {})
@@ -168,74 +186,221 @@ def _real(value, label, text, section, path, positive=False, line_key=None):
     key = line_key or label.split(".")[-1]  # the key as written on its line
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         _fail(f"{label} must be a number, not {type(value).__name__} ({value!r})", text, key, section, path)
-    v = float(value)
+    try:
+        v = float(value)
+    except OverflowError:
+        v = math.inf
     if not math.isfinite(v) or (positive and v <= 0):
         _fail(f"{label} is {value!r}; it must be {'> 0' if positive else 'finite'}", text, key, section, path)
     return v
 
 
+def _int(value, label, lo, hi, text, section, path, line_key=None):
+    key = line_key or label.split(".")[-1]
+    if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
+        shown = repr(value) if not isinstance(value, int) or abs(value) < 10**30 else "a huge integer"
+        _fail(f"{label} is {shown}; expected an integer in [{lo}, {hi}]", text, key, section, path)
+    return value
+
+
+def _text(value, label, text, section, path, line_key=None):
+    if not isinstance(value, str):
+        _fail(f"{label} must be a string, not {type(value).__name__} ({value!r})", text,
+              line_key or label.split(".")[-1], section, path)
+    return value
+
+
+def _subject_count(pop) -> int:
+    return len(pop.subjects) if pop.subjects else pop.n * len(pop.distributions)
+
+
 def _validate(study: Study, ctx):
+    """Every check a study needs, before any work: types, sizes, the tasks as the public API checks them
+    and the options of :func:`manikin.posture.predict` / :func:`manikin.reach.predict`."""
     text, path = ctx.get("text"), ctx.get("path")
-    if study.kind not in _OUTPUTS:
-        _fail(f"kind is {study.kind!r}; expected 'posture' or 'reach'", text, "kind", "study", path)
-    allowed = _POSTURE_AXES if study.kind == "posture" else _REACH_AXES
+    kind = _text(study.kind, "kind", text, "study", path)
+    if kind not in _OUTPUTS:
+        _fail(f"kind is {kind!r}; expected 'posture' or 'reach'", text, "kind", "study", path)
+    _text(study.name, "name", text, "study", path)
+    max_rows = _int(study.max_rows, "max_rows", 1, 2**40, text, "study", path)
+    allowed = _POSTURE_AXES if kind == "posture" else _REACH_AXES
     if not isinstance(study.tasks, Mapping) or not study.tasks:
         _fail("tasks is empty; give at least one axis with values", text, "tasks", None, path)
+    size = 1
     for axis, values in study.tasks.items():
-        if axis not in allowed:
-            _fail(f"tasks has the unknown axis {axis!r}; a {study.kind} study takes {sorted(allowed)}", text, axis,
+        if not isinstance(axis, str) or axis not in allowed:
+            _fail(f"tasks has the unknown axis {axis!r}; a {kind} study takes {sorted(allowed)}", text, str(axis),
                   "tasks", path)
         if not isinstance(values, (list, tuple)) or len(values) == 0:
             _fail(f"tasks.{axis} must be a non-empty list of values", text, axis, "tasks", path)
+        size *= len(values)
+        if size > max_rows:
+            _fail(f"the task grid has more than {max_rows} tasks (max_rows; raise it to run a larger study)", text,
+                  axis, "tasks", path)
         for v in values:
             _real(v, f"tasks.{axis}", text, "tasks", path)
-    if study.kind == "posture" and "hand_height" not in study.tasks:
+    if kind == "posture" and "hand_height" not in study.tasks:
         _fail("a posture study needs tasks.hand_height", text, "tasks", None, path)
-    if study.kind == "reach":
+    if kind == "reach":
         if ("distance" in study.tasks) == ("distance_arm" in study.tasks):
             _fail("a reach study needs exactly one of tasks.distance and tasks.distance_arm", text, "tasks", None,
                   path)
         if "height" not in study.tasks:
             _fail("a reach study needs tasks.height (m above the hip joint)", text, "tasks", None, path)
-    if isinstance(study.seed, bool) or not isinstance(study.seed, int) or study.seed < 0:
-        _fail(f"seed is {study.seed!r}; expected an integer >= 0", text, "seed", "study", path)
-    if isinstance(study.chunk_size, bool) or not isinstance(study.chunk_size, int) or study.chunk_size < 1:
-        _fail(f"chunk_size is {study.chunk_size!r}; expected an integer >= 1", text, "chunk_size", "study", path)
+    _int(study.seed, "seed", 0, 2**63 - 1, text, "study", path)
+    _int(study.chunk_size, "chunk_size", 1, _MAX_CHUNK, text, "study", path)
     if study.outputs is not None:
+        if not isinstance(study.outputs, (list, tuple)):
+            _fail(f"outputs must be a list of names, not {type(study.outputs).__name__}", text, "outputs", "study",
+                  path)
         for o in study.outputs:
-            if o not in _OUTPUTS[study.kind]:
-                _fail(f"outputs has {o!r}; a {study.kind} study offers {list(_OUTPUTS[study.kind])}", text,
-                      "outputs", "study", path)
+            if not isinstance(o, str) or o not in _OUTPUTS[kind]:
+                _fail(f"outputs has {o!r}; a {kind} study offers {list(_OUTPUTS[kind])}", text, "outputs", "study",
+                      path)
     pop = study.population
     if not isinstance(pop, Population):
         raise ConfigError(f"population must be a manikin.study.Population, not {type(pop).__name__}")
+    _text(pop.table, "population.table", text, "population", path, line_key="table")
+    if pop.table != "deleva":
+        from . import anthropometry
+
+        if pop.table not in anthropometry.names():
+            _fail(f"population.table is {pop.table!r}; expected 'deleva' or one of {anthropometry.names()}", text,
+                  "table", "population", path)
+    _int(pop.n, "population.n", 0, max_rows, text, "population", path, line_key="n")
+    if not isinstance(pop.subjects, (list, tuple)) or not isinstance(pop.distributions, Mapping):
+        raise ConfigError("population.subjects must be a sequence and population.distributions a mapping")
     if not pop.subjects and (pop.n < 1 or not pop.distributions):
         _fail("the population is empty: give subjects, or n >= 1 and a distribution per sex", text, "population",
               None, path)
+    ids = set()
     for s in pop.subjects:
         if not isinstance(s, Subject):
             raise ConfigError(f"population.subjects holds {type(s).__name__}; expected manikin.study.Subject")
+        if not isinstance(s.id, str) or not s.id or s.id in ids:
+            _fail(f"subject id {s.id!r} must be a non-empty string, unique in the study", text, "id", None, path)
+        ids.add(s.id)
         if s.sex not in ("male", "female"):
             _fail(f"subject {s.id!r} has sex {s.sex!r}; expected 'male' or 'female'", text, "sex", None, path)
         for key in ("stature", "mass"):
             v = getattr(s, key)
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v <= 0:
-                _fail(f"subject {s.id!r} has {key} {v!r}; it must be a number > 0", text, key, None, path)
+            lo, hi = _PLAUSIBLE[key]
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not (lo <= v <= hi):
+                _fail(f"subject {s.id!r} has {key} {v!r}; it must be a number in [{lo}, {hi}] "
+                      f"({'m' if key == 'stature' else 'kg'})", text, key, None, path)
+        _text(s.table, f"subject {s.id!r} table", text, None, path, line_key="table")
     for sex, d in pop.distributions.items():
         section = f"population.{sex}"
         if sex not in ("male", "female"):
-            _fail(f"population has the unknown sex {sex!r}; expected 'male' or 'female'", text, sex, None, path)
+            _fail(f"population has the unknown sex {sex!r}; expected 'male' or 'female'", text, str(sex), None, path)
+        if not isinstance(d, Mapping):
+            _fail(f"{section} must be a table, not {type(d).__name__}", text, sex, None, path)
         for key in ("stature", "mass"):
             if key not in d:
                 _fail(f"{section}.{key} is missing", text, sex, None, path)
+            if not isinstance(d[key], (list, tuple)) or len(d[key]) != 2:
+                _fail(f"{section}.{key} must be (mean, sd)", text, key, section, path)
             mean, sd = d[key]
             mean = _real(mean, f"{section}.{key}.mean", text, section, path, positive=True, line_key=key)
-            _real(sd, f"{section}.{key}.sd", text, section, path, line_key=key)
-            if sd < 0:
-                _fail(f"{section}.{key}.sd is {sd}; it must be >= 0", text, key, section, path)
+            sd = _real(sd, f"{section}.{key}.sd", text, section, path, line_key=key)
+            lo, hi = _PLAUSIBLE[key]
+            if not lo <= mean <= hi:
+                _fail(f"{section}.{key}.mean is {mean}; it must be in [{lo}, {hi}] ({'m' if key == 'stature' else 'kg'})",
+                      text, key, section, path)
+            # Draws are truncated at 3 SD: with sd <= mean / 3 every draw is positive.
+            if not 0 <= sd <= mean / 3:
+                _fail(f"{section}.{key}.sd is {sd}; it must be in [0, mean / 3] (draws are truncated at 3 SD)", text,
+                      key, section, path)
         rho = _real(d.get("correlation", 0.0), f"{section}.correlation", text, section, path)
         if not -1 < rho < 1:
             _fail(f"{section}.correlation is {rho}; it must be in (-1, 1)", text, "correlation", section, path)
+    rows = _subject_count(pop) * size
+    if rows > max_rows:
+        _fail(f"the study has {rows} rows (subjects × tasks); at most max_rows = {max_rows} (raise it to run a "
+              "larger study)", text, "population", None, path)
+    _check_options(study, text, path)
+    _check_tasks(study, text, path)
+
+
+def _check_options(study, text, path):
+    """The options are keyword arguments of the public predict function (all honoured), less those the
+    study sets itself."""
+    import inspect
+
+    if not isinstance(study.options, Mapping):
+        _fail(f"options must be a mapping, not {type(study.options).__name__}", text, "options", None, path)
+    for key in study.options:
+        if key in _STUDY_OWNS:
+            _fail(f"options.{key} is set by the study itself ({_STUDY_OWNS[key]})", text, str(key), None, path)
+    if study.kind == "posture":
+        from .posture.predict import _prepare
+
+        allowed = set(inspect.signature(_prepare).parameters)
+        unknown = sorted(str(k) for k in study.options if k not in allowed)
+        if unknown:
+            _fail(f"options has the unknown keys {unknown}; a posture study takes {sorted(allowed)}", text,
+                  unknown[0], None, path)
+        try:
+            _prepare(**_posture_options(study))
+        except (ValueError, TypeError) as exc:
+            _fail(f"options: {exc}", text, "options", None, path)
+    else:
+        from . import reach as mr
+
+        allowed = set(inspect.signature(mr.predict).parameters) - {"body", "target", "threads"}
+        unknown = sorted(str(k) for k in study.options if k not in allowed)
+        if unknown:
+            _fail(f"options has the unknown keys {unknown}; a reach study takes {sorted(allowed)}", text,
+                  unknown[0], None, path)
+        try:  # one reach of the default body checks every value as the public API does
+            mr.predict(mr.ReachBody.from_anthropometry(), (0.2, 0.5, 0.3), **study.options)
+        except (ValueError, TypeError) as exc:
+            _fail(f"options: {exc}", text, "options", None, path)
+
+
+def _posture_options(study):
+    return {"starts": 10, **study.options, "seed": study.seed}
+
+
+def _posture_task(row):
+    """A grid row as a public :class:`manikin.posture.Task` (its validation included)."""
+    import manikin.posture as mp
+
+    f = float(getattr(row, "load", 0.0))
+    a = math.radians(float(getattr(row, "load_direction_deg", 0.0)))
+    hd = getattr(row, "hand_distance", None)
+    hd = None if hd is None or (isinstance(hd, float) and math.isnan(hd)) else float(hd)
+    return mp.Task(float(row.hand_height), (f * math.cos(a), f * math.sin(a)), hand_distance=hd)
+
+
+def _check_tasks(study, text, path):
+    if study.kind != "posture":
+        return
+    for row in study.task_table().itertuples():
+        try:
+            _posture_task(row)
+        except (ValueError, TypeError) as exc:
+            _fail(f"task {row.task} of the grid: {exc}", text, "tasks", None, path)
+
+
+def _read_config(path: Path) -> str:
+    """The text of a TOML file: a regular file of at most 1 MiB, UTF-8 (a byte-order mark allowed)."""
+    import stat
+
+    try:
+        st = path.stat()
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the study file ({exc.strerror})") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise ConfigError(f"{path}: not a regular file")
+    with open(path, "rb") as fh:
+        data = fh.read(_MAX_CONFIG_BYTES + 1)
+    if len(data) > _MAX_CONFIG_BYTES:
+        raise ConfigError(f"{path}: larger than {_MAX_CONFIG_BYTES} bytes; a study file is a few lines")
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise ConfigError(f"{path}: not UTF-8 text ({exc.reason} at byte {exc.start})") from None
 
 
 def load(path) -> Study:
@@ -245,14 +410,18 @@ def load(path) -> Study:
     except ImportError:  # Python < 3.11
         import tomli as tomllib
     path = Path(path)
-    text = path.read_text()
+    text = _read_config(path)
     try:
         cfg = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from None
     for key in cfg:
-        if key not in ("study", "tasks", "population"):
-            _fail(f"unknown section [{key}]; expected [study], [tasks] and [population]", text, key, None, path)
+        if key not in ("study", "tasks", "population", "options"):
+            _fail(f"unknown section [{key}]; expected [study], [tasks], [population] and [options]", text, key, None,
+                  path)
+    for key in ("study", "tasks", "population", "options"):
+        if key in cfg and not isinstance(cfg[key], dict):
+            _fail(f"{key} must be a table ([{key}]), not {type(cfg[key]).__name__}", text, key, None, path)
     st = cfg.get("study", {})
     for key in st:
         if key not in _STUDY_KEYS:
@@ -265,24 +434,33 @@ def load(path) -> Study:
         if key not in _POP_KEYS:
             _fail(f"population has the unknown key {key!r}; expected one of {sorted(_POP_KEYS)}", text, key,
                   "population", path)
-    table = pop.get("table", "deleva")
-    if not isinstance(table, str):
-        _fail(f"population.table must be a string, not {type(table).__name__}", text, "table", "population", path)
+    table = _text(pop.get("table", "deleva"), "population.table", text, "population", path, line_key="table")
     subjects = []
-    for i, s in enumerate(pop.get("subjects", [])):
+    listed = pop.get("subjects", [])
+    if not isinstance(listed, list):
+        _fail("population.subjects must be an array of tables ([[population.subjects]])", text, "subjects", None,
+              path)
+    for i, s in enumerate(listed):
+        if not isinstance(s, dict):
+            _fail(f"population.subjects[{i}] must be a table", text, "subjects", None, path)
         for key in s:
             if key not in ("id", "sex", "stature", "mass"):
                 _fail(f"population.subjects[{i}] has the unknown key {key!r}", text, key, "population.subjects", path)
         for key in ("sex", "stature", "mass"):
             if key not in s:
                 _fail(f"population.subjects[{i}] has no {key}", text, "subjects", None, path)
-        sex = s["sex"]
-        subjects.append(Subject(str(s.get("id", f"subject-{i:03d}")), sex, s["stature"], s["mass"],
-                                f"deleva_{sex}" if table == "deleva" else table))
+        sex = _text(s["sex"], f"population.subjects[{i}].sex", text, "population.subjects", path, line_key="sex")
+        sid = s.get("id", f"subject-{i:03d}")
+        if not isinstance(sid, str):
+            _fail(f"population.subjects[{i}].id must be a string, not {type(sid).__name__} ({sid!r}); quote it",
+                  text, "id", "population.subjects", path)
+        subjects.append(Subject(sid, sex, s["stature"], s["mass"], f"deleva_{sex}" if table == "deleva" else table))
     dists = {}
     for sex in ("male", "female"):
         if sex in pop:
             d = pop[sex]
+            if not isinstance(d, dict):
+                _fail(f"population.{sex} must be a table", text, sex, None, path)
             for key in d:
                 if key not in _SEX_KEYS:
                     _fail(f"population.{sex} has the unknown key {key!r}; expected {sorted(_SEX_KEYS)}", text, key,
@@ -301,11 +479,12 @@ def load(path) -> Study:
     if isinstance(n, bool) or not isinstance(n, int) or n < 0:
         _fail(f"population.n is {n!r}; expected an integer >= 0", text, "n", "population", path)
     kind = st.get("kind", "posture")
-    options = {}
+    options = dict(cfg.get("options", {}))
     if kind == "posture":
-        options["starts"] = st.get("starts", 10)
-        if isinstance(options["starts"], bool) or not isinstance(options["starts"], int) or options["starts"] < 1:
-            _fail(f"starts is {options['starts']!r}; expected an integer >= 1", text, "starts", "study", path)
+        if "starts" in st:
+            options["starts"] = st["starts"]
+        if "starts" in options:
+            _int(options["starts"], "starts", 1, 10**6, text, "study", path)
     else:
         for key in ("hand", "trunk", "steps"):
             if key in st:
@@ -314,7 +493,8 @@ def load(path) -> Study:
     try:
         study = Study(kind=kind, tasks=cfg.get("tasks", {}), population=Population(tuple(subjects), n, dists, table),
                       seed=st.get("seed", 0), options=options, outputs=st.get("outputs"),
-                      chunk_size=st.get("chunk_size", 64), name=st.get("name", path.stem))
+                      chunk_size=st.get("chunk_size", 64), name=st.get("name", path.stem),
+                      max_rows=st.get("max_rows", _DEFAULT_MAX_ROWS))
     finally:
         _CONFIG.reset(token)
     return study
@@ -322,34 +502,24 @@ def load(path) -> Study:
 
 # ---- computing one chunk ---------------------------------------------------------------------------------
 def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
-    """Solves one subject's block of posture tasks with the native batch call and builds the rows from the
-    raw results, vectorised (a study needs a few columns, not full PostureResult objects)."""
+    """Solves one subject's block of posture tasks through the public predict's preparation (every option
+    honoured, every task a validated :class:`~manikin.posture.Task`) and the native batch call, and builds
+    the rows from the stacked results (a study needs a few columns, not full PostureResult objects)."""
     import manikin.posture as mp
     from manikin import _core
-    from manikin.posture.predict import _options
+    from manikin.posture.predict import _prepare
 
     body = mp.WorkerBody.from_anthropometry(subject.table, mass=subject.mass, stature=subject.stature,
                                             foot="scaled")
-    native = []
-    for t in tasks.itertuples():
-        f = float(getattr(t, "load", 0.0))
-        a = math.radians(float(getattr(t, "load_direction_deg", 0.0)))
-        task = _core.PostureTask()
-        task.hand_height = float(t.hand_height)
-        task.load_r = task.load_l = np.array([f * math.cos(a), f * math.sin(a)])
-        hd = getattr(t, "hand_distance", None)
-        task.hand_distance = None if hd is None or (isinstance(hd, float) and math.isnan(hd)) else float(hd)
-        native.append(task)
-    options, _ = _options(None, None, 0.5, False, (), 9.81)
-    solver = _core.SolverOptions()
-    solver.starts = int(study.options.get("starts", 10))
-    solver.seed = int(study.seed)
+    native = [_posture_task(t)._native() for t in tasks.itertuples()]
+    options, solver, _ = _prepare(**_posture_options(study))
     raw = _core.predict_postures_table(body._native(), native, options, solver, int(threads))
     groups = study.outputs or _OUTPUTS["posture"]
     moments = np.asarray(raw["moment"])
     peak = np.abs(moments).argmax(axis=1)
     cols = {
         "success": np.asarray(raw["success"], dtype=bool),
+        "time_limited": np.asarray(raw["time_limited"], dtype=bool),
         "reason": list(raw["reason"]),
         "objective": np.asarray(raw["objective"]),
         "peak_joint": [mp.JOINTS[i] for i in peak],
@@ -381,8 +551,7 @@ def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
         d = float(t.distance) if hasattr(t, "distance") else float(t.distance_arm) * body.arm_length
         a = math.radians(float(getattr(t, "azimuth_deg", 0.0)))
         targets.append((shoulder_x + side * d * math.sin(a), d * math.cos(a), float(t.height)))
-    kw = {k: v for k, v in study.options.items() if k in ("hand", "trunk", "steps")}
-    results = mr.predict(body, np.array(targets), threads=threads, **kw)
+    results = mr.predict(body, np.array(targets), threads=threads, **study.options)
     groups = study.outputs or _OUTPUTS["reach"]
     rows = []
     for r in results:
@@ -417,7 +586,21 @@ def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
     return pd.concat([out, pd.DataFrame(rows)], axis=1)
 
 
-# ---- running ---------------------------------------------------------------------------------------------
+# ---- the output directory --------------------------------------------------------------------------------
+# study.json (the manifest): the study's fingerprint and hash, the columns and their dtypes, and each part's
+# chunk, file name, row count and SHA-256. study.lock: held (flock) by the one run writing the directory.
+# A part is written to a new temporary file (O_CREAT | O_EXCL | O_NOFOLLOW) inside the directory, entered
+# in the manifest (written atomically), then renamed into place: a part on disk that the manifest does not
+# list is never adopted (it is recomputed and replaced), a listed part whose checksum differs is refused.
+_MANIFEST = "study.json"
+_LOCK = "study.lock"
+_FORMAT = 1
+
+
+class OutputError(ValueError):
+    """The output directory cannot be used for this study (another study's, in use, or tampered with)."""
+
+
 def _parquet():
     try:
         import pyarrow  # noqa: F401
@@ -431,27 +614,180 @@ def _part_name(chunk, ext):
     return f"part-s{chunk[0]:05d}-b{chunk[1]:05d}.{ext}"
 
 
-def _write(df, directory: Path, chunk):
-    ext = "parquet" if _parquet() else "csv"
-    final = directory / _part_name(chunk, ext)
-    tmp = directory / (final.name + f".tmp{os.getpid()}")
-    if ext == "parquet":
-        df.to_parquet(tmp, index=False)
-    else:
-        df.to_csv(tmp, index=False, float_format="%.17g")  # round-trips every double
-    os.replace(tmp, final)  # atomic: a part is either complete or absent
+def _sha256(path: Path) -> str:
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for block in iter(lambda: fh.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
-def _read(directory: Path):
-    import pandas as pd
+def _new_file(directory: Path, prefix: str):
+    """A new file inside ``directory`` that no one else has (never through a link): (path, binary file)."""
+    import secrets
 
-    parts = sorted(directory.glob("part-*.parquet")) + sorted(directory.glob("part-*.csv"))
-    frames = [pd.read_parquet(p) if p.suffix == ".parquet" else pd.read_csv(p, keep_default_na=False) for p in parts]
-    if not frames:
-        return None
-    return frames
+    flags = os.O_WRONLY | os.O_CREAT | os.O_EXCL | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_BINARY", 0)
+    for _ in range(100):
+        path = directory / f".{prefix}.{os.getpid()}.{secrets.token_hex(8)}.tmp"
+        try:
+            fd = os.open(path, flags, 0o644)
+        except FileExistsError:
+            continue
+        return path, os.fdopen(fd, "wb")
+    raise OutputError(f"cannot create a temporary file in {directory}")
 
 
+class _Output:
+    """The locked output directory of one run (see above)."""
+
+    def __init__(self, directory: Path, fingerprint: str):
+        import hashlib
+        import json
+
+        self.directory = directory
+        if directory.exists() and not directory.is_dir():
+            raise OutputError(f"output {directory} exists and is not a directory")
+        directory.mkdir(parents=True, exist_ok=True)
+        self.digest = hashlib.sha256(fingerprint.encode()).hexdigest()
+        self._lock = self._acquire()
+        try:
+            path = directory / _MANIFEST
+            if path.is_symlink():
+                raise OutputError(f"{path} is a symbolic link; refusing it")
+            if path.exists():
+                try:
+                    m = json.loads(path.read_text(encoding="utf-8"))
+                    ok = isinstance(m, dict) and m.get("format") == _FORMAT and isinstance(m.get("parts"), dict)
+                except (OSError, ValueError):
+                    ok = False
+                if not ok:
+                    raise OutputError(f"{path} is not a manikin study manifest; choose another directory")
+                if m.get("study_hash") != self.digest:
+                    raise OutputError(f"output {directory} holds the results of another study; choose another "
+                                      "directory")
+                self.manifest = m
+            else:
+                foreign = sorted(p.name for p in directory.iterdir() if p.name != _LOCK)
+                if foreign:
+                    raise OutputError(f"output {directory} is not empty and holds no study manifest ({foreign[:3]} "
+                                      "...); nothing in it is adopted: choose an empty or new directory")
+                self.manifest = {"format": _FORMAT, "study_hash": self.digest, "fingerprint": fingerprint,
+                                 "columns": None, "parts": {}}
+                self._save()
+        except BaseException:
+            self.close()
+            raise
+
+    def _acquire(self):
+        fd = os.open(self.directory / _LOCK, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+        try:
+            import fcntl
+
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except ImportError:  # no flock (Windows): the directory is not guarded against a second writer
+            pass
+        except OSError:
+            os.close(fd)
+            raise OutputError(f"output {self.directory} is being written by another run; wait for it or choose "
+                              "another directory") from None
+        return fd
+
+    def close(self):
+        if self._lock is not None:
+            os.close(self._lock)  # releases the flock
+            self._lock = None
+
+    def _save(self):
+        import json
+
+        tmp, fh = _new_file(self.directory, "manifest")
+        with fh:
+            fh.write(json.dumps(self.manifest, indent=1, sort_keys=True).encode())
+        os.replace(tmp, self.directory / _MANIFEST)
+
+    def done(self):
+        """The chunks whose parts are listed, present and intact; a listed part that is missing is dropped
+        (to be recomputed), one that was altered is refused."""
+        out = set()
+        for name, e in list(self.manifest["parts"].items()):
+            p = self.directory / name
+            if not p.exists() and not p.is_symlink():
+                del self.manifest["parts"][name]
+                continue
+            if p.is_symlink() or not p.is_file() or _sha256(p) != e["sha256"]:
+                raise OutputError(f"part {p} differs from the one the manifest records (checksum); the directory "
+                                  "has been altered: delete the part to recompute it, or choose another directory")
+            out.add(tuple(e["chunk"]))
+        return out
+
+    def write(self, df, chunk):
+        ext = "parquet" if _parquet() else "csv"
+        name = _part_name(chunk, ext)
+        columns = [[c, str(t)] for c, t in df.dtypes.items()]
+        if self.manifest["columns"] is None:
+            self.manifest["columns"] = columns
+        tmp, fh = _new_file(self.directory, name)
+        try:
+            with fh:
+                if ext == "parquet":
+                    df.to_parquet(fh, index=False)
+                else:
+                    fh.write(df.to_csv(index=False, float_format="%.17g", na_rep="nan").encode())  # doubles round-trip
+            self.manifest["parts"][name] = {"chunk": list(chunk), "rows": len(df), "sha256": _sha256(tmp)}
+            for other in ("parquet", "csv"):  # a chunk has one part
+                if other != ext:
+                    self.manifest["parts"].pop(_part_name(chunk, other), None)
+            self._save()  # listed first: a kill before the rename leaves a listed part missing, recomputed
+            os.replace(tmp, self.directory / name)
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+
+    def read(self, chunks):
+        """The listed parts in chunk order, each checked against its row count and the recorded dtypes."""
+        import pandas as pd
+
+        by_chunk = {tuple(e["chunk"]): (n, e) for n, e in self.manifest["parts"].items()}
+        dtypes = dict(self.manifest["columns"] or [])
+        frames = []
+        for c in chunks:
+            if c not in by_chunk:
+                continue
+            name, e = by_chunk[c]
+            p = self.directory / name
+            if _sha256(p) != e["sha256"]:
+                raise OutputError(f"part {p} changed while the study ran (checksum)")
+            if p.suffix == ".parquet":
+                df = pd.read_parquet(p)
+            else:
+                df = pd.read_csv(p, dtype=str, keep_default_na=False, na_filter=False)
+                df = _restore(df, dtypes)
+            if len(df) != e["rows"]:
+                raise OutputError(f"part {p} has {len(df)} rows; the manifest records {e['rows']}")
+            frames.append(df)
+        return frames
+
+
+def _restore(df, dtypes):
+    """A CSV part read as text, converted to the dtypes the manifest recorded (so that "007" stays a string
+    and every double is the one written)."""
+    for col, dtype in dtypes.items():
+        if col not in df:
+            continue
+        if dtype == "bool":
+            df[col] = df[col].map({"True": True, "False": False}).astype(bool)
+        elif dtype.startswith(("float", "int", "uint")):
+            df[col] = df[col].astype(dtype)
+        elif dtype == "object":
+            df[col] = df[col].astype(object)
+        else:
+            df[col] = df[col].astype(dtype)
+    return df
+
+
+# ---- running ---------------------------------------------------------------------------------------------
 def run(
     study,
     *,
@@ -463,16 +799,17 @@ def run(
 ):
     """Runs ``study`` (a :class:`Study` or a TOML path) and returns the DataFrame (one row per subject ×
     task, sorted by subject then task). With ``output`` (a directory), each chunk is written as soon as it
-    is done and a run started again skips the chunks already there. ``threads``: chunks solved at once
-    (local; the GIL is released in the native solves). ``scheduler="dask"``: the chunks run on ``client``
-    (a ``dask.distributed.Client``; by default one on a new ``LocalCluster``), one thread each; the results
+    is done and a run started again skips the chunks already there (see the manifest above: one writer at a
+    time, nothing adopted that the manifest does not list). ``threads``: chunks solved at once (local; the
+    GIL is released in the native solves). ``scheduler="dask"``: the chunks run on ``client`` (a
+    ``dask.distributed.Client``; by default one on a new ``LocalCluster``), one thread each; the results
     are bit-for-bit those of the local run."""
     import pandas as pd
 
     if not isinstance(study, Study):
         study = load(study)
-    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
-        raise ValueError(f"threads is {threads!r}; expected an integer >= 1")
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 256:
+        raise ValueError(f"threads is {threads!r}; expected an integer in [1, 256]")
     if scheduler not in ("local", "dask"):
         raise ValueError(f"scheduler is {scheduler!r}; expected 'local' or 'dask'")
     subjects = study.population.draw(study.seed)
@@ -480,82 +817,81 @@ def run(
     n_tasks = len(grid)
     blocks = -(-n_tasks // study.chunk_size)
     chunks = [(s, b) for s in range(len(subjects)) for b in range(blocks)]
-    directory = None if output is None else Path(output)
-    done = set()
-    if directory is not None:
-        directory.mkdir(parents=True, exist_ok=True)
-        manifest = directory / "study.txt"
+    out = None
+    if output is not None:
         fingerprint = repr((study, [dataclasses.astuple(s) for s in subjects]))
-        if manifest.exists() and manifest.read_text() != fingerprint:
-            raise ValueError(f"output {directory} holds the results of another study; choose another directory")
-        manifest.write_text(fingerprint)
-        for p in itertools.chain(directory.glob("part-*.parquet"), directory.glob("part-*.csv")):
-            m = re.match(r"part-s(\d+)-b(\d+)\.", p.name)
-            if m:
-                done.add((int(m.group(1)), int(m.group(2))))
-    todo = [c for c in chunks if c not in done]
-    memory = {}
-
-    def sizes(c):
-        return min(study.chunk_size, n_tasks - c[1] * study.chunk_size)
-
-    def block(c):
-        return grid.iloc[c[1] * study.chunk_size : (c[1] + 1) * study.chunk_size]
-
-    bar = _progress(progress, total=len(subjects) * n_tasks,
-                    initial=sum(sizes(c) for c in chunks if c in done), desc=study.name)
+        out = _Output(Path(output), fingerprint)
     try:
-        if scheduler == "local" and threads == 1:
-            for c in todo:
-                _keep(_chunk(study, subjects[c[0]], block(c), 1), c, directory, memory)
-                bar.update(sizes(c))
-        elif scheduler == "local":
-            # Chunks on `threads` Python threads, one native thread each: the native solves release the GIL,
-            # so one chunk's Python work (tasks in, rows out) overlaps the others' solves. Each chunk is a
-            # pure function of its inputs: the results do not depend on the order they finish in.
-            from concurrent.futures import ThreadPoolExecutor, as_completed
+        done = out.done() if out is not None else set()
+        todo = [c for c in chunks if c not in done]
+        memory = {}
 
-            with ThreadPoolExecutor(max_workers=threads) as pool:
-                futures = {pool.submit(_chunk, study, subjects[c[0]], block(c), 1): c for c in todo}
-                for fut in as_completed(futures):
-                    c = futures[fut]
-                    _keep(fut.result(), c, directory, memory)
+        def keep(df, c):
+            if out is None:
+                memory[c] = df
+            else:
+                out.write(df, c)
+
+        def sizes(c):
+            return min(study.chunk_size, n_tasks - c[1] * study.chunk_size)
+
+        def block(c):
+            return grid.iloc[c[1] * study.chunk_size : (c[1] + 1) * study.chunk_size]
+
+        bar = _progress(progress, total=len(subjects) * n_tasks,
+                        initial=sum(sizes(c) for c in chunks if c in done), desc=study.name)
+        try:
+            if scheduler == "local" and threads == 1:
+                for c in todo:
+                    keep(_chunk(study, subjects[c[0]], block(c), 1), c)
                     bar.update(sizes(c))
-        else:
-            own = client is None
-            if own:
-                from dask.distributed import Client, LocalCluster
+            elif scheduler == "local":
+                # Chunks on `threads` Python threads, one native thread each: the native solves release the
+                # GIL, so one chunk's Python work (tasks in, rows out) overlaps the others' solves. Each chunk
+                # is a pure function of its inputs: the results do not depend on the order they finish in.
+                from concurrent.futures import ThreadPoolExecutor, as_completed
 
-                client = Client(LocalCluster(n_workers=2, threads_per_worker=1, processes=True))
-            try:
-                from dask.distributed import as_completed
-
-                futures = {client.submit(_chunk, study, subjects[c[0]], block(c), 1, pure=False): c for c in todo}
-                for fut in as_completed(futures):
-                    c = futures[fut]
-                    _keep(fut.result(), c, directory, memory)
-                    bar.update(sizes(c))
-            finally:
+                with ThreadPoolExecutor(max_workers=threads) as pool:
+                    futures = {pool.submit(_chunk, study, subjects[c[0]], block(c), 1): c for c in todo}
+                    try:
+                        for fut in as_completed(futures):
+                            c = futures[fut]
+                            keep(fut.result(), c)
+                            bar.update(sizes(c))
+                    except BaseException:
+                        for f in futures:
+                            f.cancel()
+                        raise
+            else:
+                own = client is None
                 if own:
-                    client.close()
+                    from dask.distributed import Client, LocalCluster
+
+                    client = Client(LocalCluster(n_workers=2, threads_per_worker=1, processes=True))
+                try:
+                    from dask.distributed import as_completed
+
+                    futures = {client.submit(_chunk, study, subjects[c[0]], block(c), 1, pure=False): c for c in todo}
+                    for fut in as_completed(futures):
+                        c = futures[fut]
+                        keep(fut.result(), c)
+                        bar.update(sizes(c))
+                finally:
+                    if own:
+                        client.close()
+        finally:
+            bar.close()
+        frames = out.read(chunks) if out is not None else [memory[c] for c in chunks if c in memory]
     finally:
-        bar.close()
-    frames = [memory[c] for c in chunks if c in memory]
-    if directory is not None:
-        frames = _read(directory) or []
+        if out is not None:
+            out.close()
     if not frames:
         return pd.DataFrame()
-    out = pd.concat(frames, ignore_index=True)
+    result = pd.concat(frames, ignore_index=True)
     order = {s.id: i for i, s in enumerate(subjects)}
-    out = out.sort_values(["subject", "task"], key=lambda col: col.map(order) if col.name == "subject" else col)
-    return out.reset_index(drop=True)
-
-
-def _keep(df, chunk, directory, memory):
-    if directory is None:
-        memory[chunk] = df
-    else:
-        _write(df, directory, chunk)
+    result = result.sort_values(["subject", "task"], kind="stable",
+                                key=lambda col: col.map(order) if col.name == "subject" else col)
+    return result.reset_index(drop=True)
 
 
 class _NoBar:

@@ -249,10 +249,12 @@ double PostureProblem::custom_term(std::size_t k, const Eigen::VectorXd& x, Eige
   const auto& c = options_.criteria.custom[k];
   const PostureState state{x, statics_, deriv_};
   grad.setZero();
+  if (!want_derivatives_) return c.term(state, empty_);
   if (c.has_gradient) return c.term(state, grad);
   const double value = c.term(state, empty_);
   constexpr double h = 1e-6;
   for (Index i = 0; i < n_; ++i) {
+    check_deadline();
     const double fp = c.term(perturbed(x, i, h), empty_);
     const double fm = c.term(perturbed(x, i, -h), empty_);
     grad[i] = (fp - fm) / (2 * h);
@@ -263,6 +265,11 @@ double PostureProblem::custom_term(std::size_t k, const Eigen::VectorXd& x, Eige
 void PostureProblem::custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x,
                                        Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> jacobian) {
   const PostureState state{x, statics_, deriv_};
+  if (!want_derivatives_) {
+    jacobian.setZero();
+    c.function(state, values, empty_matrix_);
+    return;
+  }
   if (c.has_jacobian) {
     c.function(state, values, jacobian);
     return;
@@ -272,16 +279,34 @@ void PostureProblem::custom_constraint(const CustomConstraint& c, const Eigen::V
   fd_minus_.resize(c.size);
   constexpr double h = 1e-6;
   for (Index i = 0; i < n_; ++i) {
+    check_deadline();
     c.function(perturbed(x, i, h), fd_plus_, empty_matrix_);
     c.function(perturbed(x, i, -h), fd_minus_, empty_matrix_);
     jacobian.col(i) = (fd_plus_ - fd_minus_) / (2 * h);
   }
 }
 
+void PostureProblem::check_deadline() const {
+  if (deadline_ != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= deadline_)
+    throw DeadlineReached();
+}
+
+void PostureProblem::evaluate_values(const Eigen::VectorXd& x) {
+  want_derivatives_ = false;
+  try {
+    evaluate(x);
+  } catch (...) {
+    want_derivatives_ = true;
+    throw;
+  }
+  want_derivatives_ = true;
+}
+
 void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   if (x.size() != n_)
     throw InvalidArgument("x has " + std::to_string(x.size()) + " entries; the problem has " + std::to_string(n_));
-  if (evaluated_ && x == x_last_) return;
+  if (evaluated_ && x == x_last_ && (with_derivatives_ || !want_derivatives_)) return;
+  check_deadline();
   for (Index i = 0; i < n_; ++i)
     if (!std::isfinite(x[i])) throw InvalidArgument("x[" + std::to_string(i) + "] is " + format_number(x[i]));
   const auto& o = options_;
@@ -439,6 +464,8 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   }
   x_last_ = x;
   evaluated_ = true;
+  // Only custom parts skip their derivatives in evaluate_values(): without them, the evaluation is whole.
+  with_derivatives_ = want_derivatives_ || (o.criteria.custom.empty() && o.custom_constraints.empty());
 }
 
 double PostureProblem::max_violation() const {

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/interrupt.hpp"
 #include "manikin/core/parallel.hpp"
 
 namespace manikin::posture {
@@ -122,8 +123,13 @@ struct Callbacks {
   double scale = 1.0;  // the objective is handed to NLopt divided by this
   bool stop_on_broken = false;  // stop at an iterate that breaks a deferred row by more than deferred_margin
   bool deferred_broken = false;
+  bool timed_out = false;  // the problem's deadline (max_time) stopped the solve
 
   void at(const double* ys) {
+    // Ctrl-C is checked before every evaluation, and the problem checks its deadline (max_time) there
+    // and between the calls of a custom term's central differences, so that a slow (Python) term cannot
+    // carry a solve far past max_time.
+    check_interrupt();
     reduced.expand(ys, x);
     // SLSQP can step to a non-finite point from a degenerate subproblem: that ends this local solve (a
     // failed start), not the prediction.
@@ -145,6 +151,9 @@ struct Callbacks {
       return cb->problem.objective() / cb->scale;
     } catch (const nlopt::forced_stop&) {
       throw;
+    } catch (const DeadlineReached&) {
+      cb->timed_out = true;
+      throw nlopt::forced_stop();
     } catch (...) {
       cb->error = std::current_exception();
       throw nlopt::forced_stop();
@@ -166,6 +175,9 @@ struct Callbacks {
       }
     } catch (const nlopt::forced_stop&) {
       throw;
+    } catch (const DeadlineReached&) {
+      cb->timed_out = true;
+      throw nlopt::forced_stop();
     } catch (...) {
       cb->error = std::current_exception();
       throw nlopt::forced_stop();
@@ -196,6 +208,7 @@ struct LocalSolve {
   double objective = 0.0, violation = 0.0;
   nlopt::result status = nlopt::FAILURE;
   int evaluations = 0;
+  bool timed_out = false;  // the deadline stopped this solve before NLopt's own tests did
 };
 
 /// The automatic objective scale: the square of a tenth of the body's weight times its height, so that
@@ -211,7 +224,8 @@ double objective_scale(const PostureProblem& problem, const SolverOptions& so) {
 
 /// One NLopt run on the reduced problem from y (clamped into the bounds), y overwritten by the answer.
 nlopt::result run_nlopt(PostureProblem& problem, const Reduction& red, std::vector<double>& y, const SolverOptions& so,
-                        double time_left, int max_evaluations, int& evaluations, bool stop_on_broken, bool& broken) {
+                        Clock::time_point deadline, int max_evaluations, int& evaluations, bool stop_on_broken,
+                        bool& broken, bool& timed_out) {
   const unsigned n = static_cast<unsigned>(red.size());
   const nlopt::algorithm algo = so.algorithm == PostureAlgorithm::slsqp ? nlopt::LD_SLSQP : nlopt::AUGLAG;
   nlopt::opt opt(algo, n);
@@ -222,7 +236,8 @@ nlopt::result run_nlopt(PostureProblem& problem, const Reduction& red, std::vect
     local.set_maxeval(max_evaluations);
     opt.set_local_optimizer(local);
   }
-  Callbacks cb{problem, red, Eigen::VectorXd(problem.size()), nullptr, 0, objective_scale(problem, so), stop_on_broken, false};
+  Callbacks cb{problem, red, Eigen::VectorXd(problem.size()), nullptr, 0, objective_scale(problem, so), stop_on_broken, false,
+               false};
   std::vector<double> lo(red.lower.data(), red.lower.data() + n), hi(red.upper.data(), red.upper.data() + n);
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
@@ -234,7 +249,8 @@ nlopt::result run_nlopt(PostureProblem& problem, const Reduction& red, std::vect
   opt.set_ftol_rel(so.ftol_rel);
   opt.set_xtol_rel(so.xtol_rel);
   opt.set_maxeval(max_evaluations);
-  opt.set_maxtime(std::max(time_left, 1e-3));
+  // NLopt's own clock as a second guard (0 would mean no limit); the callbacks check the deadline.
+  opt.set_maxtime(std::max(std::chrono::duration<double>(deadline - Clock::now()).count(), 1e-3));
   for (unsigned j = 0; j < n; ++j) y[j] = std::clamp(y[j], lo[j], hi[j]);
   double f = 0.0;
   nlopt::result status = nlopt::FAILURE;
@@ -250,14 +266,14 @@ nlopt::result run_nlopt(PostureProblem& problem, const Reduction& red, std::vect
   if (cb.error) std::rethrow_exception(cb.error);
   evaluations += cb.evaluations;
   broken = cb.deferred_broken;
+  if (cb.timed_out || status == nlopt::MAXTIME_REACHED) timed_out = true;
   return status;
 }
 
 /// A local solve from x0: NLopt on the reduced problem, continued with any deferred row its answer
 /// breaks (at most once per row, within the start's evaluation and time budgets).
 LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eigen::VectorXd& x0, const SolverOptions& so,
-                      double time_left, bool random_start = false, bool on_closures = false) {
-  const auto t0 = Clock::now();
+                      Clock::time_point deadline, bool random_start = false, bool on_closures = false) {
   Reduction red = base;
   const int n = red.size();
   std::vector<double> y(static_cast<std::size_t>(n));
@@ -270,6 +286,8 @@ LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eige
     return red.carry(problem.inequalities(), above);
   };
   LocalSolve out;
+  problem.set_deadline(deadline);
+  try {
   // Minimum-norm Gauss–Newton steps toward the equalities (the closures) before SLSQP, kept while they
   // reduce |h|: a start near the closures needs fewer SLSQP iterations (docs/benchmarks.md).
   // They use at most closure_steps + 1 evaluations, and leave NLopt at least one.
@@ -305,22 +323,25 @@ LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eige
   }
   carry_at_y(-deferred_margin);
   for (;;) {
-    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     bool broken = false;  // a random start stopped at an iterate that breaks a deferred row
     // NLopt reads a budget of 0 as "no limit": every run gets at least one evaluation.
-    out.status = run_nlopt(problem, red, y, so, time_left - elapsed, std::max(so.max_evaluations - out.evaluations, 1),
-                           out.evaluations, random_start, broken);
+    out.status = run_nlopt(problem, red, y, so, deadline, std::max(so.max_evaluations - out.evaluations, 1),
+                           out.evaluations, random_start, broken, out.timed_out);
     // The problem still holds the breaking iterate: hand over the rows it breaks, go on from the best point.
     if (broken) red.carry(problem.inequalities(), 1e-10);
     if ((out.status == nlopt::FORCED_STOP && !broken) || out.status == nlopt::MAXTIME_REACHED ||
-        out.evaluations >= so.max_evaluations || std::chrono::duration<double>(Clock::now() - t0).count() >= time_left)
+        out.evaluations >= so.max_evaluations || Clock::now() >= deadline)
       break;
     if (!broken && !carry_at_y(1e-10)) break;  // the answer breaks no deferred row: done
   }
+  } catch (const DeadlineReached&) {
+    out.timed_out = true;  // y holds the last point accepted
+  }
+  problem.set_deadline(Clock::time_point::max());
   out.x.resize(problem.size());
   red.expand(y.data(), out.x);
   if (!out.x.allFinite()) out.x = x0;
-  problem.evaluate(out.x);
+  problem.evaluate_values(out.x);
   out.objective = problem.objective();
   out.violation = problem.max_violation();
   return out;
@@ -432,10 +453,15 @@ bool precheck(const PostureProblem& p, PostureResult& r) {
 }
 
 void check_solver(const SolverOptions& so, const PostureProblem& p) {
-  if (so.starts < 1) throw InvalidArgument("starts is " + std::to_string(so.starts) + "; it must be >= 1");
-  if (so.max_evaluations < 1)
-    throw InvalidArgument("max_evaluations is " + std::to_string(so.max_evaluations) + "; it must be >= 1");
+  if (so.starts < 1 || so.starts > max_starts)
+    throw InvalidArgument("starts is " + std::to_string(so.starts) + "; it must be in [1, " + std::to_string(max_starts) + "]");
+  if (so.max_evaluations < 1 || so.max_evaluations > max_evaluations_limit)
+    throw InvalidArgument("max_evaluations is " + std::to_string(so.max_evaluations) + "; it must be in [1, " +
+                          std::to_string(max_evaluations_limit) + "]");
   check_positive(so.max_time, "max_time");
+  if (so.max_time > max_time_limit)
+    throw InvalidArgument("max_time is " + format_number(so.max_time) + " s; it must be at most " +
+                          format_number(max_time_limit) + " s");
   check_positive(so.ftol_rel, "ftol_rel");
   check_positive(so.xtol_rel, "xtol_rel");
   if (so.closure_steps < 0 || so.closure_steps > 100)
@@ -471,7 +497,7 @@ std::pair<double, double> two_link(const Eigen::Vector2d& b, const Eigen::Vector
 /// hip to the floor at its ankle's x with the knee bent the anatomical way; then clamped into the bounds.
 /// Starts that satisfy the equalities converge in fewer SLSQP iterations (docs/benchmarks.md).
 void project_start(PostureProblem& problem, Eigen::VectorXd& x) {
-  problem.evaluate(x);
+  problem.evaluate_values(x);
   const WorkerStatics& s = problem.statics();
   const WorkerBody& b = problem.model().body();
   const PostureTask& task = problem.task();
@@ -505,7 +531,7 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   PostureResult r;
   if (precheck(problem, r)) {
     r.x = so.initial.size() ? so.initial : problem.initial();
-    problem.evaluate(r.x);
+    problem.evaluate_values(r.x);
     fill(r, problem);
     r.theta = r.x.head(worker_segment_count);
     r.status = "not solved";
@@ -519,6 +545,7 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   std::vector<LocalSolve> solves;
   solves.reserve(static_cast<std::size_t>(so.starts));
   Eigen::VectorXd x0(n);
+  const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(so.max_time));
   bool timed_out = false;
   const bool project = so.project_starts && options.constraints.hands && options.constraints.feet_on_floor;
   for (int start = 0; start < so.starts; ++start) {
@@ -531,21 +558,25 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
       }
       if (project) project_start(problem, x0);
     }
-    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    if (elapsed >= so.max_time) {
+    // The first start always runs (with at least one evaluation), so that there is an answer; later
+    // ones only within max_time.
+    if (start > 0) check_interrupt();
+    if (start > 0 && Clock::now() >= deadline) {
       timed_out = true;
       break;
     }
-    solves.push_back(solve_from(problem, reduced, x0, so, so.max_time - elapsed, start > 0, start > 0 && project));
+    solves.push_back(solve_from(problem, reduced, x0, so, std::max(deadline, Clock::now() + std::chrono::milliseconds(1)),
+                                start > 0, start > 0 && project));
     r.evaluations += solves.back().evaluations;
+    timed_out = timed_out || solves.back().timed_out;
     // SLSQP can stop on a small objective change while a constraint is still off by a little (seen at
     // 1e-6 to 1e-4 m from starts put on the closures): one more solve from there finishes the job.
     LocalSolve& last = solves.back();
     if (last.violation > so.feasibility_tolerance && last.violation < 1e-2) {
-      const double now = std::chrono::duration<double>(Clock::now() - t0).count();
-      if (now < so.max_time) {
-        LocalSolve again = solve_from(problem, reduced, last.x, so, so.max_time - now);
+      if (Clock::now() < deadline) {
+        LocalSolve again = solve_from(problem, reduced, last.x, so, deadline);
         r.evaluations += again.evaluations;
+        timed_out = timed_out || again.timed_out;
         if (again.violation < last.violation) {
           again.evaluations += last.evaluations;
           last = again;
@@ -563,7 +594,7 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
     if ((fa && !fb) || (fa && fb && a.objective < b.objective) || (!fa && !fb && a.violation < b.violation)) best = k;
   }
   const LocalSolve& w = solves[best];
-  problem.evaluate(w.x);
+  problem.evaluate_values(w.x);
   fill(r, problem);
   r.x = w.x;
   r.theta = w.x.head(worker_segment_count);
@@ -581,10 +612,18 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
     if (!known) optima.push_back(&s);
   }
   r.n_local_optima = static_cast<int>(optima.size());
+  r.time_limited = timed_out;
+  const std::string cut = "time limit (max_time " + format_number(so.max_time) + " s) reached after " +
+                          std::to_string(r.starts) + " of " + std::to_string(so.starts) + " starts";
   if (!r.success) {
     r.reason = describe(problem, tol);
-    if (timed_out) r.reason += " (time limit reached after " + std::to_string(r.starts) + " starts)";
+    if (timed_out) r.reason += " (" + cut + ")";
+  } else if (timed_out) {
+    r.reason = cut + ": the multistart is incomplete, so the answer may differ from an untimed run";
   }
+  if (!std::isfinite(r.objective) || !r.moment.allFinite() || !r.com.allFinite())
+    throw InvalidArgument("the computed objective or moments are not finite (objective " + format_number(r.objective) +
+                          "): the weights, gravity, loads or body are too large for double precision (overflow)");
   r.solve_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
@@ -593,8 +632,8 @@ std::vector<PostureResult> predict_postures(const WorkerModel& model, const std:
                                             const PostureOptions& options, const SolverOptions& solver, int threads,
                                             bool warm_start, int block) {
   if (tasks.empty()) throw InvalidArgument("tasks is empty; give at least one task");
-  if (threads < 1) throw InvalidArgument("threads is " + std::to_string(threads) + "; it must be >= 1");
-  if (block < 1) throw InvalidArgument("block is " + std::to_string(block) + "; it must be >= 1");
+  check_threads(threads);
+  if (block < 1 || block > 1000000) throw InvalidArgument("block is " + std::to_string(block) + "; it must be in [1, 1000000]");
   // Validate every task before any work starts (a bad task anywhere fails the call at once).
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     try {

@@ -7,6 +7,7 @@
 
 #include "manikin/core/check.hpp"
 #include "manikin/core/error.hpp"
+#include "manikin/core/interrupt.hpp"
 #include "manikin/core/parallel.hpp"
 
 namespace manikin::reach {
@@ -36,9 +37,11 @@ double range_cost(const JointRanges& r, const ReachVector& q) {
 }
 
 void check_options(const ReachOptions& o) {
-  if (o.steps < 1) throw InvalidArgument("steps is " + std::to_string(o.steps) + "; it must be >= 1");
-  if (o.max_iterations < 1)
-    throw InvalidArgument("max_iterations is " + std::to_string(o.max_iterations) + "; it must be >= 1");
+  if (o.steps < 1 || o.steps > max_reach_steps)
+    throw InvalidArgument("steps is " + std::to_string(o.steps) + "; it must be in [1, " + std::to_string(max_reach_steps) + "]");
+  if (o.max_iterations < 1 || o.max_iterations > max_reach_iterations)
+    throw InvalidArgument("max_iterations is " + std::to_string(o.max_iterations) + "; it must be in [1, " +
+                          std::to_string(max_reach_iterations) + "]");
   check_positive(o.tolerance, "tolerance");
   check_positive(o.reach_tolerance, "reach_tolerance");
   check_finite(o.nullspace_gain, "nullspace_gain");
@@ -73,6 +76,13 @@ void check_options(const ReachOptions& o) {
     if (!(r.lower[i] <= r.upper[i]))
       throw InvalidArgument("ranges.lower[" + j + "] (" + format_number(r.lower[i]) + ") is above ranges.upper (" +
                             format_number(r.upper[i]) + ")");
+    // Angles beyond a few turns are unit mistakes, and they overflow the cost's gradient.
+    for (const auto& [v, what] : {std::pair{r.lower[i], "lower"}, std::pair{r.upper[i], "upper"}, std::pair{r.centre[i], "centre"}})
+      if (std::abs(v) > 4 * pi)
+        throw InvalidArgument(std::string("ranges.") + what + "[" + j + "] is " + format_number(v) +
+                              " rad; joint angles must lie within ±4π (±720°)");
+    if (r.half_range[i] > 4 * pi)
+      throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) + " rad; it must be <= 4π");
   }
 }
 }  // namespace
@@ -183,10 +193,11 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
     const double sj = tau * tau * tau * (10 - 15 * tau + 6 * tau * tau);
     const Vector3d goal = start + sj * (target - start);
     const bool last = step == o.steps;
-    const int iterations = last ? 4 * o.max_iterations : o.max_iterations;
+    const long long iterations = last ? 4LL * o.max_iterations : o.max_iterations;  // 4 × 10⁶ at most
     Eigen::Matrix<bool, reach_dof, 1> locked;
     for (int i = 0; i < reach_dof; ++i) locked[i] = !model.free(i);
-    for (int it = 0; it < iterations; ++it) {
+    for (long long it = 0; it < iterations; ++it) {
+      check_interrupt();
       reach_kinematics(model, q, k);
       const Vector3d e = goal - k.points.col(hand_tip);
       Eigen::Vector2d r = relations ? Eigen::Vector2d(trunk_residuals(model, q, k, &jr).head<2>()) : Eigen::Vector2d::Zero();
@@ -260,7 +271,7 @@ std::vector<ReachResult> predict_reaches(const ReachModel& model, const Eigen::M
                                          const ReachOptions& options, int threads) {
   if (targets.cols() != 3)
     throw InvalidArgument("targets has " + std::to_string(targets.cols()) + " columns; expected N × 3 (x, y, z)");
-  if (threads < 1) throw InvalidArgument("threads is " + std::to_string(threads) + "; it must be >= 1");
+  check_threads(threads);
   check_all_finite(targets, "targets");
   check_options(options);
   std::vector<ReachResult> out(static_cast<std::size_t>(targets.rows()));
@@ -274,9 +285,12 @@ Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& d
                                int threads, double resolution) {
   if (directions.cols() != 3)
     throw InvalidArgument("directions has " + std::to_string(directions.cols()) + " columns; expected N × 3");
-  if (threads < 1) throw InvalidArgument("threads is " + std::to_string(threads) + "; it must be >= 1");
+  check_threads(threads);
   check_all_finite(directions, "directions");
   check_positive(resolution, "resolution");
+  if (resolution < min_envelope_resolution)
+    throw InvalidArgument("resolution is " + format_number(resolution) + " m; it must be >= " +
+                          format_number(min_envelope_resolution) + " m (the bisection's floor)");
   check_options(options);
   for (Eigen::Index i = 0; i < directions.rows(); ++i)
     if (!(directions.row(i).norm() > 0))
@@ -293,7 +307,9 @@ Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& d
     // Outward in 5 cm steps to the first target reached (those near the shoulder may not be), on to the
     // first missed after it, then bisection between the last reached and that one: the farthest distance
     // reached continuously along the ray (reachability need not be monotone).
-    const double step = 0.05;
+    // The scan takes at most envelope_scan_steps steps (5 cm for a human body, coarser for a larger one),
+    // the bisection at most 200 halvings and never below one ulp: every loop ends.
+    const double step = std::max(0.05, longest / envelope_scan_steps);
     auto reached = [&](double d) { return predict_reach(model, origin + d * u, options).success; };
     double lo = 0.0, hi = step;
     while (hi <= longest && !reached(hi)) hi += step;
@@ -301,8 +317,9 @@ Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& d
       lo = hi;
       hi += step;
       while (hi <= longest && reached(hi)) lo = hi, hi += step;
-      while (hi - lo > resolution) {
+      for (int halving = 0; halving < 200 && hi - lo > resolution; ++halving) {
         const double mid = 0.5 * (lo + hi);
+        if (!(mid > lo && mid < hi)) break;  // one ulp apart
         (reached(mid) ? lo : hi) = mid;
       }
     }

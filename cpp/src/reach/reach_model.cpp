@@ -33,6 +33,11 @@ ReachModel::ReachModel(const ReachBody& body, TrunkModel trunk) : body_(body), t
   for (const auto& [v, name] : lengths) {
     check_finite(v, name);
     if (v < 0) throw InvalidArgument(std::string(name) + " length is " + format_number(v) + " m; it must be >= 0");
+    // A human link is millimetres to a metre: beyond these bounds the input is a unit mistake, and the
+    // resolved-motion steps lose precision (the damping of the pseudo-inverse is absolute).
+    if (v != 0 && (v < min_link_length || v > max_link_length))
+      throw InvalidArgument(std::string(name) + " length is " + format_number(v) + " m; a link must be 0 or within [" +
+                            format_number(min_link_length) + ", " + format_number(max_link_length) + "] m");
   }
   if (body.upper_arm + body.forearm + body.hand <= 0)
     throw InvalidArgument("the arm has no length (upper_arm + forearm + hand = 0)");

@@ -27,6 +27,9 @@ SEGMENTS = tuple(_core.worker_segment_names)
 #: The twelve joints whose loads are reported.
 JOINTS = tuple(_core.worker_joint_names)
 
+# The foot geometry a WorkerBody needs (m; mass kg); com_y defaults to 0 (the COM at the ankle's height).
+_FOOT_KEYS = ("heel_x", "ball_x", "sole_y", "com_x", "com_y", "mass")
+
 _UPPER_LANDMARKS = {"SUPR", "CERV", "MIDS", "XYPH", "C7T1"}
 _HIP_LANDMARKS = {"MIDH", "GTR", "HJC"}
 
@@ -50,6 +53,18 @@ class WorkerBody:
     foot: Mapping[str, float] = field(default_factory=dict)
     shoulder_attach: float = 1.0
     neck_attach: float = 1.0
+
+    def __post_init__(self):
+        if not isinstance(self.foot, Mapping):
+            raise TypeError(f"foot must be a mapping of {list(_FOOT_KEYS)}, not {type(self.foot).__name__}")
+        unknown = sorted(set(self.foot) - set(_FOOT_KEYS))
+        if unknown:
+            raise ValueError(f"foot has the unknown keys {unknown}; expected {list(_FOOT_KEYS)}")
+        missing = [k for k in _FOOT_KEYS if k not in self.foot and k != "com_y"]
+        if missing:
+            raise ValueError(f"foot misses {missing} (m, and mass in kg); it has {sorted(self.foot)}")
+        foot = {k: real_number(self.foot.get(k, 0.0), f"foot[{k!r}]") for k in _FOOT_KEYS}
+        object.__setattr__(self, "foot", foot)
 
     @classmethod
     def from_anthropometry(
@@ -113,9 +128,8 @@ class WorkerBody:
 
     def _native(self):
         f = _core.Foot()
-        for key in ("heel_x", "ball_x", "sole_y", "com_x", "com_y", "mass"):
-            if key in self.foot:
-                setattr(f, key, real_number(self.foot[key], f"foot[{key!r}]"))
+        for key in _FOOT_KEYS:
+            setattr(f, key, self.foot[key])
         return _core.WorkerModel(
             self.shank._native(),
             self.thigh._native(),

@@ -278,11 +278,15 @@ def _apply(criteria, native, split_index, extra_names):
 
             def call(raw, need, fn=fn, grad=grad, name=name):
                 state = PostureState._from_raw(raw, split_index, extra_names)
-                value = float(fn(state))
+                out = fn(state)
+                try:
+                    value = float(out)
+                except (TypeError, ValueError):
+                    raise TypeError(f"PythonTerm {name!r} returned {type(out).__name__}; expected a real number") from None
                 if not math.isfinite(value):
                     raise ValueError(f"PythonTerm {name!r} returned {value}")
                 if need:
-                    return value, np.asarray(grad(state), dtype=float)
+                    return value, grad(state)  # shape, dtype and finiteness checked natively, naming the term
                 return value
 
             native.add_custom_term(name, w, call, grad is not None)

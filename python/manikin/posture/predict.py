@@ -15,7 +15,7 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._validation import check_finite, float_array, real_number
+from .._validation import check_finite, float_array, integer, real_number
 from ._worker import JOINTS, SEGMENTS, WorkerBody
 from .criteria import Criteria, PostureState, Term, _apply, _raw_points, thesis_criteria
 
@@ -197,13 +197,11 @@ class Constraints:
 
             def call(raw, need, c=c, name=name):
                 state = PostureState._from_raw(raw, split_index, extra_names)
-                values = np.asarray(c.fn(state), dtype=float).reshape(-1)
-                if values.shape != (c.size,):
-                    raise ValueError(
-                        f"PythonConstraint {name!r} returned {values.shape[0]} values; size is {c.size}"
-                    )
-                if need:
-                    return values, np.asarray(c.jacobian(state), dtype=float).reshape(c.size, -1)
+                values = c.fn(state)
+                if np.ndim(values) == 0:
+                    values = [values]
+                if need:  # shapes, dtypes and finiteness are checked natively, naming the constraint
+                    return values, c.jacobian(state)
                 return values
 
             native.add_custom_constraint(name, int(c.size), c.kind == "eq", call, c.jacobian is not None)
@@ -222,7 +220,9 @@ class PostureResult:
     """The predicted posture for one task.
 
     ``success``: a feasible posture was found (``reason`` says why not otherwise: out of reach, tips over,
-    no line of sight, ...). ``angles_deg``: absolute segment angles by name (degrees, counter-clockwise
+    no line of sight, ...). ``time_limited``: ``max_time`` stopped a local solve or skipped starts, so the
+    same seed may give another answer without the limit (``reason`` then says so, also on success).
+    ``angles_deg``: absolute segment angles by name (degrees, counter-clockwise
     from +x); ``joint_angles_deg``: relative joint angles (:data:`JOINT_ANGLES`); ``joint_moments``: N·m
     on the distal segment by joint name; ``joint_forces``: (2,) N likewise; ``heel_moments`` /
     ``ball_moments``: (right, left), N·m; ``com``, ``cop``: (2,) m; ``balance_margin``: m from the centre of
@@ -238,6 +238,7 @@ class PostureResult:
     task: Task
     success: bool
     reason: str
+    time_limited: bool
     status: str
     objective: float
     terms: dict
@@ -294,6 +295,7 @@ class PostureResult:
             "hand_distance": self.task.hand_distance,
             "success": self.success,
             "reason": self.reason,
+            "time_limited": self.time_limited,
             "objective": self.objective,
         }
         row.update({f"term_{k}": v for k, v in self.terms.items()})
@@ -346,6 +348,7 @@ def _result(raw, task, extra_names, foot):
         task=task,
         success=bool(raw["success"]),
         reason=str(raw["reason"]),
+        time_limited=bool(raw["time_limited"]),
         status=str(raw["status"]),
         objective=float(raw["objective"]),
         terms={n: float(v) for n, v in zip(raw["term_names"], raw["terms"])},
@@ -466,41 +469,53 @@ def predict(
     for i, t in enumerate(task_list):
         if not isinstance(t, Task):
             raise TypeError(f"tasks[{i}] is {type(t).__name__}; expected manikin.posture.Task")
+    threads = integer(threads, "threads", 1, _core.max_threads)
     body = WorkerBody.from_anthropometry() if body is None else body
     if not isinstance(body, WorkerBody):
         raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
-    if algorithm not in _ALGORITHMS:
+    options, solver, extra_names = _prepare(
+        criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
+        extra_variables=extra_variables, starts=starts, seed=seed, initial=initial, algorithm=algorithm,
+        max_evaluations=max_evaluations, max_time=max_time, gravity=gravity, project_starts=project_starts,
+        tie_arms=tie_arms, defer_ranges=defer_ranges, closure_steps=closure_steps,
+    )
+    model = body._native()
+    if single:
+        raw = _core.predict_posture(model, task_list[0]._native(), options, solver)
+        return _result(raw, task_list[0], extra_names, body.foot)
+    raws = _core.predict_postures(
+        model, [t._native() for t in task_list], options, solver, threads, bool(warm_start), 16
+    )
+    return [_result(r, t, extra_names, body.foot) for r, t in zip(raws, task_list)]
+
+
+def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=1,
+             seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0, gravity=9.81,
+             project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2):
+    """The native options and solver options of :func:`predict`'s keywords (validated), and the names of
+    the extra variables; also the path of studies, which solve the same way."""
+    if not isinstance(algorithm, str) or algorithm not in _ALGORITHMS:
         raise ValueError(f"algorithm is {algorithm!r}; expected one of {list(_ALGORITHMS)}")
-    for name, v in (
-        ("starts", starts),
-        ("threads", threads),
-        ("max_evaluations", max_evaluations),
-        ("seed", seed),
-    ):
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)):
-            raise TypeError(f"{name} must be an int, not {type(v).__name__}")
-    if starts < 1 or threads < 1 or max_evaluations < 1:
-        raise ValueError(
-            f"starts, threads and max_evaluations must be >= 1 (got {starts}, {threads}, {max_evaluations})"
-        )
-    if seed < 0:
-        raise ValueError(f"seed is {seed}; it must be >= 0")
+    # The native core's documented bounds (predict_posture.hpp, core/parallel.hpp), checked here so that
+    # an integer too large for C++ is a ValueError naming it, not a conversion error.
+    starts = integer(starts, "starts", 1, _core.posture_limits["starts"])
+    max_evaluations = integer(max_evaluations, "max_evaluations", 1, _core.posture_limits["max_evaluations"])
+    seed = integer(seed, "seed", 0, 2**64 - 1)
+    max_time = real_number(max_time, "max_time")
+    if not 0 < max_time <= _core.posture_limits["max_time"]:
+        raise ValueError(f"max_time is {max_time} s; it must be in (0, {_core.posture_limits['max_time']:g}]")
 
     options, extra_names = _options(criteria, constraints, split, optimize_split, extra_variables, gravity)
     solver = _core.SolverOptions()
     solver.algorithm = _ALGORITHMS[algorithm]
-    solver.starts = int(starts)
-    solver.seed = int(seed)
-    solver.max_evaluations = int(max_evaluations)
-    solver.max_time = real_number(max_time, "max_time")
+    solver.starts = starts
+    solver.seed = seed
+    solver.max_evaluations = max_evaluations
+    solver.max_time = max_time
     solver.project_starts = bool(project_starts)
     solver.tie_arms = bool(tie_arms)
     solver.defer_ranges = bool(defer_ranges)
-    if isinstance(closure_steps, bool) or not isinstance(closure_steps, (int, np.integer)):
-        raise TypeError(f"closure_steps must be an int, not {type(closure_steps).__name__}")
-    if not 0 <= closure_steps <= 100:
-        raise ValueError(f"closure_steps is {closure_steps}; it must be in [0, 100]")
-    solver.closure_steps = int(closure_steps)
+    solver.closure_steps = integer(closure_steps, "closure_steps", 0, 100)
     if initial is not None:
         n = 10 + bool(optimize_split) + len(extra_names)
         if isinstance(initial, Mapping):
@@ -520,14 +535,7 @@ def predict(
                 raise ValueError(f"initial has shape {x0.shape}; the problem has {n} variables")
             check_finite(x0, "initial")
         solver.initial = x0
-    model = body._native()
-    if single:
-        raw = _core.predict_posture(model, task_list[0]._native(), options, solver)
-        return _result(raw, task_list[0], extra_names, body.foot)
-    raws = _core.predict_postures(
-        model, [t._native() for t in task_list], options, solver, int(threads), bool(warm_start), 16
-    )
-    return [_result(r, t, extra_names, body.foot) for r, t in zip(raws, task_list)]
+    return options, solver, extra_names
 
 
 def results_dataframe(results):

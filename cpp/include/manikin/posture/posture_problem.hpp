@@ -16,11 +16,13 @@
 ///   > 0 flexed), neck θ_neck_head − θ_torso.
 
 #include <Eigen/Core>
+#include <chrono>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "manikin/core/error.hpp"
 #include "manikin/posture/worker.hpp"
 
 namespace manikin::posture {
@@ -138,6 +140,13 @@ struct PostureOptions {
   double gravity = 9.81;
 };
 
+/// Thrown by PostureProblem::evaluate once its deadline has passed (set by the solver for max_time; never
+/// thrown without one).
+class DeadlineReached : public Error {
+ public:
+  DeadlineReached() : Error("the evaluation deadline (max_time) has passed") {}
+};
+
 /// The problem for one task: evaluates f(x), c(x) ≤ 0, h(x) = 0 and their gradients, caching the last x.
 class PostureProblem {
  public:
@@ -157,6 +166,13 @@ class PostureProblem {
   Eigen::VectorXd initial() const;
   /// Evaluates everything at x (a no-op when x is the last point).
   void evaluate(const Eigen::VectorXd& x);
+  /// Evaluates the objective, terms and constraint values at x; the derivatives of custom terms and
+  /// constraints are not computed (their Python functions are called once, without derivatives; the
+  /// gradients of custom parts are left zero).
+  void evaluate_values(const Eigen::VectorXd& x);
+  /// evaluate() throws DeadlineReached when called at or after `deadline`, and so do the central
+  /// differences of custom terms between their calls (time_point::max(): no deadline, the default).
+  void set_deadline(std::chrono::steady_clock::time_point deadline) { deadline_ = deadline; }
   double objective() const { return f_; }
   const Eigen::VectorXd& gradient() const { return grad_; }
   const Eigen::VectorXd& inequalities() const { return c_; }
@@ -185,6 +201,9 @@ class PostureProblem {
   /// Statics and derivatives at x (the split clamped to [0, 1]) into the given scratch.
   void statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const;
   const PostureState& perturbed(const Eigen::VectorXd& x, Index i, double step);
+  void check_deadline() const;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  bool want_derivatives_ = true, with_derivatives_ = true;
   const WorkerModel& model_;
   PostureTask task_;
   PostureOptions options_;

@@ -18,13 +18,20 @@ enum class PostureAlgorithm {
   auglag_lbfgs  ///< NLOPT_AUGLAG with NLOPT_LD_LBFGS as the subsidiary solver
 };
 
+/// Upper bounds of the solver's counts and clock (a larger value is a mistake: it cannot finish).
+constexpr int max_starts = 1000000;
+constexpr int max_evaluations_limit = 100000000;
+constexpr double max_time_limit = 1e7;  ///< s (116 days)
+
 struct SolverOptions {
   PostureAlgorithm algorithm = PostureAlgorithm::slsqp;
-  int starts = 1;          ///< local solves: the initial point, then starts − 1 seeded uniform draws in the bounds
+  int starts = 1;          ///< local solves: the initial point, then starts − 1 seeded uniform draws in the bounds (≤ max_starts)
   std::uint64_t seed = 0;  ///< same seed, same starts, same answer (splitmix64; independent of the platform)
   Eigen::VectorXd initial; ///< the first start (problem variables); empty: the thesis's INIT posture
-  int max_evaluations = 3000;    ///< per start
-  double max_time = 30.0;        ///< s, per task over all starts (> 0)
+  int max_evaluations = 3000;    ///< per start (≤ max_evaluations_limit)
+  /// s, per task over all starts (> 0, ≤ max_time_limit): checked before every evaluation, so a solve
+  /// ends within max_time plus one evaluation; the first start always runs (at least one evaluation).
+  double max_time = 30.0;
   /// NLopt's relative stopping tolerances on the objective and the variables. At 1e-10 / 1e-8 the
   /// thesis's 24 tasks land within 3.4e-6 rad and 1e-10 (relative objective) of a solve at 1e-14 / 1e-13
   /// (docs/benchmarks.md).
@@ -58,7 +65,10 @@ struct SolverOptions {
 /// floor), m; moments N·m; angles rad.
 struct PostureResult {
   bool success = false;
-  std::string reason;  ///< why not, when !success ("" otherwise)
+  /// Why not, when !success; on success "" unless time_limited (then what the time limit cut short).
+  std::string reason;
+  /// max_time stopped a local solve or skipped starts: the same seed may give another answer untimed.
+  bool time_limited = false;
   std::string status;  ///< NLopt's result of the best start
   Eigen::VectorXd x, theta;
   double split = 0.5, objective = 0.0, max_violation = 0.0;

@@ -44,10 +44,17 @@ struct JointRanges {
 /// range; weights 1 (the seed's magnitude-estimation weights, Kee et al. 1997, are not printed).
 JointRanges default_joint_ranges();
 
+/// Upper bounds of the counts (larger values cannot finish, or overflow the result's arrays).
+constexpr int max_reach_steps = 100000;
+constexpr int max_reach_iterations = 1000000;
+/// reach_envelope's outward scan takes at most this many steps; its resolution is at least this, m.
+constexpr double envelope_scan_steps = 1000.0;
+constexpr double min_envelope_resolution = 1e-9;
+
 struct ReachOptions {
-  int steps = 10;                ///< straight-line steps from start to target (≥ 1)
+  int steps = 10;                ///< straight-line steps from start to target (1 … max_reach_steps)
   double tolerance = 1e-4;       ///< m: the hand-tip error each step is corrected to
-  int max_iterations = 30;       ///< per step (the last step: 4×), inner corrections
+  int max_iterations = 30;       ///< per step (the last step: 4×), inner corrections (1 … max_reach_iterations)
   double reach_tolerance = 1e-3; ///< m: the final error of a reached target
   double nullspace_gain = 1.0;   ///< the null-space step, as a fraction of the exact line minimum (0: off)
   double max_step = 0.2;         ///< rad: largest joint change per iteration
@@ -86,7 +93,9 @@ std::vector<ReachResult> predict_reaches(const ReachModel& model, const Eigen::M
 
 /// Reach envelope: for each direction (N × 3) from the start posture's shoulder, the farthest distance (m)
 /// reached continuously along it: targets every 5 cm outward to the first reached, on until one is missed,
-/// then bisection to `resolution` (m) between the last reached and that one; 0 if none is reached.
+/// then bisection to `resolution` (m, ≥ min_envelope_resolution) between the last reached and that one; 0
+/// if none is reached. The scan's step is max(5 cm, longest reach / envelope_scan_steps), so it ends for
+/// any body.
 Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& directions,
                                const ReachOptions& options = {}, int threads = 1, double resolution = 1e-3);
 

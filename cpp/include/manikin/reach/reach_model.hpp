@@ -43,6 +43,10 @@ enum class TrunkModel {
 };
 
 /// Link lengths, m (all ≥ 0; the pelvis link may be 0 only with the one-segment trunk).
+/// Bounds of a non-zero link length, m (a human link is millimetres to a metre; outside, a unit mistake).
+constexpr double min_link_length = 1e-3;
+constexpr double max_link_length = 10.0;
+
 struct ReachBody {
   double pelvis = 0.123;          ///< hip joint → L5/S1
   double lumbar_thoracic = 0.430; ///< L5/S1 → sternum
