@@ -1,4 +1,5 @@
 import math
+import os
 import pathlib
 
 import numpy as np
@@ -233,3 +234,16 @@ def test_segments_feed_a_chain():
     body = am.segments("deleva_female", mass=60, stature=1.65)
     chain = manikin.PlanarChain([body["thigh"], body["shank"], body["foot"]])
     assert chain.total_mass == pytest.approx(sum(body[n].mass for n in ("thigh", "shank", "foot")))
+
+
+def test_shipped_names_are_never_paths(tmp_path):
+    # A name is looked up among the shipped tables; only a .csv path reads a user's file.
+    (tmp_path / "evil_foot.csv").write_text("quantity,value\nfoot_length_back_x,1\n")
+    rel = os.path.relpath(tmp_path / "evil", am._data_dir())
+    with pytest.raises(ValueError, match="has no foot geometry"):
+        am.foot_geometry(rel)
+    with pytest.raises(TypeError, match="name must be a str"):
+        am.foot_geometry(3)
+    with pytest.raises(ValueError, match="unknown anthropometric table") as err:
+        am.segments("/etc/passwd")
+    assert "root" not in str(err.value)  # the file's text is not shown

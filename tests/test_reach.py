@@ -218,3 +218,58 @@ def test_plot(body):
     assert len(ax.lines) == 3
     with pytest.raises(ValueError, match="plane"):
         envelope((0, 0, 0), dirs, np.ones(2), plane="xq")
+
+
+# ---- hardening: counts, loops and extremes -----------------------------------------------------------------
+@pytest.mark.parametrize(
+    "kwargs, error, text",
+    [
+        ({"steps": 2**31 - 1}, ValueError, r"steps is 2147483647; it must be in \[1, 100000\]"),  # segfaulted
+        ({"steps": 2**63}, ValueError, "steps is"),
+        ({"steps": -1}, ValueError, "steps is -1"),
+        ({"max_iterations": 2**29}, ValueError, "max_iterations is"),  # 4 × it overflowed: a false "out of reach"
+        ({"threads": 1000}, ValueError, r"threads is 1000; it must be in \[1, 256\]"),
+        ({"threads": 2**64}, ValueError, "threads is"),
+        ({"centres": {"SF": 1e200}}, ValueError, r"ranges.centre\[SF\]"),
+        ({"tolerance": 10**400}, ValueError, "tolerance is an integer of 401 digits"),
+        ({"steps": 2.5}, TypeError, "steps must be an integer"),
+    ],
+)
+def test_counts_and_extremes_are_bounded(body, kwargs, error, text):
+    with pytest.raises(error, match=text):
+        reach.predict(body, (0.2, 0.6, 0.3), **kwargs)
+
+
+def test_the_largest_counts_still_run(body):
+    r = reach.predict(body, (0.2, 0.6, 0.3), max_iterations=1_000_000)
+    assert r.success
+
+
+def test_link_lengths_are_human(body):
+    import dataclasses
+
+    for link, value in (("upper_arm", 1e99), ("hand", 1e17), ("pelvis", 1e-300)):
+        with pytest.raises(ValueError, match=f"{link} length is"):
+            reach.predict(dataclasses.replace(body, **{link: value}), (0.2, 0.6, 0.3))
+    with pytest.raises(ValueError, match="length is"):
+        reach.predict(reach.ReachBody.from_anthropometry(stature=1e-300), (0.2, 0.6, 0.3))
+
+
+def test_envelope_loops_end(body):
+    import dataclasses
+
+    with pytest.raises(ValueError, match="resolution is 1e-16 m"):  # bisection below one ulp never ended
+        reach.envelope(body, [[0.0, 1.0, 0.0]], resolution=1e-16)
+    with pytest.raises(ValueError, match="hand length is 1e"):  # the outward scan never ended
+        reach.envelope(dataclasses.replace(body, hand=1e17), [[0.0, 1.0, 0.0]])
+    fine = reach.envelope(body, [[0.0, 1.0, 0.0]], resolution=1e-9)
+    assert fine[0] == pytest.approx(reach.envelope(body, [[0.0, 1.0, 0.0]])[0], abs=1e-3)
+
+
+def test_trunk_comparison_refuses_empty_and_bad_bodies(body):
+    import dataclasses
+
+    with pytest.raises(ValueError, match="empty"):
+        reach.trunk_comparison(body, [])
+    with pytest.raises(ValueError, match="pelvis is nan"):
+        reach.trunk_comparison(dataclasses.replace(body, pelvis=float("nan")), 10.0)

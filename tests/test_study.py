@@ -1,6 +1,9 @@
 """Studies (manikin.study): declared in Python or TOML, sampled populations, local and Dask runs giving the
 same bits, incremental output that resumes after a kill, config errors named with their line, plots."""
 
+import dataclasses
+import json
+import os
 import signal
 import subprocess
 import sys
@@ -237,3 +240,204 @@ def test_csv_parts_without_pyarrow(posture_study, tmp_path, monkeypatch):
     (sorted(out.glob("part-*.csv"))[-1]).unlink()  # lose one chunk: the next run recomputes it alone
     again = ms.run(posture_study, output=out, progress=False)
     pd.testing.assert_frame_equal(first, again, check_exact=True)  # doubles round-trip through the CSV
+
+
+# ---- hardening: the output directory, validation before work, sizes, formats -------------------------------
+SUBJECTS_TOML = """
+[study]
+kind = "posture"
+starts = 1
+chunk_size = 1
+[tasks]
+hand_height = [0.9, 1.1]
+[[population.subjects]]
+id = "007"
+sex = "male"
+stature = 1.80
+mass = 80.0
+[[population.subjects]]
+id = "1e3"
+sex = "female"
+stature = 1.62
+mass = 61.0
+"""
+
+
+def test_csv_and_parquet_give_the_same_frame_bit_for_bit(tmp_path, monkeypatch):
+    study = ms.load(write(tmp_path, SUBJECTS_TOML))
+    memory = ms.run(study, progress=False)
+    assert list(memory["subject"].unique()) == ["007", "1e3"]
+    parquet = ms.run(study, output=tmp_path / "pq", progress=False) if ms._parquet() else memory
+    monkeypatch.setattr(ms, "_parquet", lambda: False)
+    csv = ms.run(study, output=tmp_path / "csv", progress=False)
+    resumed = ms.run(study, output=tmp_path / "csv", progress=False)  # read back from the parts alone
+    for df in (parquet, csv, resumed):
+        pd.testing.assert_frame_equal(memory, df, check_exact=True)
+
+
+def test_a_second_writer_is_refused_while_the_first_runs(tmp_path):
+    cfg = write(tmp_path, POSTURE_TOML.replace("chunk_size = 2", "chunk_size = 1").replace("starts = 2", "starts = 60"))
+    out = tmp_path / "out"
+    code = f"import manikin.study as ms; ms.run({str(cfg)!r}, output={str(out)!r}, progress=False)"
+    proc = subprocess.Popen([sys.executable, "-c", code])
+    try:
+        deadline = time.time() + 60
+        while time.time() < deadline and not (out / "study.json").exists():
+            time.sleep(0.01)
+        other = write(tmp_path, POSTURE_TOML.replace("seed = 3", "seed = 4"), "other.toml")
+        for c in (cfg, other):  # the same study, or another one: either way one writer at a time
+            with pytest.raises(ms.OutputError, match="being written by another run"):
+                ms.run(c, output=out, progress=False)
+    finally:
+        proc.kill()
+        proc.wait()
+    ms.run(cfg, output=out, progress=False)  # the lock died with its holder: the study resumes
+
+
+def test_the_directory_is_trusted_only_through_its_manifest(tmp_path):
+    study = ms.load(write(tmp_path, SUBJECTS_TOML))
+    stranger = tmp_path / "stranger"
+    stranger.mkdir()
+    (stranger / "part-s00000-b00000.csv").write_text("subject\nx\n")
+    with pytest.raises(ms.OutputError, match="holds no study manifest"):
+        ms.run(study, output=stranger, progress=False)
+    out = tmp_path / "out"
+    full = ms.run(study, output=out, progress=False)
+    parts = sorted(p for p in out.iterdir() if p.name.startswith("part-"))
+    a, b = parts[0].read_bytes(), parts[1].read_bytes()
+    parts[0].write_bytes(b)
+    parts[1].write_bytes(a)  # swapped parts used to give duplicated and lost rows, exit 0
+    with pytest.raises(ms.OutputError, match="checksum"):
+        ms.run(study, output=out, progress=False)
+    parts[0].write_bytes(a)
+    parts[1].write_bytes(b)
+    # A part the manifest does not list is never adopted: it is recomputed and replaced.
+    listed = json.loads((out / "study.json").read_text())["parts"]
+    del listed[parts[0].name]
+    m = json.loads((out / "study.json").read_text())
+    m["parts"] = listed
+    (out / "study.json").write_text(json.dumps(m))
+    parts[0].write_bytes(b)
+    pd.testing.assert_frame_equal(ms.run(study, output=out, progress=False), full, check_exact=True)
+    (out / "study.json").write_text("{not json")
+    with pytest.raises(ms.OutputError, match="not a manikin study manifest"):
+        ms.run(study, output=out, progress=False)
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    with pytest.raises(ms.OutputError, match="not a directory"):
+        ms.run(study, output=afile, progress=False)
+
+
+def test_temporary_files_never_follow_a_planted_link(tmp_path, monkeypatch):
+    import secrets
+
+    victim = tmp_path / "victim.txt"
+    victim.write_text("keep me")
+    out = tmp_path / "out"
+    study = ms.load(write(tmp_path, SUBJECTS_TOML))
+    full = ms.run(study, output=out, progress=False)
+    for p in out.glob("part-*"):
+        p.unlink()  # to be written again, through the planted links if they were followed
+    names = iter(["planted"] * 6)
+    real = secrets.token_hex
+    monkeypatch.setattr(secrets, "token_hex", lambda n: next(names, None) or real(n))
+    for prefix in ("manifest", "part-s00000-b00000.parquet", "part-s00000-b00000.csv"):
+        os.symlink(victim, out / f".{prefix}.{os.getpid()}.planted.tmp")
+    again = ms.run(study, output=out, progress=False)
+    assert victim.read_text() == "keep me"
+    pd.testing.assert_frame_equal(full, again, check_exact=True)
+
+
+def test_a_study_is_validated_before_any_work_or_output(tmp_path):
+    out = tmp_path / "never"
+    for edit, message in [
+        (("hand_height = [0.9, 1.1]", "hand_height = [-1.0]"), "hand_height is -1.0 m"),
+        (("[tasks]", "[options]\noptimize_split = true\nbogus = 42\n[tasks]"), "unknown keys \\['bogus'\\]"),
+        (("[tasks]", "[options]\nseed = 3\n[tasks]"), "set by the study itself"),
+        (("[tasks]", "[options]\ngravity = -1.0\n[tasks]"), "gravity"),
+        (("kind = \"posture\"", "kind = [\"posture\"]"), "kind must be a string"),
+        (("id = \"007\"", "id = 7"), "id must be a string"),
+        (("stature = 1.80", "stature = 1800.0"), "stature 1800.0"),
+    ]:
+        cfg = write(tmp_path, SUBJECTS_TOML.replace(*edit), "bad.toml")
+        with pytest.raises(ms.ConfigError, match=message):
+            ms.run(cfg, output=out, progress=False)
+        assert not out.exists()
+    with pytest.raises(ms.ConfigError, match="line 3"):  # key and line for a type error
+        ms.load(write(tmp_path, SUBJECTS_TOML.replace('kind = "posture"', 'kind = ["posture"]'), "t.toml"))
+    bom = tmp_path / "bom.toml"
+    bom.write_bytes(b"\xef\xbb\xbf" + textwrap.dedent(SUBJECTS_TOML).encode())
+    assert ms.load(bom).kind == "posture"
+
+
+def test_options_are_honoured(tmp_path):
+    base = ms.load(write(tmp_path, SUBJECTS_TOML))
+    df = ms.run(base, progress=False)
+    changed = ms.run(dataclasses.replace(base, options={"starts": 1, "gravity": 1.0}), progress=False)
+    assert not np.allclose(df["objective"], changed["objective"])
+
+
+def test_sizes_are_refused_before_any_work(tmp_path):
+    pop = ms.Population(subjects=(ms.Subject("a", "male", 1.8, 80.0, "deleva_male"),))
+    t0 = time.perf_counter()
+    with pytest.raises(ms.ConfigError, match="more than 10000000 tasks"):
+        ms.Study("posture", {"hand_height": list(np.linspace(0.5, 1.5, 10_000)), "load": list(range(10_000))}, pop)
+    big = ms.Population(n=10**8, distributions={"male": {"stature": (1.75, 0.07), "mass": (78.0, 10.0)}})
+    with pytest.raises(ms.ConfigError, match="population.n"):
+        ms.Study("posture", {"hand_height": [1.0]}, big)
+    assert time.perf_counter() - t0 < 5
+    wide = ms.Population(n=2, distributions={"male": {"stature": (1.75, 1e308), "mass": (78.0, 10.0)}})
+    with pytest.raises(ms.ConfigError, match="sd is 1e"):  # drew a 1e307 kg subject
+        ms.Study("posture", {"hand_height": [1.0]}, wide)
+    with pytest.raises(ms.ConfigError, match="not a regular file"):
+        ms.load("/dev/zero")
+    with pytest.raises(ms.ConfigError, match="larger than"):
+        ms.load(write(tmp_path, "#" * (2 << 20), "huge.toml"))
+    s = ms.Study("posture", {"hand_height": [1.0, 1.2]}, pop, max_rows=2)
+    with pytest.raises(ms.ConfigError, match="max_rows"):
+        dataclasses.replace(s, max_rows=1)
+
+
+def test_reach_study_counts_are_bounded(tmp_path):
+    cfg = write(tmp_path, """
+        [study]
+        kind = "reach"
+        steps = 2147483647
+        [tasks]
+        distance_arm = [0.8]
+        height = [0.3]
+        [[population.subjects]]
+        id = "a"
+        sex = "male"
+        stature = 1.80
+        mass = 80.0
+        """)
+    with pytest.raises(ms.ConfigError, match="steps is 2147483647"):  # segfaulted the CLI
+        ms.load(cfg)
+    result = subprocess.run(["manikin", "study", "run", str(cfg)], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2 and result.stderr.count("\n") == 1, result.stderr
+
+
+@pytest.mark.parametrize(
+    "args, message",
+    [
+        (["study", "run", "/nonexistent/study.toml"], "cannot read the study file"),
+        (["study", "run", "/dev/zero"], "not a regular file"),
+        (["demo", "--png", "/nonexistent/dir/x.png", "--heights", "1.0"], "does not exist"),
+        (["body", "/etc/passwd"], "unknown anthropometric table"),
+    ],
+)
+def test_cli_user_errors_are_one_line_and_exit_2(args, message):
+    result = subprocess.run(["manikin", *args], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 2, result
+    assert message in result.stderr and result.stderr.count("\n") == 1, result.stderr
+    assert "Traceback" not in result.stderr and "root:" not in result.stderr
+
+
+def test_cli_output_that_is_a_file(tmp_path):
+    cfg = write(tmp_path, SUBJECTS_TOML)
+    afile = tmp_path / "afile"
+    afile.write_text("x")
+    result = subprocess.run(["manikin", "study", "run", str(cfg), "--output", str(afile)], capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 2 and "not a directory" in result.stderr, result.stderr

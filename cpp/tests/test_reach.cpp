@@ -212,3 +212,35 @@ TEST(ReachEnvelope, TrunkMotionExtendsTheReach) {
     EXPECT_NEAR(without[i], body().arm_length(), 0.01);  // a fixed trunk: the straight arm from the shoulder
   }
 }
+
+TEST(PredictReach, CountsAndLengthsAreBounded) {
+  const ReachModel model(ReachBody{});
+  ReachOptions o;
+  o.steps = max_reach_steps + 1;
+  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("steps is"), std::string::npos);
+  o.steps = 10;
+  o.max_iterations = 1 << 29;  // 4 × max_iterations overflowed an int
+  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("max_iterations is"),
+            std::string::npos);
+  o.max_iterations = max_reach_iterations;  // the largest allowed still runs (and reaches)
+  EXPECT_TRUE(predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o).success);
+  ReachBody huge;
+  huge.upper_arm = 1e99;
+  EXPECT_NE(error_of([&] { ReachModel m(huge); }).find("upper_arm length is 1e+99"), std::string::npos);
+  ReachBody tiny;
+  tiny.hand = 1e-300;
+  EXPECT_NE(error_of([&] { ReachModel m(tiny); }).find("hand length"), std::string::npos);
+  ReachOptions c;
+  c.ranges.centre[SF] = 1e200;
+  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), c); }).find("ranges.centre[SF]"),
+            std::string::npos);
+}
+
+TEST(ReachEnvelope, EveryLoopEnds) {
+  const ReachModel model(ReachBody{});
+  const Eigen::MatrixXd d = Eigen::RowVector3d(0.0, 1.0, 0.0);
+  EXPECT_NE(error_of([&] { reach_envelope(model, d, {}, 1, 1e-16); }).find("resolution"), std::string::npos);
+  const double fine = reach_envelope(model, d, {}, 1, min_envelope_resolution)[0];
+  const double coarse = reach_envelope(model, d, {}, 1, 1e-3)[0];
+  EXPECT_NEAR(fine, coarse, 1e-3);
+}

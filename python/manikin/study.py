@@ -318,8 +318,8 @@ def _validate(study: Study, ctx):
     if rows > max_rows:
         _fail(f"the study has {rows} rows (subjects × tasks); at most max_rows = {max_rows} (raise it to run a "
               "larger study)", text, "population", None, path)
-    _check_options(study, text, path)
     _check_tasks(study, text, path)
+    _check_options(study, text, path)
 
 
 def _check_options(study, text, path):
@@ -340,8 +340,13 @@ def _check_options(study, text, path):
         if unknown:
             _fail(f"options has the unknown keys {unknown}; a posture study takes {sorted(allowed)}", text,
                   unknown[0], None, path)
-        try:
-            _prepare(**_posture_options(study))
+        try:  # the Python edge's checks, then the native problem's on the first task of the grid
+            import manikin.posture as mp
+            from manikin import _core
+
+            options, _, _ = _prepare(**_posture_options(study))
+            first = next(study.task_table().itertuples())
+            _core.PostureProblem(mp.WorkerBody.from_anthropometry()._native(), _posture_task(first)._native(), options)
         except (ValueError, TypeError) as exc:
             _fail(f"options: {exc}", text, "options", None, path)
     else:
