@@ -65,3 +65,76 @@ def test_external_consumer_links_an_installed_copy(root, tmp_path):
     out = run([str(consumer / "scaled_arm")], root)
     assert "consistent" in out and "INCONSISTENT" not in out
     assert "upper_arm" in out
+
+
+SANITIZED_PYTHON_SCRIPT = """
+import sys
+# The sanitized copy on PYTHONPATH, not an editable install's finder.
+sys.meta_path[:] = [f for f in sys.meta_path if "editable" not in type(f).__module__.lower()]
+import manikin
+assert manikin.__file__.startswith(sys.argv[1]), manikin.__file__
+import numpy as np
+import manikin.posture as mp
+from manikin import reach
+
+# Python terms and constraints copied and destroyed by native worker threads (the crash of issue 13),
+# errors raised from them on the workers, and the checks of their outputs.
+tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(40)]
+term = mp.criteria.PythonTerm(fn=lambda s: float(s.theta[4] ** 2), gradient=lambda s: 2 * s.theta[4] * (np.arange(10) == 4))
+cons = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="cap")
+for threads in (1, 2, 4):
+    for _ in range(3):
+        rs = mp.predict(tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
+                        constraints=mp.Constraints(extra=(cons,)), max_evaluations=30)
+        assert len(rs) == 40
+def bad(s):
+    raise RuntimeError("on purpose")
+try:
+    mp.predict(tasks, criteria=mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=bad), threads=2)
+except RuntimeError:
+    pass
+try:
+    mp.predict(tasks[0], criteria=mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lambda s: 0.0,
+               gradient=lambda s: np.zeros((2, 5))))
+except ValueError:
+    pass
+r = mp.predict(mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=4)
+assert r.time_limited
+body = reach.ReachBody.from_anthropometry()
+assert len(reach.predict(body, np.random.default_rng(0).uniform(0, 0.6, (32, 3)), threads=3)) == 32
+print("sanitized ok")
+"""
+
+
+def test_python_extension_under_sanitizers(root, tmp_path):
+    """manikin._core built with ASan + UBSan and driven from Python: Python terms on native threads (the
+    GIL-safe callables), errors from them, the time limit and threaded reaches. The interpreter is not
+    instrumented, so the ASan runtime is preloaded; leaks are not checked (CPython keeps its memory)."""
+    import sys
+
+    gxx = shutil.which("g++")
+    if gxx is None:
+        pytest.skip("g++ is not installed")
+    libasan, libstdcxx = (subprocess.run([gxx, f"-print-file-name={lib}"], capture_output=True, text=True).stdout.strip()
+                          for lib in ("libasan.so", "libstdc++.so"))
+    if not (os.path.isabs(libasan) and os.path.isabs(libstdcxx)):
+        pytest.skip("the ASan runtime of g++ was not found")
+    pybind11_dir = subprocess.run([sys.executable, "-m", "pybind11", "--cmakedir"], capture_output=True, text=True,
+                                  check=True).stdout.strip()
+    build = root / "build" / "asan-python"
+    run(["cmake", "-S", str(root), "-B", str(build), "-G", "Ninja", "-DCMAKE_BUILD_TYPE=RelWithDebInfo",
+         "-DCMAKE_CXX_COMPILER=" + gxx, "-DMANIKIN_SANITIZE=ON", "-DMANIKIN_BUILD_PYTHON=ON",
+         "-DMANIKIN_BUILD_TESTS=OFF", "-DMANIKIN_INSTALL=OFF", f"-Dpybind11_DIR={pybind11_dir}",
+         f"-DPython_EXECUTABLE={sys.executable}"], root)
+    run(["cmake", "--build", str(build), "--target", "_core", "-j", JOBS], root)
+    package = tmp_path / "manikin"
+    shutil.copytree(root / "python" / "manikin", package,
+                    ignore=shutil.ignore_patterns("_core*.so", "__pycache__"))
+    for so in build.glob("_core*.so"):
+        shutil.copy(so, package / so.name)
+    # libstdc++ is preloaded too: ASan's __cxa_throw interceptor needs it loaded at start-up.
+    env = dict(os.environ, PYTHONPATH=str(tmp_path), LD_PRELOAD=f"{libasan} {libstdcxx}",
+               ASAN_OPTIONS="detect_leaks=0:abort_on_error=0", UBSAN_OPTIONS="print_stacktrace=1")
+    result = subprocess.run([sys.executable, "-c", SANITIZED_PYTHON_SCRIPT, str(tmp_path)], cwd=tmp_path, env=env,
+                            capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0 and "sanitized ok" in result.stdout, result.stderr[-6000:]

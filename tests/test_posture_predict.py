@@ -282,11 +282,11 @@ def test_python_terms_on_native_threads_do_not_crash():
     """Python terms and constraints are copied and destroyed by native worker threads without the GIL:
     they are held so that no Python object is touched there (SharedCallable). Repeated batches with
     out-of-reach tasks (early returns) and tiny budgets used to abort the interpreter."""
-    tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(60)]
+    tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(400)]
     term = mp.criteria.PythonTerm(fn=lambda s: 0.0, name="zero")
     extra = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="torso_cap")
-    for threads in (1, 2, 3, 4):
-        for _ in range(3):
+    for threads in (2, 3, 4):
+        for _ in range(4):
             rs = mp.predict(tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
                             constraints=mp.Constraints(extra=(extra,)), max_evaluations=30)
             assert len(rs) == len(tasks)

@@ -8,6 +8,9 @@ Examples per test: MANIKIN_PROPERTY_EXAMPLES (default 150; the dedicated run in 
 
 import math
 import os
+import re
+import threading
+import time
 
 import numpy as np
 from hypothesis import HealthCheck, given, settings
@@ -33,13 +36,18 @@ WILD = st.one_of(
 POSITIVE = st.one_of(st.floats(0.05, 3.0), WILD)
 
 
+def names_one_of(message, names):
+    """Whether ``message`` names one of ``names`` as a word of its own ("x" is not named by "expected")."""
+    return any(re.search(rf"(?<![A-Za-z0-9_]){re.escape(n)}(?![A-Za-z0-9_])", message) for n in names)
+
+
 def check(call, names):
     """call() returns something finite, or raises ValueError/TypeError whose message names an argument."""
     try:
         result = call()
     except (ValueError, TypeError) as exc:
         message = str(exc)
-        assert message and any(n in message for n in names), (
+        assert message and names_one_of(message, names), (
             f"{type(exc).__name__}: {message!r} names none of {names}"
         )
         return None
@@ -49,7 +57,9 @@ def check(call, names):
 
 
 def _arrays(result):
-    if isinstance(result, np.ndarray):
+    if isinstance(result, (float, np.floating)) and not isinstance(result, bool):
+        yield np.array([result])
+    elif isinstance(result, np.ndarray):
         if result.dtype.kind in "fc":
             yield result
     elif isinstance(result, (tuple, list)):
@@ -447,3 +457,258 @@ def test_results_are_bit_for_bit_reproducible_across_processes(tmp_path):
         for _ in range(2)
     }
     assert len(outs) == 1
+
+
+# ---- counts and IEEE extremes in every integer and real argument ------------------------------------------
+# Integers from -1 to 2⁶³ (and beyond), reals from the IEEE extremes: each call returns or raises a named
+# ValueError/TypeError, and a call with a large valid count still ends (max_time keeps the posture calls
+# short; reach's counts are bounded so that the largest valid one runs in seconds).
+INTEGERS = st.one_of(
+    st.integers(-1, 40),
+    st.sampled_from([0, 1, 2**31 - 1, 2**31, 2**32, 2**53 + 1, 2**63 - 1, 2**63, 2**64, 10**30, -(2**63)]),
+    st.integers(-(2**70), 2**70),
+    st.sampled_from([True, 1.0, 2.5, "3", None]),
+)
+EXTREMES = st.one_of(
+    st.sampled_from([5e-324, -5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, -1.7976931348623157e308,
+                     0.0, -0.0, float("nan"), float("inf"), float("-inf"), 10**400, -(10**400), 1e-300, 1e300]),
+    st.floats(allow_nan=True, allow_infinity=True),
+    st.floats(1e-3, 10.0),
+)
+SLOW_SETTINGS = settings(SETTINGS, max_examples=max(10, EXAMPLES // 5))
+
+
+@SLOW_SETTINGS
+@given(name=st.sampled_from(["starts", "threads", "max_evaluations", "seed", "closure_steps"]), value=INTEGERS,
+       real=st.sampled_from(["max_time", "gravity", "split"]), real_value=EXTREMES)
+def test_posture_counts_and_extremes_family(name, value, real, real_value):
+    kwargs = {name: value, real: real_value}
+    kwargs.setdefault("max_time", 0.05)
+    t0 = time.perf_counter()
+    r = check(lambda: manikin.posture.predict(manikin.posture.Task(1.0, (0.0, -40.0)), body=POSTURE_BODY,
+                                              **kwargs),
+              [name, real, "max_time", "objective"])
+    if r is not None:
+        assert r.success or r.reason
+        assert time.perf_counter() - t0 < kwargs["max_time"] + 2.0
+
+
+@SLOW_SETTINGS
+@given(name=st.sampled_from(["steps", "max_iterations", "threads"]), value=INTEGERS,
+       real=st.sampled_from(["tolerance", "reach_tolerance", "nullspace_gain", "max_step"]), real_value=EXTREMES,
+       centre=st.one_of(st.none(), EXTREMES))
+def test_reach_counts_and_extremes_family(name, value, real, real_value, centre):
+    kwargs = {name: value, real: real_value}
+    if centre is not None:
+        kwargs["centres"] = {"SF": centre}
+    r = check(lambda: manikin.reach.predict(REACH_BODY, (0.2, 0.6, 0.3), **kwargs), [name, real, "centres",
+                                                                                     "ranges.centre[SF]"])
+    if r is not None:
+        assert r.success or r.reason
+        assert np.isfinite(r.theta).all()
+
+
+@SLOW_SETTINGS
+@given(threads=INTEGERS, steps=st.one_of(st.integers(1, 12), INTEGERS), resolution=EXTREMES)
+def test_envelope_counts_and_extremes_family(threads, steps, resolution):
+    if isinstance(steps, int) and steps > 50:
+        steps = 50  # an envelope is ~40 reaches: keep each short
+    t0 = time.perf_counter()
+    r = check(lambda: manikin.reach.envelope(REACH_BODY, [[0.0, 1.0, 0.0]], threads=threads, steps=steps,
+                                             resolution=resolution),
+              ["threads", "steps", "resolution"])
+    if r is not None:
+        assert r.shape == (1,) and 0 <= r[0] < 3
+    assert time.perf_counter() - t0 < 9
+
+
+# ---- posture with Python terms on native threads -----------------------------------------------------------
+TERM_OUTPUTS = st.sampled_from(["zero", "theta", "nan", "inf", "string", "none", "raise", "huge"])
+GRADIENT_OUTPUTS = st.sampled_from([None, "good", "nan", "short", "2d", "string", "raise"])
+
+
+def _term(kind):
+    def fn(state):
+        if kind == "raise":
+            raise RuntimeError("term raised")
+        return {"zero": 0.0, "theta": float(state.theta[4] ** 2), "nan": float("nan"), "inf": float("inf"),
+                "string": "abc", "none": None, "huge": 1e300}[kind]
+
+    return fn
+
+
+def _gradient(kind):
+    if kind is None:
+        return None
+
+    def grad(state):
+        n = state.x.size
+        if kind == "raise":
+            raise RuntimeError("gradient raised")
+        return {"good": np.where(np.arange(n) == 4, 2 * state.theta[4], 0.0), "nan": np.full(n, np.nan),
+                "short": np.zeros(n - 1), "2d": np.zeros((2, n)), "string": "abc"}[kind]
+
+    return grad
+
+
+@SETTINGS
+@given(threads=st.integers(1, 4), heights=st.lists(st.sampled_from([0.6, 1.0, 5.0, 5.0, 5.0]), min_size=1, max_size=6),
+       term=TERM_OUTPUTS, gradient=GRADIENT_OUTPUTS, budget=st.integers(1, 40))
+def test_posture_python_terms_on_threads_family(threads, heights, term, gradient, budget):
+    """Python terms on 1-4 native threads, returning good and bad values: results or named errors (or the
+    term's own exception), never a crash."""
+    criteria = manikin.posture.criteria.thesis_criteria() + manikin.posture.criteria.PythonTerm(
+        fn=_term(term), gradient=_gradient(gradient), name="term")
+    # Many tasks, most of them answered at once (out of reach): the options, with the Python callables, are
+    # copied and destroyed by the workers at a high rate, which is what used to break reference counts.
+    tasks = [manikin.posture.Task(h, (0.0, -40.0)) for h in heights] * 150
+    try:
+        rs = check(lambda: manikin.posture.predict(tasks, body=POSTURE_BODY, criteria=criteria, threads=threads,
+                                                   max_evaluations=budget),
+                   ["PythonTerm 'term'", "PythonTerm 'term' gradient", "PythonTerm 'term' value", "objective"])
+    except RuntimeError as exc:
+        assert "raised" in str(exc)
+        return
+    if rs is not None:
+        assert len(rs) == len(tasks)
+        for r in rs:
+            assert np.isfinite(r.theta).all() and (r.success or r.reason)
+
+
+# ---- max_time with slow Python terms -----------------------------------------------------------------------
+@settings(SETTINGS, max_examples=max(6, EXAMPLES // 25))
+@given(max_time=st.floats(0.05, 0.6), sleep=st.floats(0.02, 0.06), gradient=st.booleans(), starts=st.integers(1, 4))
+def test_max_time_with_slow_terms_family(max_time, sleep, gradient, starts):
+    """A run ends within max_time plus the calls of about one evaluation (here at most 4 term calls past
+    the deadline: the pair of central differences in progress and the values of the answer) and 0.3 s."""
+
+    def slow(state):
+        time.sleep(sleep)
+        return 0.0
+
+    term = manikin.posture.criteria.PythonTerm(fn=slow, gradient=(lambda s: np.zeros(s.x.size)) if gradient else None)
+    t0 = time.perf_counter()
+    r = manikin.posture.predict(manikin.posture.Task(1.0, (0.0, -40.0)), body=POSTURE_BODY, starts=starts,
+                                criteria=manikin.posture.criteria.thesis_criteria() + term, max_time=max_time)
+    elapsed = time.perf_counter() - t0
+    assert elapsed <= max_time + 4 * sleep + 0.3, (elapsed, max_time, sleep)
+    assert r.success or r.reason
+
+
+# ---- studies: concurrent writers and tampered directories --------------------------------------------------
+def _small_study(seed):
+    import manikin.study as ms
+
+    pop = ms.Population(subjects=(ms.Subject("a", "male", 1.8, 80.0, "deleva_male"),
+                                  ms.Subject("b", "female", 1.62, 61.0, "deleva_female")))
+    return ms.Study("posture", {"hand_height": [0.9, 1.1]}, pop, seed=seed, options={"starts": 1}, chunk_size=1)
+
+
+STUDIES = {seed: _small_study(seed) for seed in (1, 2)}
+FRAMES = {seed: manikin.study.run(s, progress=False) for seed, s in STUDIES.items()}
+TAMPERS = st.sampled_from(["delete", "swap", "truncate", "append", "rename", "foreign", "manifest", "link",
+                           "empty_manifest", "none"])
+
+
+def _tamper(directory, how, rng):
+    parts = sorted(p for p in directory.iterdir() if p.name.startswith("part-"))
+    if how == "delete" and parts:
+        parts[rng.integers(len(parts))].unlink()
+    elif how == "swap" and len(parts) >= 2:
+        a, b = parts[0].read_bytes(), parts[-1].read_bytes()
+        parts[0].write_bytes(b)
+        parts[-1].write_bytes(a)
+    elif how == "truncate" and parts:
+        p = parts[rng.integers(len(parts))]
+        p.write_bytes(p.read_bytes()[: max(0, p.stat().st_size // 2)])
+    elif how == "append" and parts:
+        with open(parts[0], "ab") as fh:
+            fh.write(b"\\n")
+    elif how == "rename" and len(parts) >= 2:
+        parts[0].unlink()
+        parts[1].rename(parts[0])
+    elif how == "foreign":
+        (directory / "part-s00009-b00009.csv").write_text("subject,task\\nz,0\\n")
+    elif how == "manifest":
+        (directory / "study.json").write_text("{}")
+    elif how == "empty_manifest":
+        (directory / "study.json").unlink()
+    elif how == "link" and parts:
+        victim = directory.parent / "victim"
+        victim.write_text("keep")
+        parts[0].unlink()
+        os.symlink(victim, parts[0])
+
+
+@settings(SETTINGS, max_examples=max(10, EXAMPLES // 5))
+@given(first=st.sampled_from([1, 2]), how=TAMPERS, then=st.sampled_from([1, 2]), seed=st.integers(0, 1000))
+def test_study_tampered_directory_family(first, how, then, seed):
+    """A finished study's directory, altered in one way, then run again (by the same or another study):
+    the exact frame of the study run, or a clear OutputError — never mixed, lost or duplicated rows."""
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    import manikin.study as ms
+
+    rng = np.random.default_rng(seed)
+    root = Path(tempfile.mkdtemp())
+    try:
+        out = root / "out"
+        ms.run(STUDIES[first], output=out, progress=False)
+        _tamper(out, how, rng)
+        try:
+            df = ms.run(STUDIES[then], output=out, progress=False)
+        except ms.OutputError as exc:
+            assert str(exc)
+            return
+        import pandas as pd
+
+        pd.testing.assert_frame_equal(df, FRAMES[then], check_exact=True)
+        if (root / "victim").exists():
+            assert (root / "victim").read_text() == "keep"
+    finally:
+        shutil.rmtree(root)
+
+
+@settings(SETTINGS, max_examples=max(5, EXAMPLES // 15))
+@given(seeds=st.lists(st.sampled_from([1, 2]), min_size=2, max_size=3))
+def test_study_concurrent_writers_family(seeds):
+    """Two or three runs at once into one directory: each returns its study's exact frame or raises
+    OutputError; afterwards the directory holds one study's results, complete."""
+    import shutil
+    import tempfile
+    from pathlib import Path
+
+    import pandas as pd
+
+    import manikin.study as ms
+
+    root = Path(tempfile.mkdtemp())
+    out = root / "out"
+    outcomes = [None] * len(seeds)
+    barrier = threading.Barrier(len(seeds))
+
+    def go(i):
+        barrier.wait()
+        try:
+            outcomes[i] = ms.run(STUDIES[seeds[i]], output=out, progress=False)
+        except ms.OutputError as exc:
+            outcomes[i] = exc
+
+    try:
+        threads = [threading.Thread(target=go, args=(i,)) for i in range(len(seeds))]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        winners = [seeds[i] for i, o in enumerate(outcomes) if isinstance(o, pd.DataFrame)]
+        assert winners, outcomes
+        for i, o in enumerate(outcomes):
+            if isinstance(o, pd.DataFrame):
+                pd.testing.assert_frame_equal(o, FRAMES[seeds[i]], check_exact=True)
+        owner = winners[0]
+        pd.testing.assert_frame_equal(ms.run(STUDIES[owner], output=out, progress=False), FRAMES[owner],
+                                      check_exact=True)
+    finally:
+        shutil.rmtree(root)

@@ -319,6 +319,8 @@ def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
     arr = float_array(x, "x")
     if arr.ndim == 0:
         raise ValueError("x must have a time axis")
+    if arr.size == 0:  # reshape(T, -1) of an empty array is ambiguous
+        raise ValueError(f"x has shape {arr.shape}; it holds no samples")
     flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
     check_finite(flat, "x")
     return _core.filtfilt(b, a, flat).reshape(arr.shape)
@@ -331,6 +333,8 @@ def derivative(x, dt: float, order: int = 1) -> np.ndarray:
     arr = float_array(x, "x")
     if arr.ndim == 0:
         raise ValueError("x must have a time axis")
+    if arr.size == 0:  # reshape(T, -1) of an empty array is ambiguous
+        raise ValueError(f"x has shape {arr.shape}; it holds no samples")
     flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
     check_finite(flat, "x")
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)):
