@@ -441,3 +441,16 @@ def test_cli_output_that_is_a_file(tmp_path):
     result = subprocess.run(["manikin", "study", "run", str(cfg), "--output", str(afile)], capture_output=True,
                             text=True, timeout=120)
     assert result.returncode == 2 and "not a directory" in result.stderr, result.stderr
+
+
+def test_a_manifest_without_results_does_not_hold_the_directory(tmp_path):
+    # A run that failed before its first part leaves a manifest and nothing else: a corrected study may
+    # take the directory over (there is nothing to lose); one with results may not.
+    out = tmp_path / "out"
+    ms._Output(out, "a study that failed before any part").close()
+    study = ms.load(write(tmp_path, SUBJECTS_TOML))
+    full = ms.run(study, output=out, progress=False)
+    other = dataclasses.replace(study, seed=9)
+    with pytest.raises(ms.OutputError, match="another study"):
+        ms.run(other, output=out, progress=False)
+    pd.testing.assert_frame_equal(ms.run(study, output=out, progress=False), full, check_exact=True)

@@ -388,6 +388,23 @@ def _check_tasks(study, text, path):
             _fail(f"task {row.task} of the grid: {exc}", text, "tasks", None, path)
 
 
+def _check_bodies(study, subjects):
+    """Every subject's body is built once before any work, so that a table that cannot be scaled to a
+    subject is a ConfigError naming the subject, not a failure midway."""
+    import manikin.posture as mp
+    import manikin.reach as mr
+
+    for s in subjects:
+        try:
+            if study.kind == "posture":
+                mp.WorkerBody.from_anthropometry(s.table, mass=s.mass, stature=s.stature, foot="scaled")._native()
+            else:
+                mr.ReachBody.from_anthropometry(s.table, stature=s.stature)._native(study.options.get("trunk",
+                                                                                                   "two-segment"))
+        except (ValueError, TypeError) as exc:
+            raise ConfigError(f"subject {s.id!r} ({s.table}, {s.stature} m, {s.mass} kg): {exc}") from None
+
+
 def _read_config(path: Path) -> str:
     """The text of a TOML file: a regular file of at most 1 MiB, UTF-8 (a byte-order mark allowed)."""
     import stat
@@ -669,12 +686,14 @@ class _Output:
                     ok = False
                 if not ok:
                     raise OutputError(f"{path} is not a manikin study manifest; choose another directory")
-                if m.get("study_hash") != self.digest:
+                if m.get("study_hash") != self.digest and not m["parts"]:
+                    m = None  # another study's manifest with no results (it failed before any): taken over
+                elif m.get("study_hash") != self.digest:
                     raise OutputError(f"output {directory} holds the results of another study; choose another "
                                       "directory")
                 self.manifest = m
-            else:
-                foreign = sorted(p.name for p in directory.iterdir() if p.name != _LOCK)
+            if not path.exists() or m is None:
+                foreign = sorted(p.name for p in directory.iterdir() if p.name not in (_LOCK, _MANIFEST))
                 if foreign:
                     raise OutputError(f"output {directory} is not empty and holds no study manifest ({foreign[:3]} "
                                       "...); nothing in it is adopted: choose an empty or new directory")
@@ -822,6 +841,7 @@ def run(
     n_tasks = len(grid)
     blocks = -(-n_tasks // study.chunk_size)
     chunks = [(s, b) for s in range(len(subjects)) for b in range(blocks)]
+    _check_bodies(study, subjects)
     out = None
     if output is not None:
         fingerprint = repr((study, [dataclasses.astuple(s) for s in subjects]))
