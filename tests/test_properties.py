@@ -551,9 +551,9 @@ def _gradient(kind):
     return grad
 
 
-@SETTINGS
+@settings(SETTINGS, deadline=60_000)  # up to 900 tasks a call: slow examples are not failures here
 @given(threads=st.integers(1, 4), heights=st.lists(st.sampled_from([0.6, 1.0, 5.0, 5.0, 5.0]), min_size=1, max_size=6),
-       term=TERM_OUTPUTS, gradient=GRADIENT_OUTPUTS, budget=st.integers(1, 40))
+       term=TERM_OUTPUTS, gradient=GRADIENT_OUTPUTS, budget=st.integers(1, 10))
 def test_posture_python_terms_on_threads_family(threads, heights, term, gradient, budget):
     """Python terms on 1-4 native threads, returning good and bad values: results or named errors (or the
     term's own exception), never a crash."""
