@@ -50,7 +50,9 @@ def test_multistart_is_deterministic_and_thread_independent(body):
         assert np.array_equal(ra.x, rb.x)
         assert ra.objective == rb.objective
     c = mp.predict(tasks[0], body=body, starts=8, seed=6)
-    assert not np.array_equal(c.x, a[0].x) or c.objective == a[0].objective
+    # Another seed draws other starts: the same best objective, by other paths (a tautology stood here).
+    assert c.evaluations != a[0].evaluations
+    assert c.objective == pytest.approx(a[0].objective, rel=1e-3)
     w1 = mp.predict(tasks, body=body, warm_start=True, threads=1)
     w2 = mp.predict(tasks, body=body, warm_start=True, threads=2)
     assert all(np.array_equal(p.x, q.x) for p, q in zip(w1, w2))
