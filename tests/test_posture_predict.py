@@ -416,3 +416,19 @@ def test_ctrl_c_interrupts_a_long_native_call(tmp_path):
     out, _ = proc.communicate(timeout=60)
     assert "interrupted after" in out, out
     assert time.perf_counter() - sent < 5
+
+
+def test_a_sum_of_terms_is_the_sum_of_their_values(body):
+    """TotalTorque and PercentStrength each keep their own smoothing: in a sum, each term has the value it
+    has alone (both wrote one native field, so the total torque was smoothed with the strength's δ)."""
+    task = mp.Task(1.0, (0.0, -50.0))
+    x = mp.predict(task, body=body).angles_deg
+    strength = {j: 100.0 for j in mp.JOINTS}
+    torque = mp.criteria.TotalTorque(smoothing=5.0)
+    percent = mp.criteria.PercentStrength(strength=strength, smoothing=0.1)
+    alone = {**mp.evaluate(task, x, body=body, criteria=torque).terms}
+    alone["strength"] = mp.evaluate(task, x, body=body, criteria=percent).terms["strength"]
+    both = mp.evaluate(task, x, body=body, criteria=torque + percent)
+    assert both.terms["total_torque"] == pytest.approx(alone["total_torque"], rel=1e-12)
+    assert both.terms["strength"] == pytest.approx(alone["strength"], rel=1e-12)
+    assert both.objective == pytest.approx(alone["total_torque"] + alone["strength"], rel=1e-12)

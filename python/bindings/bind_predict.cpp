@@ -124,7 +124,8 @@ void bind_predict(py::module_& m) {
       .def_readwrite("strength", &PostureCriteria::strength)
       .def_readwrite("strength_positive", &PostureCriteria::strength_positive)
       .def_readwrite("strength_negative", &PostureCriteria::strength_negative)
-      .def_readwrite("strength_temperature", &PostureCriteria::strength_temperature);
+      .def_readwrite("strength_temperature", &PostureCriteria::strength_temperature)
+      .def_readwrite("strength_smoothing", &PostureCriteria::strength_smoothing);
   py::class_<PostureOptions>(m, "PostureOptions")
       .def(py::init<>())
       .def_readwrite("criteria", &PostureOptions::criteria)

@@ -70,6 +70,7 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
     if (w < 0) throw InvalidArgument(std::string(name) + " is " + format_number(w) + "; weights must be >= 0");
   }
   check_positive(cr.torque_smoothing, "criteria.torque_smoothing");
+  check_positive(cr.strength_smoothing, "criteria.strength_smoothing");
   check_positive(cr.strength_temperature, "criteria.strength_temperature");
   if (cr.moment_weights.size() == 0) {
     cr.moment_weights = Eigen::VectorXd::Ones(worker_joint_count);
@@ -344,7 +345,7 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
     add_gradient(cr.total_torque, g);
   }
   if (cr.strength > 0) {
-    const double delta = cr.torque_smoothing, tau = cr.strength_temperature;
+    const double delta = cr.strength_smoothing, tau = cr.strength_temperature;
     double ratio[worker_joint_count], dratio[worker_joint_count], top = -1e300;
     bool used[worker_joint_count];
     for (int j = 0; j < worker_joint_count; ++j) {

@@ -269,7 +269,7 @@ def _apply(criteria, native, split_index, extra_names):
             c.strength = w
             c.strength_positive, c.strength_negative = pos, neg
             c.strength_temperature = real_number(t.temperature, "PercentStrength.temperature")
-            c.torque_smoothing = real_number(t.smoothing, "PercentStrength.smoothing")
+            c.strength_smoothing = real_number(t.smoothing, "PercentStrength.smoothing")
         elif isinstance(t, PythonTerm):
             if not callable(t.fn):
                 raise TypeError("PythonTerm needs a callable fn(state) -> float")

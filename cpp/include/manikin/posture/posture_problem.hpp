@@ -109,11 +109,13 @@ struct PostureCriteria {
   double torque_smoothing = 1.0;
   /// Dysart's percent strength: the maximum over joints of the moment's ratio to the strength in its
   /// direction (strength_positive for counter-clockwise moments, strength_negative for clockwise; N·m, 0
-  /// leaves a joint out), smoothed: the ratios as (√(M² + δ²) ± M)/2 / S, the maximum as
-  /// τ log Σ exp(r_j / τ) (≥ the maximum, by at most τ log 12), τ = strength_temperature.
+  /// leaves a joint out), smoothed: the ratios as (√(M² + δ²) ± M)/2 / S, δ = strength_smoothing (N·m, its
+  /// own field: the total torque's δ is another term's), the maximum as τ log Σ exp(r_j / τ) (≥ the
+  /// maximum, by at most τ log 12), τ = strength_temperature.
   double strength = 0.0;
   Eigen::VectorXd strength_positive, strength_negative;
   double strength_temperature = 0.01;
+  double strength_smoothing = 1.0;
   struct Custom {
     std::string name;
     double weight = 1.0;
