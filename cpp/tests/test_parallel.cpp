@@ -54,8 +54,7 @@ TEST(Interrupt, WithoutAScopeNothingIsPolled) {
 TEST(Interrupt, AnInterruptedMultistartStops) {
   using namespace manikin::posture;
   const WorkerModel model(manikin::test::thesis_worker_body());
-  PostureTask t;
-  t.hand_height = 1.0;
+  const PostureTask t = manikin::test::task(1.0);
   SolverOptions so;
   so.starts = max_starts;
   int polls = 0;
@@ -68,8 +67,8 @@ TEST(Interrupt, AnInterruptedMultistartStops) {
 TEST(PredictPostures, CustomTermsAreCopiedAndDestroyedByTheWorkers) {
   using namespace manikin::posture;
   const WorkerModel model(manikin::test::thesis_worker_body());
-  std::vector<PostureTask> tasks(40);
-  for (std::size_t i = 0; i < tasks.size(); ++i) tasks[i].hand_height = i % 2 ? 5.0 : 1.0;  // half out of reach
+  std::vector<PostureTask> tasks;
+  for (int i = 0; i < 40; ++i) tasks.push_back(manikin::test::task(i % 2 ? 5.0 : 1.0));  // half out of reach
   auto calls = std::make_shared<std::atomic<long>>(0);
   PostureOptions o;
   o.criteria.custom.push_back({"counted", 1.0,
@@ -93,8 +92,7 @@ TEST(PredictPostures, CustomTermsAreCopiedAndDestroyedByTheWorkers) {
 TEST(PredictPosture, MaxTimeIsKeptAndReported) {
   using namespace manikin::posture;
   const WorkerModel model(manikin::test::thesis_worker_body());
-  PostureTask t;
-  t.hand_height = 1.0;
+  const PostureTask t = manikin::test::task(1.0);
   SolverOptions so;
   so.starts = 50;
   so.max_time = 1e-300;

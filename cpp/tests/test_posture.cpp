@@ -8,18 +8,7 @@
 
 using namespace manikin::posture;
 using manikin::test::thesis_worker_body;
-
-namespace {
-
-PostureTask task(double height, double fx, double fy) {
-  PostureTask t;
-  t.hand_height = height;
-  t.load_r << fx, fy;
-  t.load_l << fx, fy;
-  return t;
-}
-
-}  // namespace
+using manikin::test::task;
 
 TEST(PostureProblem, GradientsMatchFiniteDifferences) {
   const WorkerModel model(thesis_worker_body());

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "manikin/core/error.hpp"
+#include "manikin/posture/posture_problem.hpp"
 #include "manikin/posture/worker.hpp"
 
 namespace manikin::test {
@@ -30,6 +31,15 @@ inline posture::WorkerBody thesis_worker_body() {
   b.neck_head = body::Segment{"neck_head", 0.314909248, 64.15191755 / 9.81, 0.466, {}};
   b.foot.mass = 13.18190087 / 9.81;
   return b;
+}
+
+/// A task with both hands at `height` (m) and the same load (fx, fy), N, on each.
+inline posture::PostureTask task(double height, double fx = 0.0, double fy = 0.0) {
+  posture::PostureTask t;
+  t.hand_height = height;
+  t.load_r << fx, fy;
+  t.load_l << fx, fy;
+  return t;
 }
 
 }  // namespace manikin::test
