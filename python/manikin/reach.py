@@ -381,11 +381,8 @@ def envelope(
         relations = False
     options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges, weights, motion_weights)
     threads = integer(threads, "threads", 1, _core.max_threads)
-    resolution = real_number(resolution, "resolution")
-    if not (math.isfinite(resolution) and resolution >= _LIMITS["min_envelope_resolution"]):
-        raise ValueError(f"resolution is {resolution} m; it must be finite and >= "
-                         f"{_LIMITS['min_envelope_resolution']:g} m")
-    return np.asarray(_core.reach_envelope(model, d, options, threads, resolution))
+    # The resolution's bounds (finite, >= _LIMITS["min_envelope_resolution"]) are checked natively.
+    return np.asarray(_core.reach_envelope(model, d, options, threads, real_number(resolution, "resolution")))
 
 
 def trunk_comparison(body: ReachBody, flexion_deg=0.0, bending_deg=0.0):

@@ -832,8 +832,10 @@ def run(
 
     if not isinstance(study, Study):
         study = load(study)
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= 256:
-        raise ValueError(f"threads is {threads!r}; expected an integer in [1, 256]")
+    from . import _core
+
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= _core.max_threads:
+        raise ValueError(f"threads is {threads!r}; expected an integer in [1, {_core.max_threads}]")
     if scheduler not in ("local", "dask"):
         raise ValueError(f"scheduler is {scheduler!r}; expected 'local' or 'dask'")
     subjects = study.population.draw(study.seed)
