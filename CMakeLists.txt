@@ -1,5 +1,5 @@
 # manikin: one CMake project for the C++ core library, the Python module, the C++ tests and benchmarks.
-cmake_minimum_required(VERSION 3.18...4.5)
+cmake_minimum_required(VERSION 3.21...4.5)  # 3.21: PROJECT_IS_TOP_LEVEL
 project(manikin VERSION 0.1.0 LANGUAGES CXX
         DESCRIPTION "Occupational biomechanics engine: planar kinetics, posture and reach prediction")
 
@@ -22,7 +22,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(manikinDependencies)  # Eigen3::Eigen and MANIKIN_NLOPT_TARGET
+set(MANIKIN_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})  # lets the dependencies compile NLopt when none is installed
+include(manikinDependencies)  # Threads::Threads, Eigen3::Eigen and MANIKIN_NLOPT_TARGET
 
 if(MANIKIN_SANITIZE)
   message(STATUS "manikin: building with -fsanitize=address,undefined")
@@ -77,6 +78,18 @@ if(MANIKIN_BUILD_PYTHON)
   target_link_libraries(_core PRIVATE manikin)
   target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION manikin COMPONENT python)
+  if(MANIKIN_NLOPT_BUNDLED)
+    # The NLopt compiled here goes into the package beside _core, which finds it through its run path.
+    if(APPLE)
+      set_target_properties(_core PROPERTIES INSTALL_RPATH "@loader_path")
+    elseif(UNIX)
+      set_target_properties(_core PROPERTIES INSTALL_RPATH "$ORIGIN")
+    endif()
+    # One file, libnlopt.so.1 (wheels hold no symlinks): no full-version file, no development name link.
+    set_property(TARGET nlopt PROPERTY VERSION)
+    install(TARGETS nlopt LIBRARY DESTINATION manikin COMPONENT python NAMELINK_SKIP
+                          RUNTIME DESTINATION manikin COMPONENT python)
+  endif()
 endif()
 
 # ---- tests and benchmarks -------------------------------------------------------------------------------
@@ -102,9 +115,16 @@ if(MANIKIN_INSTALL)
           COMPONENT cpp FILES_MATCHING PATTERN "*.csv")
   set(MANIKIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manikin)
   install(EXPORT manikinTargets NAMESPACE manikin:: DESTINATION ${MANIKIN_CMAKE_DIR} COMPONENT cpp)
+  if(MANIKIN_NLOPT_BUNDLED)
+    set(MANIKIN_NLOPT_BUNDLED_BOOL TRUE)
+    set(MANIKIN_NLOPT_CMAKEDIR ${NLOPT_INSTALL_CMAKEDIR})  # where NLopt's own install puts its config
+  else()
+    set(MANIKIN_NLOPT_BUNDLED_BOOL FALSE)
+    set(MANIKIN_NLOPT_CMAKEDIR ${MANIKIN_CMAKE_DIR})  # unused
+  endif()
   configure_package_config_file(cmake/manikinConfig.cmake.in
     ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake INSTALL_DESTINATION ${MANIKIN_CMAKE_DIR}
-    PATH_VARS CMAKE_INSTALL_DATADIR)
+    PATH_VARS CMAKE_INSTALL_DATADIR MANIKIN_NLOPT_CMAKEDIR)
   write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/manikinConfigVersion.cmake
     COMPATIBILITY SameMinorVersion)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/manikinConfig.cmake

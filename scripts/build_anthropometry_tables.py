@@ -1,5 +1,5 @@
 """Writes the shipped anthropometric tables (python/manikin/data/anthropometry/*.csv) from the reference
-files in ../shared/data/anthropometry/. Kept for provenance: the shipped CSVs are the source of truth; run
+files in tests/data/anthropometry/. Kept for provenance: the shipped CSVs are the source of truth; run
 this only to regenerate them after a deliberate change, and review the diff.
 
 Fixes applied (each is also noted inside the CSV it affects):
@@ -16,7 +16,7 @@ import math
 import pathlib
 
 HERE = pathlib.Path(__file__).resolve().parent
-SHARED = HERE.parent.parent / "shared" / "data" / "anthropometry"
+SHARED = HERE.parent / "tests" / "data" / "anthropometry"  # copies with provenance (tests/data/README.md)
 OUT = HERE.parent / "python" / "manikin" / "data" / "anthropometry"
 G = 9.81  # m/s^2, the value of the thesis's Lingo listing (m = W / 9.81)
 

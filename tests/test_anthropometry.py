@@ -9,10 +9,8 @@ import pytest
 import manikin
 from manikin import anthropometry as am
 
-SHARED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "data" / "anthropometry"
-needs_shared = pytest.mark.skipif(
-    not SHARED.is_dir(), reason="the reference data in ../shared/data is not beside this clone"
-)
+# reference tables copied with their provenance (data/README.md): the independent side of the comparisons
+DATA = pathlib.Path(__file__).resolve().parent / "data" / "anthropometry"
 
 
 def test_names():
@@ -38,7 +36,6 @@ def test_every_table_loads_and_mass_fractions_sum_to_one(name, tolerance):
     assert ((df["com"] >= 0) & (df["com"] <= 1)).all()
 
 
-@needs_shared
 @pytest.mark.parametrize(
     "name, mass, stature, lengths_mm",
     [
@@ -76,9 +73,9 @@ def test_every_table_loads_and_mass_fractions_sum_to_one(name, tolerance):
     ],
 )
 def test_scaling_reproduces_de_leva_reference_subjects(name, mass, stature, lengths_mm):
-    # de Leva (1996) Table 4 mass percentages, checked against the copy in shared/data (an independent file).
+    # de Leva (1996) Table 4 mass percentages, checked against the copy in tests/data (an independent file).
     sex = name.split("_")[1]
-    ref = pd.read_csv(SHARED / f"BSP{sex}_ZdeLeva.txt", sep="\t")
+    ref = pd.read_csv(DATA / f"BSP{sex}_ZdeLeva.txt", sep="\t")
     ref["key"] = ref["Segment"].str.strip().str.lower().str.replace(" ", "_")
     fractions = dict(zip(ref["key"], ref["Mass"]))
     for kwargs in ({}, {"mass": mass, "stature": stature}):
@@ -118,11 +115,10 @@ def test_dempster_winter_length_ratios_and_no_guessing():
     assert body["foot"].length == 0.16
 
 
-@needs_shared
 def test_dempster_end_radii_satisfy_the_parallel_axis_theorem_after_the_fix():
-    # Winter's Table 4.1 end radii, from shared/data: rg_prox² = rg_cm² + com_prox² must hold, except for the
+    # Winter's Table 4.1 end radii, from tests/data: rg_prox² = rg_cm² + com_prox² must hold, except for the
     # head-neck misprint (0.116, fixed to 1.116) and the total leg (documented as inconsistent in the book).
-    ref = pd.read_csv(SHARED / "BSP_DempsterWinter.txt", sep="\t").dropna(subset=["Rg CM", "Rg prox"])
+    ref = pd.read_csv(DATA / "BSP_DempsterWinter.txt", sep="\t").dropna(subset=["Rg CM", "Rg prox"])
     for _, r in ref.iterrows():
         expected = math.hypot(r["Rg CM"], r["CM prox"])
         if r["Segment"] == "Head neck":
@@ -131,10 +127,9 @@ def test_dempster_end_radii_satisfy_the_parallel_axis_theorem_after_the_fix():
             assert r["Rg prox"] == pytest.approx(expected, abs=0.011), r["Segment"]
 
 
-@needs_shared
 def test_thesis_table_reproduces_published_values():
     body = am.segments("dendamrongvit2002")
-    thesis = pd.read_csv(SHARED / "thesis_anthropometry.csv").set_index("segment")
+    thesis = pd.read_csv(DATA / "thesis_anthropometry.csv").set_index("segment")
     for seg in ("hand", "forearm", "upper_arm", "neck_head", "torso", "thigh", "shank"):
         assert body[seg].mass * 9.81 == pytest.approx(thesis.loc[seg, "weight_N"], rel=1e-12)
         assert body[seg].length == pytest.approx(thesis.loc[seg, "length_m"], rel=1e-15)

@@ -1,7 +1,9 @@
-"""Builds and runs the C++ side: the GoogleTest suite in Release and under ASan+UBSan, and an external
-CMake project that links an installed copy of the library with find_package(manikin).
+"""Builds and runs the C++ side: the GoogleTest suite in Release, under ASan+UBSan and with the NLopt that
+the build compiles from third_party/ when no installed one is found (the installed one hidden from CMake), and
+an external CMake project that links an installed copy of the library with find_package(manikin), with either
+NLopt.
 
-The builds live in build/release, build/asan and build/pytest-* (reused between runs; a fresh clone
+The builds live in build/release, build/asan, build/bundled-nlopt and build/pytest-* (reused between runs; a fresh clone
 builds from scratch). Set MANIKIN_SKIP_CPP_TESTS=1 to skip them (for quick Python-only iterations).
 """
 
@@ -28,9 +30,11 @@ def run(cmd, cwd, env=None):
     return result.stdout
 
 
-@pytest.mark.parametrize("preset", ["release", "asan"])
+@pytest.mark.parametrize("preset", ["release", "asan", "bundled-nlopt"])
 def test_cpp_suite(root, preset):
-    run(["cmake", "--preset", preset], root)
+    configured = run(["cmake", "--preset", preset], root)
+    if preset == "bundled-nlopt":
+        assert "NLopt 2.11.0 compiled from" in configured and "third_party/nlopt-2.11.0.tar.gz" in configured
     run(["cmake", "--build", "--preset", preset, "-j", JOBS], root)
     env = dict(os.environ, ASAN_OPTIONS="detect_leaks=1:abort_on_error=0", UBSAN_OPTIONS="print_stacktrace=1")
     out = run(["ctest", "--preset", preset, "-j", JOBS], root, env)
@@ -38,10 +42,11 @@ def test_cpp_suite(root, preset):
     print(out.strip().splitlines()[-3])
 
 
-def test_external_consumer_links_an_installed_copy(root, tmp_path):
-    build, prefix = root / "build" / "release", tmp_path / "prefix"
-    run(["cmake", "--preset", "release"], root)
-    run(["cmake", "--build", "--preset", "release", "-j", JOBS], root)
+@pytest.mark.parametrize("preset", ["release", "bundled-nlopt"])
+def test_external_consumer_links_an_installed_copy(root, tmp_path, preset):
+    build, prefix = root / "build" / preset, tmp_path / "prefix"
+    run(["cmake", "--preset", preset], root)
+    run(["cmake", "--build", "--preset", preset, "-j", JOBS], root)
     run(["cmake", "--install", str(build), "--prefix", str(prefix)], root)
     assert (prefix / "lib" / "cmake" / "manikin" / "manikinConfig.cmake").is_file() or any(
         prefix.glob("lib*/cmake/manikin/manikinConfig.cmake")
@@ -62,6 +67,9 @@ def test_external_consumer_links_an_installed_copy(root, tmp_path):
         root,
     )
     run(["cmake", "--build", str(consumer)], root)
+    if preset == "bundled-nlopt":  # the consumer links the NLopt installed beside manikin, not the system's
+        link = (consumer / "build.ninja").read_text()
+        assert str(prefix) in link and "libnlopt.so" in link and "nlopt_cxx" not in link
     out = run([str(consumer / "scaled_arm")], root)
     assert "consistent" in out and "INCONSISTENT" not in out
     assert "upper_arm" in out

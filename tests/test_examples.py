@@ -30,8 +30,6 @@ def test_python_example_runs(script, tmp_path):
 def test_notebook_runs(notebook, tmp_path, monkeypatch):
     """Executes the notebook's code cells in order, in one namespace, as a kernel started in notebooks/
     would."""
-    if "shared/data" in notebook.read_text() and not (ROOT.parent / "shared" / "data").is_dir():
-        pytest.skip("the notebook reads ../shared/data, which is not beside this clone")
     monkeypatch.chdir(notebook.parent)
     pytest.importorskip("matplotlib")
     import matplotlib

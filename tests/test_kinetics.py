@@ -10,11 +10,8 @@ import pytest
 
 import manikin
 
-SHARED = pathlib.Path(__file__).resolve().parents[2] / "shared" / "data"
-ISB = SHARED / "validation" / "isb_2d_inverse_dynamics"
-needs_shared = pytest.mark.skipif(
-    not SHARED.is_dir(), reason="the reference data in ../shared/data is not beside this clone"
-)
+DATA = pathlib.Path(__file__).resolve().parent / "data"  # reference data with its provenance (data/README.md)
+ISB = DATA / "validation" / "isb_2d_inverse_dynamics"
 rng = np.random.default_rng(1966)
 
 
@@ -201,7 +198,6 @@ def isb():
     return r, mom, fmg
 
 
-@needs_shared
 def test_isb_benchmark_moments_and_forces():
     r, mom, fmg = isb()
     err = r.moment - mom
@@ -219,9 +215,8 @@ def test_isb_benchmark_moments_and_forces():
     assert np.all(force_rms <= 0.15)
 
 
-@needs_shared
 def test_park_two_segment_data_runs_end_to_end():
-    park = pd.read_csv(SHARED / "park_1991_two_segment_kinematics.csv")
+    park = pd.read_csv(DATA / "park_1991_two_segment_kinematics.csv")
     body = manikin.anthropometry.segments(
         "deleva_male"
     )  # stated anthropometry: de Leva's 73 kg reference man

@@ -1,5 +1,5 @@
 """The two-sided worker's statics (issue 4, first part): derived by the general pass, checked by equilibrium
-and by the thesis's own formulas (corrected as in shared/spec)."""
+and by the thesis's own formulas (corrected as docs/validation.md describes)."""
 
 import math
 

@@ -51,7 +51,7 @@ def test_literal_best_is_no_worse_than_published_where_that_is_feasible(rows):
     literal = [r for r in rows if r["variant"] == "literal"]
     feasible = [r for r in literal if float(r["published_violation"]) <= 1e-2]
     infeasible = {int(r["case"]) for r in literal if float(r["published_violation"]) > 1e-2}
-    assert infeasible == {5, 13}  # they tip backwards (shared/spec)
+    assert infeasible == {5, 13}  # they tip backwards (docs/validation.md)
     for r in feasible:
         assert float(r["best_violation"]) <= 1e-6, r["case"]
         assert float(r["best_objective"]) <= float(r["published_objective"]) * (1 + 1e-4), r["case"]

@@ -4,7 +4,7 @@ The literal program (Appendix C's Lingo listing) is defined here, outside the co
 extension API: a :class:`~manikin.posture.PythonTerm` for its objective, :class:`~manikin.posture.
 PythonConstraint` s for its constraints and an :class:`~manikin.posture.ExtraVariable` for its auxiliary
 line-of-sight angle Q0p; manikin's NLopt driver solves it from the thesis's initial point and from seeded
-multistart. Kept *bug for bug* (shared/spec/posture-dendamrongvit-2002.md):
+multistart. Kept *bug for bug* (``docs/validation.md`` says where the corrected model departs):
 
 - ``@SIN(180 − Q1)``, ``@COS(180 − Q4)``: 180 is read in radians, as Lingo does;
 - the tipping constraints' ``−Fyl·(Xl − Xheel)`` sign, the two facing conventions, the COM fractions

@@ -9,6 +9,7 @@ shipped tables.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from . import __version__, anthropometry
@@ -47,7 +48,6 @@ class _UsageError(ValueError):
 
 def _check_writable_file(path: str, what: str) -> None:
     """Refuses, before any work, an output file whose directory is missing or which is a directory."""
-    import os
     from pathlib import Path
 
     p = Path(path)
@@ -65,8 +65,17 @@ def _demo(args) -> int:
 
     from . import posture as mp
 
+    png = None
     if args.png:
-        _check_writable_file(args.png, "--png")
+        if not os.path.isdir(args.output_dir):
+            raise _UsageError(f"--output-dir {args.output_dir!r} is not an existing directory")
+        png = os.path.join(args.output_dir, args.png)
+        _check_writable_file(png, "--png")
+    table = args.table
+    if table is None:
+        # The thesis's table has one subject's absolute lengths: a stature can only scale a table with
+        # length-to-stature ratios, so --stature alone picks de Leva's (1996) male table.
+        table = "deleva_male" if args.stature is not None else "dendamrongvit2002"
 
     try:
         from tqdm import tqdm
@@ -77,12 +86,12 @@ def _demo(args) -> int:
 
     heights = [float(h) for h in args.heights.split(",")]
     # The thesis's foot (Table 4.3) in proportion to the shank: the only published foot geometry we ship.
-    body = mp.WorkerBody.from_anthropometry(args.table, mass=args.mass, stature=args.stature, foot="scaled")
+    body = mp.WorkerBody.from_anthropometry(table, mass=args.mass, stature=args.stature, foot="scaled")
     directions = [(math.cos(math.radians(a)), math.sin(math.radians(a))) for a in range(0, 360, 45)]
     tasks = [mp.Task(h, (args.load * c, args.load * s)) for h in heights for c, s in directions]
     print(
         f"manikin {__version__}: {len(tasks)} tasks (hand heights {heights} m, {args.load:g} N per hand in 8 "
-        f"directions), table {args.table}, {body.total_mass:.1f} kg, {args.starts} starts per task"
+        f"directions), table {table}, {body.total_mass:.1f} kg, {args.starts} starts per task"
     )
     results = [
         mp.predict(t, body=body, starts=args.starts, seed=args.seed)
@@ -111,15 +120,15 @@ def _demo(args) -> int:
         import matplotlib
     except ImportError:
         matplotlib = None
-        if args.png:
+        if png:
             print("(no figure: matplotlib is not installed; pip install 'manikin[plot]')")
-    if args.png and matplotlib is not None:
+    if png and matplotlib is not None:
         matplotlib.use("Agg")
         from .plot import postures
 
         fig = postures(results)
-        fig.savefig(args.png, dpi=90)
-        print(f"postures written to {args.png}")
+        fig.savefig(png, dpi=90)
+        print(f"postures written to {png}")
     return 0 if all(r.success for r in results) else 1
 
 
@@ -155,15 +164,20 @@ def main(argv=None) -> int:
     sub.add_parser("tables", help="list the shipped anthropometric tables")
     demo = sub.add_parser("demo", help="predict the postures of the thesis's 24 tasks and plot them")
     demo.add_argument(
-        "--table", default="dendamrongvit2002", help="anthropometric table (default: the thesis's)"
+        "--table",
+        help="anthropometric table or CSV file (default: the thesis's dendamrongvit2002; with --stature, "
+        "deleva_male, since the thesis's table cannot be scaled to a stature)",
     )
-    demo.add_argument("--stature", type=float, help="stature, m (default: the table's reference)")
+    demo.add_argument("--stature", type=float, help="stature, m (default: the table's reference lengths)")
     demo.add_argument("--mass", type=float, help="body mass, kg (default: the table's reference)")
     demo.add_argument("--load", type=float, default=50.0, help="force per hand, N (default 50)")
     demo.add_argument("--heights", default="1.5,1.0,0.5", help="hand heights, m (default 1.5,1.0,0.5)")
     demo.add_argument("--starts", type=int, default=20, help="multistart starts per task (default 20)")
     demo.add_argument("--seed", type=int, default=0)
-    demo.add_argument("--png", default="manikin-demo.png", help="figure of the postures ('' for none)")
+    demo.add_argument(
+        "--png", default="manikin-demo.png", help="figure of the postures, in --output-dir ('' for none)"
+    )
+    demo.add_argument("--output-dir", default=".", help="directory of the output files (default: the current one)")
     study = sub.add_parser("study", help="run a study (task grid × population) declared in a TOML file")
     study_sub = study.add_subparsers(dest="study_command", required=True)
     study_run = study_sub.add_parser("run", help="run (or resume) a study")
