@@ -13,7 +13,7 @@ import threading
 import time
 
 import numpy as np
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
@@ -481,6 +481,8 @@ SLOW_SETTINGS = settings(SETTINGS, max_examples=max(10, EXAMPLES // 5))
 @SLOW_SETTINGS
 @given(name=st.sampled_from(["starts", "threads", "max_evaluations", "seed", "closure_steps"]), value=INTEGERS,
        real=st.sampled_from(["max_time", "gravity", "split"]), real_value=EXTREMES)
+# found by this family (session 6): the body's weight overflowed and the error named the loads, not gravity
+@example(name="starts", value=1, real="gravity", real_value=1.7976931348623157e308)
 def test_posture_counts_and_extremes_family(name, value, real, real_value):
     kwargs = {name: value, real: real_value}
     kwargs.setdefault("max_time", 0.05)

@@ -61,6 +61,9 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   auto& o = options_;
   check_finite(o.gravity, "gravity");
   if (o.gravity < 0) throw InvalidArgument("gravity is " + format_number(o.gravity) + "; it must be >= 0");
+  if (!std::isfinite(o.gravity * model.total_mass()))
+    throw InvalidArgument("gravity is " + format_number(o.gravity) + "; the weight of the body (" +
+                          format_number(model.total_mass()) + " kg) overflows");
   check_in_range(o.split, 0.0, 1.0, "split");
   auto& cr = o.criteria;
   for (const auto& [w, name] : {std::pair{cr.squared_moments, "criteria.squared_moments"},
