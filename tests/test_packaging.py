@@ -180,3 +180,17 @@ def test_nothing_reads_beside_the_clone(root):
     files += [root / name for name in ("README.md", "DEVELOPERS.md", "CMakeLists.txt", "pyproject.toml")]
     offenders = [str(f.relative_to(root)) for f in files if any(o in f.read_text(errors="replace") for o in outside)]
     assert len(files) > 100 and not offenders, offenders
+
+
+def test_one_version_source(root):
+    """The version is written once, in CMakeLists.txt: the compiled core and the package metadata read it."""
+    import importlib.metadata
+    import re
+
+    import manikin
+
+    cmake = re.search(r"project\(manikin VERSION ([0-9]+\.[0-9]+\.[0-9]+)", (root / "CMakeLists.txt").read_text())
+    assert cmake and manikin.__version__ == cmake.group(1) == importlib.metadata.version("manikin")
+    project = (root / "pyproject.toml").read_text().split("[project]", 1)[1].split("\n[", 1)[0]
+    assert 'dynamic = ["version"]' in project and not re.search(r"^version\s*=", project, re.M)
+    assert not re.search(r"__version__\s*=\s*['\"]", (root / "python" / "manikin" / "__init__.py").read_text())

@@ -12,7 +12,7 @@ Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables a
 
 from . import anthropometry, plot, posture, reach
 from ._core import InvalidArgumentError, ManikinError
-from ._core import __version__ as _core_version
+from ._core import __version__
 from .body import Segment
 from .dynamics import (
     ContributionResult,
@@ -27,9 +27,8 @@ from .dynamics import (
 )
 from .kinematics import Kinematics, PlanarChain, PlanarTree
 
-__version__ = "0.1.0"
-if _core_version != __version__:  # pragma: no cover - a broken install
-    raise ImportError(f"manikin {__version__} found the native core of version {_core_version}; reinstall")
+# __version__: the CMake project's version (CMakeLists.txt, the one source), compiled into the core; the
+# package metadata reads the same line (pyproject.toml, tool.scikit-build.metadata.version).
 
 __all__ = [
     "ContributionResult",
