@@ -11,8 +11,7 @@ Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables a
 """
 
 from . import anthropometry, plot, posture, reach
-from ._core import InvalidArgumentError, ManikinError
-from ._core import __version__
+from ._core import InvalidArgumentError, ManikinError, __version__
 from .body import Segment
 from .dynamics import (
     ContributionResult,
