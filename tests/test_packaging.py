@@ -194,3 +194,14 @@ def test_one_version_source(root):
     project = (root / "pyproject.toml").read_text().split("[project]", 1)[1].split("\n[", 1)[0]
     assert 'dynamic = ["version"]' in project and not re.search(r"^version\s*=", project, re.M)
     assert not re.search(r"__version__\s*=\s*['\"]", (root / "python" / "manikin" / "__init__.py").read_text())
+
+
+def test_type_stubs_of_the_core_are_current(root, tmp_path):
+    """python/manikin/_core.pyi is what pybind11-stubgen writes for the built core: a binding changed without
+    regenerating it fails here. Regenerate with `pybind11-stubgen manikin._core -o python`."""
+    result = run([sys.executable, "-m", "pybind11_stubgen", "manikin._core", "-o", tmp_path])
+    generated = (tmp_path / "manikin" / "_core.pyi").read_text()
+    shipped = (root / "python" / "manikin" / "_core.pyi").read_text()
+    assert generated == shipped, (
+        "python/manikin/_core.pyi is stale: run `pybind11-stubgen manikin._core -o python`\n" + result.stderr[-2000:]
+    )
