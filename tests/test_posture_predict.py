@@ -27,10 +27,10 @@ def test_thesis_task_is_feasible_and_self_consistent(body):
     assert r.n_local_optima >= 1
     # The reported objective is the thesis's: Σ ten moments² + (Σ heel/ball)².
     ten = [m for j, m in r.joint_moments.items() if j not in ("hip_r", "hip_l")]
-    balance = sum(r.heel_moments) + sum(r.ball_moments)
+    balance = sum(r.heel_moment) + sum(r.ball_moment)
     assert r.objective == pytest.approx(sum(m * m for m in ten) + balance**2, rel=1e-9)
     # Scoring the answer again gives the same numbers.
-    e = mp.evaluate(task, r.angles_deg, body=body)
+    e = mp.evaluate(task, {s: math.radians(a) for s, a in r.angles_deg.items()}, body=body)  # rad
     assert e.objective == pytest.approx(r.objective, rel=1e-9)
     assert e.max_violation < 1e-6
     # Within the ranges of motion.
@@ -192,7 +192,7 @@ def test_thesis_angle_conversion_round_trips():
             "stability_margin",
         ),
         (
-            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(ranges={"elbow_r": (10.0, 0.0)})),
+            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(ranges_deg={"elbow_r": (10.0, 0.0)})),
             "elbow_r",
         ),
         (lambda: mp.predict(mp.Task(1.0), initial={"tail": 3.0}), "tail"),

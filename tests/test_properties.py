@@ -272,7 +272,7 @@ POSTURE_NAMES = ["hand_height", "load", "hand_distance", "left_hand", "task", "x
     x=st.one_of(
         hnp.arrays(np.float64, 10, elements=st.floats(-3.2, 3.2)),
         hnp.arrays(np.float64, st.integers(0, 12), elements=WILD.map(float)),
-        st.dictionaries(st.sampled_from(list(manikin.posture.SEGMENTS) + ["tail"]), st.floats(-180, 180)),
+        st.dictionaries(st.sampled_from(list(manikin.posture.SEGMENTS) + ["tail"]), st.floats(-3.2, 3.2)),  # rad
     ),
 )
 def test_posture_evaluate_family(height, load, hand_distance, left_hand, x):
@@ -321,7 +321,7 @@ def _posture_arrays(r):
 
 
 REACH_BODY = manikin.reach.ReachBody.from_anthropometry()
-REACH_NAMES = ["target", "steps", "hand", "trunk", "tolerance", "reach_tolerance", "ranges", "weights",
+REACH_NAMES = ["target", "steps", "hand", "trunk", "tolerance", "reach_tolerance", "ranges_deg", "weights",
                "motion_weights", "threads", "body", "pelvis", "lumbar_thoracic", "clavicle", "upper_arm",
                "forearm", "hand", "trunk", "length", "max_step", "nullspace_gain", "max_iterations"]
 
@@ -356,11 +356,11 @@ def test_reach_family(body, target, steps, hand, trunk, tolerance, weights, moti
 
     def call():
         r = manikin.reach.predict(body, target, steps=steps, hand=hand, trunk=trunk, tolerance=tolerance,
-                                  weights=weights, motion_weights=motion, ranges=ranges)
+                                  weights=weights, motion_weights=motion, ranges_deg=ranges)
         rs = r if isinstance(r, list) else [r]
         for x in rs:
             assert x.success == (x.final_error <= 1e-3) and (x.success or x.reason)
-        return [[x.theta, x.hand_error, x.trunk_residuals, x.cost, list(x.points.values()), x.final_error]
+        return [[x.theta, x.hand_error, x.trunk_residuals_deg, x.cost, list(x.points.values()), x.final_error]
                 for x in rs]
 
     check(call, REACH_NAMES)
@@ -502,8 +502,8 @@ def test_posture_counts_and_extremes_family(name, value, real, real_value):
 def test_reach_counts_and_extremes_family(name, value, real, real_value, centre):
     kwargs = {name: value, real: real_value}
     if centre is not None:
-        kwargs["centres"] = {"SF": centre}
-    r = check(lambda: manikin.reach.predict(REACH_BODY, (0.2, 0.6, 0.3), **kwargs), [name, real, "centres",
+        kwargs["centres_deg"] = {"SF": centre}
+    r = check(lambda: manikin.reach.predict(REACH_BODY, (0.2, 0.6, 0.3), **kwargs), [name, real, "centres_deg",
                                                                                      "ranges.centre[SF]"])
     if r is not None:
         assert r.success or r.reason

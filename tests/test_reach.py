@@ -53,8 +53,8 @@ def test_start_posture_is_the_papers(body):
     fore = p["wrist"] - p["elbow"]
     assert np.dot(upper, fore) == pytest.approx(0.0, abs=1e-12)
     rel = reach.trunk_relations(0.0)
-    assert rel["pelvis_flexion"] == pytest.approx(-29.989)
-    assert rel["lumbar_flexion"] == pytest.approx(8.234)
+    assert rel["pelvis_flexion_deg"] == pytest.approx(-29.989)
+    assert rel["lumbar_flexion_deg"] == pytest.approx(8.234)
 
 
 @pytest.mark.parametrize("lean", [0.0, 45.0])
@@ -68,10 +68,10 @@ def test_the_papers_targets_are_reached(body, lean, factor, height):
     r = reach.predict(body, target)
     assert r.success, r.reason
     assert r.final_error <= 1e-3
-    assert np.abs(r.trunk_residuals[:, :2]).max() <= 0.5  # eqs (7) and (9), degrees, every step
+    assert np.abs(r.trunk_residuals_deg[:, :2]).max() <= 0.5  # eqs (7) and (9), degrees, every step
     assert r.theta.shape == (11, 10)
     assert r.points["hand_tip"][-1] == pytest.approx(target, abs=1e-3)
-    lo, hi = zip(*reach.default_ranges().values())
+    lo, hi = zip(*reach.default_ranges_deg().values())
     assert (np.degrees(r.theta) >= np.array(lo) - 1e-9).all() and (np.degrees(r.theta) <= np.array(hi) + 1e-9).all()
     df = r.to_dataframe()
     assert len(df) == 11 and "hand_tip_z" in df and "residual_eq7_deg" in df
@@ -111,7 +111,7 @@ def test_one_segment_trunk_and_envelopes(body):
     one = reach.predict(body, (0.25, 0.7, 0.4), trunk="one-segment")
     assert one.success
     assert one.theta[:, :2] == pytest.approx(0.0)  # the pelvis joints are locked
-    assert np.abs(one.trunk_residuals).max() == 0.0
+    assert np.abs(one.trunk_residuals_deg).max() == 0.0
     dirs = np.array([[0.0, 1.0, 0.0], [0.7, 0.7, 0.0], [0.0, 0.7, 0.7]])
     with_trunk = reach.envelope(body, dirs, threads=2)
     arm_only = reach.envelope(body, dirs, trunk_motion=False)
@@ -147,9 +147,9 @@ def test_options_change_the_answer(body):
     stiff_trunk = reach.predict(body, (0.3, 0.7, 0.4), weights={"LF": 50.0, "PF": 50.0})
     assert stiff_trunk.success
     assert abs(stiff_trunk.trunk_flexion_deg[-1]) != pytest.approx(abs(base.trunk_flexion_deg[-1]), abs=0.5)
-    centred = reach.predict(body, (0.3, 0.7, 0.4), centres={"SA": 0.0})
+    centred = reach.predict(body, (0.3, 0.7, 0.4), centres_deg={"SA": 0.0})
     assert centred.success and centred.angles_deg["SA"] < base.angles_deg["SA"]
-    limited = reach.predict(body, (0.3, 0.7, 0.4), ranges={"EF": (0.0, 60.0)})
+    limited = reach.predict(body, (0.3, 0.7, 0.4), ranges_deg={"EF": (0.0, 60.0)})
     assert np.degrees(limited.theta[:, 8]).max() <= 90.0 + 1e-9  # starts at 90° and never goes higher
 
 
@@ -178,8 +178,8 @@ def test_motion_weights_keep_the_trunk_still_early(body):
         (dict(target=(0.1, 0.5, 0.5), hand="middle"), ValueError, "hand"),
         (dict(target=(0.1, 0.5, 0.5), trunk="three-segment"), ValueError, "trunk"),
         (dict(target=(0.1, 0.5, 0.5), weights={"SF": -1.0}), ValueError, "weights"),
-        (dict(target=(0.1, 0.5, 0.5), ranges={"EF": (90.0, 10.0)}), ValueError, "ranges"),
-        (dict(target=(0.1, 0.5, 0.5), ranges={"XX": (0.0, 1.0)}), ValueError, "XX"),
+        (dict(target=(0.1, 0.5, 0.5), ranges_deg={"EF": (90.0, 10.0)}), ValueError, "ranges_deg"),
+        (dict(target=(0.1, 0.5, 0.5), ranges_deg={"XX": (0.0, 1.0)}), ValueError, "XX"),
         (dict(target=(0.1, 0.5, 0.5), threads=0), ValueError, "threads"),
         (dict(target=(0.1, 0.5, 0.5), motion_weights={"SF": 0.0}), ValueError, "motion_weights"),
         (dict(target=(0.1, 0.5, 0.5), tolerance=-1.0), ValueError, "tolerance"),
@@ -230,7 +230,7 @@ def test_plot(body):
         ({"max_iterations": 2**29}, ValueError, "max_iterations is"),  # 4 × it overflowed: a false "out of reach"
         ({"threads": 1000}, ValueError, r"threads is 1000; it must be in \[1, 256\]"),
         ({"threads": 2**64}, ValueError, "threads is"),
-        ({"centres": {"SF": 1e200}}, ValueError, r"ranges.centre\[SF\]"),
+        ({"centres_deg": {"SF": 1e200}}, ValueError, r"ranges.centre\[SF\]"),
         ({"tolerance": 10**400}, ValueError, "tolerance is an integer of 401 digits"),
         ({"steps": 2.5}, TypeError, "steps must be an integer"),
     ],

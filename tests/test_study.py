@@ -88,15 +88,41 @@ def test_population_draws_are_reproducible(posture_study):
 def test_local_run_rows_and_determinism(posture_study):
     df = ms.run(posture_study, progress=False)
     assert len(df) == 4 * 6
-    assert list(df.columns[:6]) == ["subject", "sex", "stature_m", "mass_kg", "table", "task"]
-    for col in ("success", "reason", "objective", "peak_joint", "peak_moment_Nm", "torso_deg", "lumbar_Nm",
-                "balance_margin_m"):
+    assert list(df.columns[:6]) == ["subject", "sex", "stature", "mass", "table", "task"]
+    for col in ("success", "reason", "objective", "peak_joint", "peak_moment", "torso_deg", "lumbar_moment",
+                "balance_margin"):
         assert col in df
     # Two starts per task: a task may stay unsolved, but then it says why.
     assert df["success"].mean() >= 0.9
     assert (df.loc[~df["success"], "reason"] != "").all() and (df.loc[df["success"], "reason"] == "").all()
     again = ms.run(posture_study, threads=2, progress=False)
     pd.testing.assert_frame_equal(df, again)
+    # One name per quantity (docs/names.md): every result column of the study table is a column of
+    # PostureResult.to_dataframe(), the table of one result.
+    import manikin.posture as mp
+
+    row = df.iloc[0]
+    body = mp.WorkerBody.from_anthropometry(row["table"], mass=row["mass"], stature=row["stature"], foot="scaled")
+    task = mp.Task(row["hand_height"], (row["load"] * np.cos(np.radians(row["load_direction_deg"])),
+                                        row["load"] * np.sin(np.radians(row["load_direction_deg"]))))
+    single = mp.predict(task, body=body, starts=2, seed=posture_study.seed).to_dataframe().iloc[0]
+    axes = {"subject", "sex", "stature", "mass", "table", "task", "hand_height", "load", "load_direction_deg"}
+    result_columns = [c for c in df.columns if c not in axes]
+    assert set(result_columns) <= set(single.index), set(result_columns) - set(single.index)
+
+
+def test_resume_refuses_parts_with_other_columns(posture_study, tmp_path):
+    """Parts written with other column names (an earlier manikin's) never join a table with the new ones."""
+    out = tmp_path / "out"
+    ms.run(posture_study, output=out, progress=False)
+    manifest = json.loads((out / "study.json").read_text())
+    manifest["columns"] = [["peak_moment_Nm" if c == "peak_moment" else c, t] for c, t in manifest["columns"]]
+    name = sorted(manifest["parts"])[0]
+    del manifest["parts"][name]  # this part is recomputed on resume, with today's columns
+    (out / name).unlink()
+    (out / "study.json").write_text(json.dumps(manifest))
+    with pytest.raises(ms.OutputError, match="peak_moment_Nm"):
+        ms.run(posture_study, output=out, progress=False)
 
 
 def test_interrupted_run_resumes_losing_nothing_and_computing_nothing_twice(posture_study, tmp_path):
@@ -224,8 +250,8 @@ def test_cli_and_plots(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
-    ms.heatmap(df, "peak_moment_Nm", x="load_direction_deg", y="hand_height")
-    ms.distribution(df, "balance_margin_m", by="sex")
+    ms.heatmap(df, "peak_moment", x="load_direction_deg", y="hand_height")
+    ms.distribution(df, "balance_margin", by="sex")
     fig = ms.postures(df, [0, 5, 11])
     assert len(fig.axes) >= 3
     with pytest.raises(ValueError, match="nope"):

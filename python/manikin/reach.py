@@ -28,7 +28,7 @@ __all__ = [
     "POINTS",
     "ReachBody",
     "ReachResult",
-    "default_ranges",
+    "default_ranges_deg",
     "envelope",
     "predict",
     "trunk_comparison",
@@ -126,7 +126,7 @@ class ReachBody:
         return _core.ReachModel(b, _TRUNK[trunk])
 
 
-def default_ranges() -> dict:
+def default_ranges_deg() -> dict:
     """The default joint limits (lower, upper), degrees, by joint (see docs/validation.md for sources)."""
     r = _core.default_joint_ranges()
     return {j: (math.degrees(lo), math.degrees(hi)) for j, lo, hi in zip(JOINTS, r.lower, r.upper)}
@@ -140,7 +140,8 @@ def trunk_relations(trunk_flexion_deg, trunk_bending_deg=0.0) -> dict:
     if not (math.isfinite(f) and math.isfinite(b)):
         raise ValueError(f"the trunk angles must be finite (flexion {f}, bending {b})")
     v = np.degrees(_core.trunk_relations(math.radians(f), math.radians(b)))
-    return {"pelvis_flexion": v[0], "lumbar_flexion": v[1], "pelvis_bending": v[2], "lumbar_bending": v[3]}
+    return {"pelvis_flexion_deg": v[0], "lumbar_flexion_deg": v[1], "pelvis_bending_deg": v[2],
+            "lumbar_bending_deg": v[3]}
 
 
 @dataclass
@@ -148,7 +149,7 @@ class ReachResult:
     """One predicted reach, a row per step (the start posture first).
 
     ``theta``: (steps + 1, 10) joint angles, rad; ``points``: point name → (steps + 1, 3), m;
-    ``hand_error``: the hand tip's distance from its path point per step, m; ``trunk_residuals``:
+    ``hand_error``: the hand tip's distance from its path point per step, m; ``trunk_residuals_deg``:
     (steps + 1, 4) residuals of eqs (7)–(10), degrees (the first two imposed); ``cost``: the joint-range
     cost per step; ``trunk_flexion_deg`` / ``trunk_bending_deg``: the hip → sternum line; ``final_error``:
     the hand tip's distance from the target, m; ``success``: it reached (``reason`` otherwise: out of
@@ -163,7 +164,7 @@ class ReachResult:
     theta: np.ndarray
     points: dict
     hand_error: np.ndarray
-    trunk_residuals: np.ndarray
+    trunk_residuals_deg: np.ndarray
     cost: np.ndarray
     trunk_flexion_deg: np.ndarray
     trunk_bending_deg: np.ndarray
@@ -198,11 +199,11 @@ class ReachResult:
         for p in POINTS:
             for k, axis in enumerate("xyz"):
                 data[f"{p}_{axis}"] = self.points[p][:, k]
-        data["hand_error_m"] = self.hand_error
+        data["hand_error"] = self.hand_error
         data["trunk_flexion_deg"] = self.trunk_flexion_deg
         data["trunk_bending_deg"] = self.trunk_bending_deg
         for k, eq in enumerate(("eq7", "eq9", "eq8", "eq10")):
-            data[f"residual_{eq}_deg"] = self.trunk_residuals[:, k]
+            data[f"residual_{eq}_deg"] = self.trunk_residuals_deg[:, k]
         data["cost"] = self.cost
         return pd.DataFrame(data)
 
@@ -214,15 +215,15 @@ class ReachResult:
         return plot_reach(self, ax=ax, steps=steps, **line)
 
 
-def _ranges(ranges, weights, centres=None):
+def _ranges(ranges_deg, weights, centres_deg=None):
     r = _core.default_joint_ranges()
     lower, upper, weight = np.array(r.lower), np.array(r.upper), np.array(r.weight)
-    for name, value in dict(ranges or {}).items():
+    for name, value in dict(ranges_deg or {}).items():
         if name not in JOINTS:
-            raise ValueError(f"ranges has the unknown joint {name!r}; expected one of {list(JOINTS)}")
-        lo, hi = (real_number(v, f"ranges[{name!r}]") for v in value)
+            raise ValueError(f"ranges_deg has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        lo, hi = (real_number(v, f"ranges_deg[{name!r}]") for v in value)
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-            raise ValueError(f"ranges[{name!r}] is ({lo}, {hi}) degrees; expected finite lower <= upper")
+            raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected finite lower <= upper")
         lower[JOINTS.index(name)], upper[JOINTS.index(name)] = math.radians(lo), math.radians(hi)
     for name, value in dict(weights or {}).items():
         if name not in JOINTS:
@@ -235,20 +236,20 @@ def _ranges(ranges, weights, centres=None):
     # Centres (mid-range unless given) and half-ranges follow the limits (a locked joint keeps a nominal
     # half-range for the cost).
     centre = (lower + upper) / 2
-    for name, value in dict(centres or {}).items():
+    for name, value in dict(centres_deg or {}).items():
         if name not in JOINTS:
-            raise ValueError(f"centres has the unknown joint {name!r}; expected one of {list(JOINTS)}")
-        c = real_number(value, f"centres[{name!r}]")
+            raise ValueError(f"centres_deg has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        c = real_number(value, f"centres_deg[{name!r}]")
         if not math.isfinite(c):
-            raise ValueError(f"centres[{name!r}] is {c}; it must be finite (degrees)")
+            raise ValueError(f"centres_deg[{name!r}] is {c}; it must be finite (degrees)")
         centre[JOINTS.index(name)] = math.radians(c)
     r.centre = centre
     r.half_range = np.where(upper > lower, (upper - lower) / 2, math.radians(1.0))
     return r
 
 
-def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step, trunk_relations, ranges,
-             weights, motion_weights=None, centres=None):
+def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step, trunk_relations,
+             ranges_deg, weights, motion_weights=None, centres_deg=None):
     o = _core.ReachOptions()
     # The native core's documented bounds (predict_reach.hpp).
     o.steps = integer(steps, "steps", 1, _LIMITS["steps"])
@@ -258,7 +259,7 @@ def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, 
     o.nullspace_gain = real_number(nullspace_gain, "nullspace_gain")
     o.max_step = real_number(max_step, "max_step")
     o.trunk_relations = bool(trunk_relations)
-    o.ranges = _ranges(ranges, weights, centres)
+    o.ranges = _ranges(ranges_deg, weights, centres_deg)
     m = np.ones(len(JOINTS))
     for name, value in dict(motion_weights or {}).items():
         if name not in JOINTS:
@@ -295,7 +296,7 @@ def _result(raw, hand, trunk, mirror):
         theta=np.asarray(raw["theta"]),
         points={p: pts[:, i, :] for i, p in enumerate(POINTS)},
         hand_error=np.asarray(raw["hand_error"]),
-        trunk_residuals=np.degrees(np.asarray(raw["trunk_residuals"])),
+        trunk_residuals_deg=np.degrees(np.asarray(raw["trunk_residuals"])),
         cost=np.asarray(raw["cost"]),
         trunk_flexion_deg=np.degrees(np.asarray(raw["trunk_flexion"])),
         trunk_bending_deg=np.degrees(np.asarray(raw["trunk_bending"])),
@@ -317,9 +318,9 @@ def predict(
     nullspace_gain: float = 1.0,
     max_step: float = 0.2,
     trunk_relations: bool = True,
-    ranges: Optional[Mapping] = None,
+    ranges_deg: Optional[Mapping] = None,
     weights: Optional[Mapping] = None,
-    centres: Optional[Mapping] = None,
+    centres_deg: Optional[Mapping] = None,
     motion_weights: Optional[Mapping] = None,
     threads: int = 1,
 ):
@@ -329,8 +330,8 @@ def predict(
     with a minimum-jerk speed profile in ``steps`` steps, each corrected to ``tolerance`` m; joint velocities
     by the pseudo-inverse of the hand Jacobian, then the trunk relations (eqs 7, 9; ``trunk_relations``),
     then a step down the joint-range cost (``nullspace_gain``: the fraction of its exact line minimum).
-    ``ranges``: joint → (lower, upper) degrees, ``weights``: joint → w and ``centres``: joint → θ_c degrees,
-    over :func:`default_ranges`, 1 and mid-range (the cost is Σ w ((θ − θ_c)/Δθ)², Δθ half the range).
+    ``ranges_deg``: joint → (lower, upper) degrees, ``weights``: joint → w and ``centres_deg``: joint → θ_c degrees,
+    over :func:`default_ranges_deg`, 1 and mid-range (the cost is Σ w ((θ − θ_c)/Δθ)², Δθ half the range).
     ``motion_weights``: joint → m > 0 (default 1: the paper's plain pseudo-inverse) makes the pseudo-inverses
     minimum-weighted-norm, so that a heavier joint moves less (``{"PF": 100, ...}`` for a stiff trunk).
     ``trunk``: ``"two-segment"`` or the paper's ``"one-segment"`` comparison model. A target out of reach
@@ -342,7 +343,7 @@ def predict(
     targets, single, mirror = _targets(target, hand)
     model = body._native(trunk)
     options = _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step,
-                       trunk_relations, ranges, weights, motion_weights, centres)
+                       trunk_relations, ranges_deg, weights, motion_weights, centres_deg)
     raws = _core.predict_reaches(model, targets, options, int(threads))
     results = [_result(r, hand, trunk, mirror) for r in raws]
     return results[0] if single else results
@@ -358,7 +359,7 @@ def envelope(
     resolution: float = 1e-3,
     threads: int = 1,
     steps: int = 10,
-    ranges: Optional[Mapping] = None,
+    ranges_deg: Optional[Mapping] = None,
     weights: Optional[Mapping] = None,
     motion_weights: Optional[Mapping] = None,
 ) -> np.ndarray:
@@ -372,14 +373,14 @@ def envelope(
     if np.any(np.linalg.norm(d, axis=1) == 0):
         raise ValueError("directions holds a zero row; each row must be a direction")
     model = body._native(trunk)
-    ranges = dict(ranges or {})
+    ranges_deg = dict(ranges_deg or {})
     relations = True
     if not trunk_motion:
         start = np.degrees(_core.reach_start_posture(model))
         for j in JOINTS[:5]:
-            ranges[j] = (start[JOINTS.index(j)], start[JOINTS.index(j)])
+            ranges_deg[j] = (start[JOINTS.index(j)], start[JOINTS.index(j)])
         relations = False
-    options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges, weights, motion_weights)
+    options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges_deg, weights, motion_weights)
     threads = integer(threads, "threads", 1, _core.max_threads)
     # The resolution's bounds (finite, >= _LIMITS["min_envelope_resolution"]) are checked natively.
     return np.asarray(_core.reach_envelope(model, d, options, threads, real_number(resolution, "resolution")))

@@ -545,16 +545,16 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
         "reason": list(raw["reason"]),
         "objective": np.asarray(raw["objective"]),
         "peak_joint": [mp.JOINTS[i] for i in peak],
-        "peak_moment_Nm": moments[np.arange(len(moments)), peak],
+        "peak_moment": moments[np.arange(len(moments)), peak],
     }
     if "angles" in groups:
         theta = np.degrees(np.asarray(raw["theta"]))
         cols.update({f"{seg}_deg": theta[:, i] for i, seg in enumerate(mp.SEGMENTS)})
     if "moments" in groups:
-        cols.update({f"{j}_Nm": moments[:, i] for i, j in enumerate(mp.JOINTS)})
+        cols.update({f"{j}_moment": moments[:, i] for i, j in enumerate(mp.JOINTS)})
     if "balance" in groups:
         com, cop = np.asarray(raw["com"]), np.asarray(raw["cop"])
-        cols.update(balance_margin_m=np.asarray(raw["balance_margin"]), com_x=com[:, 0], com_y=com[:, 1],
+        cols.update(balance_margin=np.asarray(raw["balance_margin"]), com_x=com[:, 0], com_y=com[:, 1],
                     cop_x=cop[:, 0])
     if "solver" in groups:
         cols.update({k: np.asarray(raw[k]) for k in ("n_local_optima", "n_starts_at_best", "evaluations")})
@@ -577,7 +577,7 @@ def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
     groups = study.outputs or _OUTPUTS["reach"]
     rows = []
     for r in results:
-        row = {"success": r.success, "reason": r.reason, "final_error_m": r.final_error,
+        row = {"success": r.success, "reason": r.reason, "final_error": r.final_error,
                "target_x": r.target[0], "target_y": r.target[1], "target_z": r.target[2]}
         if "angles" in groups:
             row.update({f"{k}_deg": v for k, v in r.angles_deg.items()})
@@ -602,8 +602,8 @@ def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
     out = tasks.reset_index(drop=True).copy()
     out.insert(0, "subject", subject.id)
     out.insert(1, "sex", subject.sex)
-    out.insert(2, "stature_m", subject.stature)
-    out.insert(3, "mass_kg", subject.mass)
+    out.insert(2, "stature", subject.stature)
+    out.insert(3, "mass", subject.mass)
     out.insert(4, "table", subject.table)
     return pd.concat([out, pd.DataFrame(rows)], axis=1)
 
@@ -752,6 +752,12 @@ class _Output:
         columns = [[c, str(t)] for c, t in df.dtypes.items()]
         if self.manifest["columns"] is None:
             self.manifest["columns"] = columns
+        elif [c for c, _ in self.manifest["columns"]] != [c for c, _ in columns]:
+            # e.g. parts written by a manikin whose columns had other names: never mix them in one table
+            raise OutputError(
+                f"output {self.directory} holds parts with the columns {[c for c, _ in self.manifest['columns']]}; "
+                f"this run writes {[c for c, _ in columns]}: choose another directory"
+            )
         tmp, fh = _new_file(self.directory, name)
         try:
             with fh:
@@ -998,8 +1004,8 @@ def postures(df, rows: Sequence[int], *, cols: int = 4):
         r = df.loc[i]
         if is_posture:
             ax = fig.add_subplot(n_rows, cols, k + 1)
-            body = mp.WorkerBody.from_anthropometry(r["table"], mass=float(r["mass_kg"]),
-                                                    stature=float(r["stature_m"]), foot="scaled")
+            body = mp.WorkerBody.from_anthropometry(r["table"], mass=float(r["mass"]),
+                                                    stature=float(r["stature"]), foot="scaled")
             draw(mp.statics(np.radians([float(r[c]) for c in posture_cols]), body=body), ax=ax)
         else:
             ax = fig.add_subplot(n_rows, cols, k + 1, projection="3d")

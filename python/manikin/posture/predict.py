@@ -134,10 +134,10 @@ class ExtraVariable:
 class Constraints:
     """The constraints of the prediction; the defaults are the thesis's (Appendix C).
 
-    ``ranges``: relative joint-angle limits, name → (lower, upper) in degrees (names of
-    :data:`JOINT_ANGLES`; unnamed ranges keep the thesis's). ``bounds``: absolute segment-angle limits,
-    segment → (lower, upper) in degrees (engine angles). ``stability_margin``: m kept between the centre of
-    pressure and the rear heel / front ball. ``sight_cone``: (above, below) the line of sight, degrees
+    ``ranges_deg``: relative joint-angle limits, name → (lower, upper), degrees (names of
+    :data:`JOINT_ANGLES`; unnamed ranges keep the thesis's). ``bounds_deg``: absolute segment-angle limits,
+    segment → (lower, upper), degrees (engine angles). ``stability_margin``: m kept between the centre of
+    pressure and the rear heel / front ball. ``sight_cone_deg``: (above, below) the line of sight, degrees
     (Pheasant 1986: 10, 24); ``eye_fraction``: where along the neck_head the eye is (1: its end, as the
     thesis). ``extra``: :class:`PythonConstraint` s.
     """
@@ -145,12 +145,12 @@ class Constraints:
     feet_on_floor: bool = True
     hands: bool = True
     range_of_motion: bool = True
-    ranges: Optional[Mapping] = None
-    bounds: Optional[Mapping] = None
+    ranges_deg: Optional[Mapping] = None
+    bounds_deg: Optional[Mapping] = None
     stability: bool = True
     stability_margin: float = 0.0
     line_of_sight: bool = True
-    sight_cone: tuple = (10.0, 24.0)
+    sight_cone_deg: tuple = (10.0, 24.0)
     eye_fraction: float = 1.0
     extra: Sequence = ()
 
@@ -161,29 +161,29 @@ class Constraints:
         k.range_of_motion = bool(self.range_of_motion)
         k.stability = bool(self.stability)
         k.line_of_sight = bool(self.line_of_sight)
-        if self.ranges is not None:
+        if self.ranges_deg is not None:
             ranges = {r.name: r for r in _core.thesis_joint_ranges()}
-            for name, lim in dict(self.ranges).items():
+            for name, lim in dict(self.ranges_deg).items():
                 if name not in ranges:
                     raise ValueError(
-                        f"ranges names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
+                        f"ranges_deg names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
                     )
-                lo, hi = _pair(lim, f"ranges[{name!r}]")
+                lo, hi = _pair(lim, f"ranges_deg[{name!r}]")
                 r = ranges[name]
                 ranges[name] = _core.JointRange(
                     name, r.segment, r.reference, r.offset, math.radians(lo), math.radians(hi)
                 )
             k.ranges = list(ranges.values())
-        if self.bounds is not None:
+        if self.bounds_deg is not None:
             lo, hi = (np.array(v) for v in _core.thesis_segment_bounds())
-            for name, lim in dict(self.bounds).items():
+            for name, lim in dict(self.bounds_deg).items():
                 if name not in SEGMENTS:
-                    raise ValueError(f"bounds names an unknown segment {name!r}; they are {list(SEGMENTS)}")
-                a, b = _pair(lim, f"bounds[{name!r}]")
+                    raise ValueError(f"bounds_deg names an unknown segment {name!r}; they are {list(SEGMENTS)}")
+                a, b = _pair(lim, f"bounds_deg[{name!r}]")
                 lo[SEGMENTS.index(name)], hi[SEGMENTS.index(name)] = math.radians(a), math.radians(b)
             k.lower, k.upper = lo, hi
         k.stability_margin = real_number(self.stability_margin, "stability_margin")
-        up, down = _pair(self.sight_cone, "sight_cone")
+        up, down = _pair(self.sight_cone_deg, "sight_cone_deg")
         k.sight_up, k.sight_down = math.radians(up), math.radians(down)
         k.eye_fraction = real_number(self.eye_fraction, "eye_fraction")
         for c in self.extra:
@@ -224,8 +224,9 @@ class PostureResult:
     same seed may give another answer without the limit (``reason`` then says so, also on success).
     ``angles_deg``: absolute segment angles by name (degrees, counter-clockwise
     from +x); ``joint_angles_deg``: relative joint angles (:data:`JOINT_ANGLES`); ``joint_moments``: N·m
-    on the distal segment by joint name; ``joint_forces``: (2,) N likewise; ``heel_moments`` /
-    ``ball_moments``: (right, left), N·m; ``com``, ``cop``: (2,) m; ``balance_margin``: m from the centre of
+    on the distal segment by joint name; ``joint_forces``: (2,) N likewise; ``heel_moment`` /
+    ``ball_moment``: (right, left), N·m; ``reaction_r`` / ``reaction_l``: (2,) ground reaction on each
+    foot, N; ``com``, ``cop``: (2,) m; ``balance_margin``: m from the centre of
     pressure to the nearer end of the base of support (< 0: outside); ``terms``: each objective term's
     value (unweighted); ``n_starts_at_best``: starts whose objective is within 0.1 % of the best;
     ``n_local_optima``: distinct feasible optima among the starts (postures differing by ≥ 0.5° in some
@@ -247,8 +248,10 @@ class PostureResult:
     joint_angles_deg: dict
     joint_moments: dict
     joint_forces: dict
-    heel_moments: tuple
-    ball_moments: tuple
+    heel_moment: tuple
+    ball_moment: tuple
+    reaction_r: np.ndarray
+    reaction_l: np.ndarray
     com: np.ndarray
     cop: np.ndarray
     hand_r: np.ndarray
@@ -357,8 +360,10 @@ def _result(raw, task, extra_names, foot):
         joint_angles_deg=rel,
         joint_moments=dict(zip(JOINTS, moment.tolist())),
         joint_forces=dict(zip(JOINTS, np.asarray(raw["force"]))),
-        heel_moments=(float(hb[0]), float(hb[2])),
-        ball_moments=(float(hb[1]), float(hb[3])),
+        heel_moment=(float(hb[0]), float(hb[2])),
+        ball_moment=(float(hb[1]), float(hb[3])),
+        reaction_r=np.asarray(raw["reaction_r"]),
+        reaction_l=np.asarray(raw["reaction_l"]),
         **_raw_points(raw),
         feet={"right": _foot_points((0.0, -foot["sole_y"]), foot), "left": _foot_points(raw["ankle_l"], foot)},
         proximal=dict(zip(SEGMENTS, np.asarray(raw["proximal"]))),
@@ -447,8 +452,8 @@ def predict(
             bounds; ``seed``: the same seed gives the same answer, bit for bit.
         warm_start: for a sequence, start each task from the previous task's answer (in blocks of 16, so
             the answers do not depend on ``threads``).
-        initial: the first start: a mapping segment → degrees (engine angles), or the full variable vector
-            x (rad); default the thesis's INIT posture.
+        initial: the first start: a mapping segment → engine angle (rad; the others keep the thesis's INIT
+            posture), or the full variable vector x (rad); default the thesis's INIT posture.
         algorithm: ``"slsqp"`` (NLopt LD_SLSQP) or ``"auglag_lbfgs"`` (NLopt AUGLAG + LD_LBFGS).
         max_evaluations: per start; ``max_time``: s per task over all starts (no solve hangs).
         project_starts: put each random start on the hand and feet closures (two-link inverse kinematics
@@ -524,7 +529,7 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
             for name, v in initial.items():
                 if name not in SEGMENTS:
                     raise ValueError(f"initial names an unknown segment {name!r}; they are {list(SEGMENTS)}")
-                x0[SEGMENTS.index(name)] = math.radians(real_number(v, f"initial[{name!r}]"))
+                x0[SEGMENTS.index(name)] = real_number(v, f"initial[{name!r}]")
             if optimize_split:
                 x0[10] = options.split
             for i, e in enumerate(extra_variables):
@@ -571,8 +576,8 @@ def evaluate(
     extra_variables: Sequence[ExtraVariable] = (),
     gravity: float = 9.81,
 ) -> PostureEvaluation:
-    """Scores a posture under the same options as :func:`predict`: ``x`` is a mapping segment → degrees
-    (engine angles) or the variable vector (rad; the ten angles, the split if optimised, the extras)."""
+    """Scores a posture under the same options as :func:`predict`: ``x`` is a mapping segment → engine angle
+    (rad, every segment) or the variable vector (rad; the ten angles, the split if optimised, the extras)."""
     if not isinstance(task, Task):
         raise TypeError(f"task is {type(task).__name__}; expected manikin.posture.Task")
     body = WorkerBody.from_anthropometry() if body is None else body
@@ -582,7 +587,7 @@ def evaluate(
         missing = [s for s in SEGMENTS if s not in x]
         if missing:
             raise ValueError(f"x misses the segments {missing}")
-        v = np.array([math.radians(real_number(x[s], f"x[{s!r}]")) for s in SEGMENTS])
+        v = np.array([real_number(x[s], f"x[{s!r}]") for s in SEGMENTS])
         v = np.concatenate([v, [split] if optimize_split else [], [e.initial for e in extra_variables]])
     else:
         v = float_array(x, "x")
