@@ -93,8 +93,8 @@ def main(argv=None):
                 r = _core.predict_posture(model, task, options, so)
                 if so is solver:
                     native_wall.append(time.perf_counter() - t0)
-                native_t[name].append(r["solve_time_s"])  # the native solve alone, without the Python result
-                feasible[name] += r["success"]
+                native_t[name].append(r.solve_time_s)  # the native solve alone, without the Python result
+                feasible[name] += r.success
             x0 = problem.initial()
             t0 = time.perf_counter()
             xs, _ = scipy_solve(problem, x0, scale, ftol)
@@ -102,8 +102,8 @@ def main(argv=None):
             e = problem.evaluate(xs)
             ok = e["max_violation"] <= solver.feasibility_tolerance
             feasible["SciPy"] += ok
-            if r["success"] and ok:
-                gaps.append(abs(e["objective"] - r["objective"]) / r["objective"])
+            if r.success and ok:
+                gaps.append(abs(e["objective"] - r.objective) / r.objective)
     n_local = len(scipy_t)
     med_scipy = statistics.median(scipy_t)
     print(f"local solve from INIT, {n_local} solves per solver:")
@@ -115,7 +115,7 @@ def main(argv=None):
         )
     print(f"  {'SciPy SLSQP':24s} median {med_scipy * 1e6:8.1f} us  feasible {feasible['SciPy']}/{n_local}")
     print(
-        f"  manikin called from Python, result dict included: {statistics.median(native_wall) * 1e6:.1f} us;"
+        f"  manikin called from Python, native result included: {statistics.median(native_wall) * 1e6:.1f} us;"
         f"  objective gap (reductions off vs SciPy) where both feasible: median {statistics.median(gaps):.1e},"
         f" max {max(gaps):.1e}"
     )
@@ -133,9 +133,9 @@ def main(argv=None):
                 s.tie_arms, s.defer_ranges, s.closure_steps = so.tie_arms, so.defer_ranges, so.closure_steps
                 s.initial = x0
                 r = _core.predict_posture(model, task, options, s)
-                native_s[name] += r["solve_time_s"]
-                if r["success"]:
-                    best = min(best, r["objective"])
+                native_s[name] += r.solve_time_s
+                if r.success:
+                    best = min(best, r.objective)
             best_native[name].append(best)
     t0 = time.perf_counter()
     best_scipy = []

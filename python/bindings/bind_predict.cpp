@@ -1,5 +1,9 @@
 // Posture prediction: the task, options and result structs, custom Python terms and constraints, and the
 // solve calls (GIL released; Python callbacks take it back).
+#include <algorithm>
+#include <limits>
+#include <type_traits>
+
 #include "manikin/core/error.hpp"
 #include "manikin/posture/predict_posture.hpp"
 #include "pybind.hpp"
@@ -31,38 +35,62 @@ py::dict state_dict(const PostureState& s) {
   return out;
 }
 
-py::dict result_dict(const PostureResult& r) {
-  py::dict d;
-  d["success"] = r.success;
-  d["reason"] = r.reason;
-  d["time_limited"] = r.time_limited;
-  d["status"] = r.status;
-  d["x"] = r.x;
-  d["theta"] = r.theta;
-  d["split"] = r.split;
-  d["objective"] = r.objective;
-  d["max_violation"] = r.max_violation;
-  d["worst_constraint"] = r.worst_constraint;
-  d["terms"] = r.terms;
-  d["term_names"] = r.term_names;
-  d["moment"] = Eigen::VectorXd(r.moment);
-  d["force"] = Eigen::MatrixXd(r.force.transpose());
-  d["proximal"] = Eigen::MatrixXd(r.proximal.transpose());
-  d["distal"] = Eigen::MatrixXd(r.distal.transpose());
-  d["heel_ball"] = Eigen::Vector4d(r.heel_ball);
-  for (const auto& [name, v] : {std::pair{"com", &r.com}, std::pair{"cop", &r.cop}, std::pair{"hand_r", &r.hand_r},
-                                std::pair{"hand_l", &r.hand_l}, std::pair{"ankle_l", &r.ankle_l}, std::pair{"hip", &r.hip},
-                                std::pair{"reaction_r", &r.reaction_r}, std::pair{"reaction_l", &r.reaction_l}})
-    d[name] = Eigen::Vector2d(*v);
-  d["balance_margin"] = r.balance_margin;
-  d["evaluations"] = r.evaluations;
-  d["starts"] = r.starts;
-  d["starts_feasible"] = r.starts_feasible;
-  d["n_starts_at_best"] = r.n_starts_at_best;
-  d["n_local_optima"] = r.n_local_optima;
-  d["solver_variables"] = r.solver_variables;
-  d["solve_time_s"] = r.solve_time_s;
-  return d;
+const char* layout_name(FieldLayout layout) {
+  switch (layout) {
+    case FieldLayout::value: return "value";
+    case FieldLayout::point: return "point";
+    case FieldLayout::per_joint: return "per_joint";
+    case FieldLayout::segment_angle: return "segment_angle";
+    case FieldLayout::array: return "array";
+  }
+  return "array";
+}
+
+/// The columns of a table with one row per result, from for_each_posture_result_field (the one list of the
+/// fields): values by name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, segment angles as
+/// <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
+/// empty). Runs with the GIL (it builds Python objects); the results are not copied.
+py::dict result_table(const std::vector<const PostureResult*>& rs, const std::vector<std::string>& groups) {
+  const auto n = static_cast<py::ssize_t>(rs.size());
+  py::dict cols;
+  auto column = [&](const std::string& name, auto value) {  // value(r) → double, int or bool
+    using T = decltype(value(*rs.front()));
+    py::array_t<T> a(n);
+    auto out = a.template mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) out(i) = value(*rs[static_cast<std::size_t>(i)]);
+    cols[py::str(name)] = a;
+  };
+  if (rs.empty()) return cols;
+  for_each_posture_result_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char*) {
+    if (!groups.empty() && std::find(groups.begin(), groups.end(), group) == groups.end()) return;
+    using T = std::decay_t<decltype(std::declval<PostureResult>().*member)>;
+    if constexpr (std::is_same_v<T, std::string>) {
+      py::list l;
+      for (const auto* r : rs) l.append(r->*member);
+      cols[name] = l;
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      column(name, [member](const PostureResult& r) { return r.*member; });
+    } else if constexpr (is_eigen<T>) {
+      // NaN where a result lacks the entry (no solve): a column is never silently shifted
+      auto entry = [member](const PostureResult& r, Eigen::Index i) {
+        const auto& v = r.*member;
+        return i < v.size() ? static_cast<double>(v.data()[i]) : std::numeric_limits<double>::quiet_NaN();
+      };
+      const std::string base = name;
+      if (layout == FieldLayout::point) {
+        column(base + "_x", [&](const PostureResult& r) { return entry(r, 0); });
+        column(base + "_y", [&](const PostureResult& r) { return entry(r, 1); });
+      } else if (layout == FieldLayout::per_joint) {
+        for (Eigen::Index j = 0; j < worker_joint_count; ++j)
+          column(std::string(worker_joint_names()[j]) + "_" + base, [&](const PostureResult& r) { return entry(r, j); });
+      } else if (layout == FieldLayout::segment_angle) {
+        for (Eigen::Index k = 0; k < worker_segment_count; ++k)
+          column(std::string(worker_segment_names()[k]) + "_deg",
+                 [&](const PostureResult& r) { return entry(r, k) * (180.0 / 3.14159265358979323846); });
+      }
+    }
+  });
+  return cols;
 }
 
 }  // namespace
@@ -220,73 +248,50 @@ void bind_predict(py::module_& m) {
         d["worst_constraint"] = p.worst_constraint();
         return d;
       });
+  // The result: the native struct itself, its fields declared once (for_each_posture_result_field) and
+  // bound from that list (arrays as read-only views that keep the result alive).
+  py::class_<PostureResult> result(m, "PostureResult", "The native answer for one task (manikin.posture.PostureResult wraps it).");
+  py::list fields;
+  for_each_posture_result_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char* doc) {
+    using T = std::decay_t<decltype(std::declval<PostureResult>().*member)>;
+    if constexpr (is_eigen<T>) {
+      result.def_property_readonly(
+          name,
+          [member](py::object self) {
+            // the 2 × n points and forces as n rows of (x, y): one row per joint or segment
+            return readonly_view(self.cast<const PostureResult&>().*member, self, T::RowsAtCompileTime == 2);
+          },
+          doc);
+    } else {
+      result.def_readonly(name, member, doc);
+    }
+    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+  });
+  result.attr("fields") = py::tuple(fields);
+  m.def(
+      "posture_result_table",
+      [](const py::sequence& results, const std::vector<std::string>& groups) {
+        std::vector<const PostureResult*> rs;
+        rs.reserve(py::len(results));
+        for (const auto& h : results) rs.push_back(&h.cast<const PostureResult&>());
+        return result_table(rs, groups);
+      },
+      py::arg("results"), py::arg("groups") = std::vector<std::string>{});
   m.def(
       "predict_posture",
       [](const WorkerModel& model, const PostureTask& task, const PostureOptions& options, const SolverOptions& solver) {
         // Safe without the GIL: the solve reads only C++ objects owned by the caller's frame; Python terms
         // re-acquire the GIL (SharedCallable), and Ctrl-C is polled with it.
-        const PostureResult r = without_gil([&] { return predict_posture(model, task, options, solver); });
-        return result_dict(r);
+        return without_gil([&] { return predict_posture(model, task, options, solver); });
       },
       py::arg("model"), py::arg("task"), py::arg("options"), py::arg("solver"));
-  m.def(
-      "predict_postures_table",
-      [](const WorkerModel& model, const std::vector<PostureTask>& tasks, const PostureOptions& options,
-         const SolverOptions& solver, int threads) {
-        // Safe as in predict_postures.
-        const std::vector<PostureResult> rs =
-            without_gil([&] { return predict_postures(model, tasks, options, solver, threads, false, 16); });
-        // Stacked columns (one row per task): a few arrays instead of a dict per result, for studies.
-        const Eigen::Index n = static_cast<Eigen::Index>(rs.size());
-        Eigen::MatrixXd theta(n, worker_segment_count), moment(n, worker_joint_count), com(n, 2), cop(n, 2);
-        Eigen::VectorXd objective(n), margin(n), violation(n);
-        Eigen::VectorXi evaluations(n), optima(n), at_best(n);
-        std::vector<bool> success(rs.size()), time_limited(rs.size());
-        std::vector<std::string> reason(rs.size());
-        for (Eigen::Index i = 0; i < n; ++i) {
-          const auto& r = rs[static_cast<std::size_t>(i)];
-          theta.row(i) = r.theta.transpose();
-          moment.row(i) = r.moment.transpose();
-          com.row(i) = r.com.transpose();
-          cop.row(i) = r.cop.transpose();
-          objective[i] = r.objective;
-          margin[i] = r.balance_margin;
-          violation[i] = r.max_violation;
-          evaluations[i] = r.evaluations;
-          optima[i] = r.n_local_optima;
-          at_best[i] = r.n_starts_at_best;
-          success[static_cast<std::size_t>(i)] = r.success;
-          time_limited[static_cast<std::size_t>(i)] = r.time_limited;
-          reason[static_cast<std::size_t>(i)] = r.reason;
-        }
-        py::dict d;
-        d["theta"] = theta;
-        d["moment"] = moment;
-        d["com"] = com;
-        d["cop"] = cop;
-        d["objective"] = objective;
-        d["balance_margin"] = margin;
-        d["max_violation"] = violation;
-        d["evaluations"] = evaluations;
-        d["n_local_optima"] = optima;
-        d["n_starts_at_best"] = at_best;
-        d["success"] = success;
-        d["time_limited"] = time_limited;
-        d["reason"] = reason;
-        return d;
-      },
-      py::arg("model"), py::arg("tasks"), py::arg("options"), py::arg("solver"), py::arg("threads"));
   m.def(
       "predict_postures",
       [](const WorkerModel& model, const std::vector<PostureTask>& tasks, const PostureOptions& options,
          const SolverOptions& solver, int threads, bool warm_start, int block) {
         // Safe as above; each thread owns its problem and NLopt object, the model is shared read-only, and
         // the options' Python callables are SharedCallables (copied and destroyed without the GIL).
-        const std::vector<PostureResult> rs =
-            without_gil([&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
-        py::list out;
-        for (const auto& r : rs) out.append(result_dict(r));
-        return out;
+        return without_gil([&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
       },
       py::arg("model"), py::arg("tasks"), py::arg("options"), py::arg("solver"), py::arg("threads"),
       py::arg("warm_start"), py::arg("block"));

@@ -4,28 +4,8 @@
 #include "pybind.hpp"
 
 namespace manikin::python {
-namespace {
 
 using namespace manikin::reach;
-
-py::dict result_dict(const ReachResult& r) {
-  py::dict d;
-  d["success"] = r.success;
-  d["reason"] = r.reason;
-  d["target"] = r.target;
-  d["theta"] = r.theta;
-  d["points"] = r.points;
-  d["hand_error"] = r.hand_error;
-  d["trunk_residuals"] = r.trunk_residuals;
-  d["cost"] = r.cost;
-  d["trunk_flexion"] = r.trunk_flexion;
-  d["trunk_bending"] = r.trunk_bending;
-  d["final_error"] = r.final_error;
-  d["iterations"] = r.iterations;
-  return d;
-}
-
-}  // namespace
 
 void bind_reach(py::module_& m) {
   m.attr("reach_joint_names") = std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
@@ -92,23 +72,33 @@ void bind_reach(py::module_& m) {
       py::arg("model"), py::arg("theta"));
   m.def("trunk_relations", &trunk_relations, py::arg("trunk_flexion"), py::arg("trunk_bending"));
   m.def("trunk_angles", &trunk_angles, py::arg("sternum"));
+  // The result: the native struct, its fields declared once (for_each_reach_result_field) and bound from that
+  // list (arrays as read-only views that keep the result alive).
+  py::class_<ReachResult> result(m, "ReachResult", "The native answer for one reach (manikin.reach.ReachResult wraps it).");
+  py::list fields;
+  for_each_reach_result_field([&](const char* name, auto member, const char* doc) {
+    using T = std::decay_t<decltype(std::declval<ReachResult>().*member)>;
+    if constexpr (is_eigen<T>)
+      result.def_property_readonly(
+          name, [member](py::object self) { return readonly_view(self.cast<const ReachResult&>().*member, self); }, doc);
+    else
+      result.def_readonly(name, member, doc);
+    fields.append(py::make_tuple(name, doc));
+  });
+  result.attr("fields") = py::tuple(fields);
   m.def(
       "predict_reach",
       [](const ReachModel& model, const Eigen::Vector3d& target, const ReachOptions& options) {
         // Safe without the GIL: reads only C++ objects the caller keeps alive; no Python object is touched
         // (but the Ctrl-C poll, which takes the GIL).
-        const ReachResult r = without_gil([&] { return predict_reach(model, target, options); });
-        return result_dict(r);
+        return without_gil([&] { return predict_reach(model, target, options); });
       },
       py::arg("model"), py::arg("target"), py::arg("options"));
   m.def(
       "predict_reaches",
       [](const ReachModel& model, const Eigen::MatrixXd& targets, const ReachOptions& options, int threads) {
         // Safe as above; the threads share the model and options read-only.
-        const std::vector<ReachResult> rs = without_gil([&] { return predict_reaches(model, targets, options, threads); });
-        py::list out;
-        for (const auto& r : rs) out.append(result_dict(r));
-        return out;
+        return without_gil([&] { return predict_reaches(model, targets, options, threads); });
       },
       py::arg("model"), py::arg("targets"), py::arg("options"), py::arg("threads"));
   m.def(

@@ -9,7 +9,9 @@
 
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "manikin/core/error.hpp"
 #include "manikin/core/interrupt.hpp"
@@ -54,6 +56,33 @@ auto without_gil(F&& fn) {
   InterruptScope scope(&poll_python_signals);
   py::gil_scoped_release release;
   return fn();
+}
+
+template <class T>
+constexpr bool is_eigen = std::is_base_of_v<Eigen::EigenBase<T>, T>;
+
+/// A read-only NumPy view of an Eigen vector or column-major matrix member of an object held by `owner`
+/// (the view keeps the owner alive): no copy. A matrix has Eigen's shape (rows, cols); `transposed`
+/// presents it as (cols, rows), the same memory (the posture's 2 × n points as n rows of (x, y)).
+template <class M>
+py::array readonly_view(const M& m, py::handle owner, bool transposed = false) {
+  using Scalar = typename M::Scalar;
+  const auto size = static_cast<py::ssize_t>(sizeof(Scalar));
+  const auto rows = static_cast<py::ssize_t>(m.rows()), cols = static_cast<py::ssize_t>(m.cols());
+  std::vector<py::ssize_t> shape, strides;
+  if constexpr (M::ColsAtCompileTime == 1) {
+    shape = {rows};
+    strides = {size};
+  } else if (transposed) {
+    shape = {cols, rows};
+    strides = {rows * size, size};
+  } else {
+    shape = {rows, cols};
+    strides = {size, rows * size};
+  }
+  py::array a(py::dtype::of<Scalar>(), shape, strides, m.data(), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
 }
 
 /// A 1-D float array of `expected` finite entries from what a Python callback returned (GIL held);

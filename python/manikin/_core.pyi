@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureOptions', 'PostureProblem', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'predict_posture', 'predict_postures', 'predict_postures_table', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
+__all__: list[str] = ['AnthropometricTable', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -512,6 +512,176 @@ class PostureProblem:
     @property
     def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
+class PostureResult:
+    """
+    The native answer for one task (manikin.posture.PostureResult wraps it).
+    """
+    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('terms', 'array', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'))
+    @property
+    def ankle_l(self) -> numpy.ndarray:
+        """
+        (2,) left ankle, m (the right one is at x = 0)
+        """
+    @property
+    def balance_margin(self) -> float:
+        """
+        distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)
+        """
+    @property
+    def com(self) -> numpy.ndarray:
+        """
+        (2,) centre of mass, m
+        """
+    @property
+    def cop(self) -> numpy.ndarray:
+        """
+        (2,) centre of pressure of both feet, m
+        """
+    @property
+    def distal(self) -> numpy.ndarray:
+        """
+        (10, 2) each segment's distal joint, m
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        objective evaluations over all starts
+        """
+    @property
+    def force(self) -> numpy.ndarray:
+        """
+        (12, 2) joint forces on the distal segment, N
+        """
+    @property
+    def hand_l(self) -> numpy.ndarray:
+        """
+        (2,) left hand, m
+        """
+    @property
+    def hand_r(self) -> numpy.ndarray:
+        """
+        (2,) right hand, m
+        """
+    @property
+    def heel_ball(self) -> numpy.ndarray:
+        """
+        (4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m
+        """
+    @property
+    def hip(self) -> numpy.ndarray:
+        """
+        (2,) hip joint, m
+        """
+    @property
+    def max_violation(self) -> float:
+        """
+        the largest constraint violation of the posture (m, rad or a custom constraint's units)
+        """
+    @property
+    def moment(self) -> numpy.ndarray:
+        """
+        (12,) joint moments on the distal segment, N·m
+        """
+    @property
+    def n_local_optima(self) -> int:
+        """
+        distinct feasible optima among the starts (postures differing by same_optimum in some angle)
+        """
+    @property
+    def n_starts_at_best(self) -> int:
+        """
+        starts within best_tolerance of the best objective
+        """
+    @property
+    def objective(self) -> float:
+        """
+        the objective (the criteria's units)
+        """
+    @property
+    def proximal(self) -> numpy.ndarray:
+        """
+        (10, 2) each segment's proximal joint, m
+        """
+    @property
+    def reaction_l(self) -> numpy.ndarray:
+        """
+        (2,) ground reaction on the left foot, N
+        """
+    @property
+    def reaction_r(self) -> numpy.ndarray:
+        """
+        (2,) ground reaction on the right foot, N
+        """
+    @property
+    def reason(self) -> str:
+        """
+        why not, when not success; on success empty unless time_limited (then what the limit cut short)
+        """
+    @property
+    def solve_time_s(self) -> float:
+        """
+        wall time of the native solve, s
+        """
+    @property
+    def solver_variables(self) -> int:
+        """
+        variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)
+        """
+    @property
+    def split(self) -> float:
+        """
+        the right leg's share of the upper-body load
+        """
+    @property
+    def starts(self) -> int:
+        """
+        local solves run
+        """
+    @property
+    def starts_feasible(self) -> int:
+        """
+        local solves that ended feasible
+        """
+    @property
+    def status(self) -> str:
+        """
+        NLopt's result of the best start
+        """
+    @property
+    def success(self) -> bool:
+        """
+        a feasible posture was found
+        """
+    @property
+    def term_names(self) -> list[str]:
+        """
+        the objective terms' names
+        """
+    @property
+    def terms(self) -> numpy.ndarray:
+        """
+        each objective term's value (unweighted), in term_names order
+        """
+    @property
+    def theta(self) -> numpy.ndarray:
+        """
+        (10,) absolute segment angles, rad, counter-clockwise from +x
+        """
+    @property
+    def time_limited(self) -> bool:
+        """
+        max_time stopped a local solve or skipped starts: the same seed may give another answer untimed
+        """
+    @property
+    def worst_constraint(self) -> str:
+        """
+        the most violated constraint (empty if none)
+        """
+    @property
+    def x(self) -> numpy.ndarray:
+        """
+        the problem's variables (angles rad, then split, extras)
+        """
 class TrunkModel:
     """
     Members:
@@ -691,6 +861,76 @@ class ReachOptions:
     @tolerance.setter
     def tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class ReachResult:
+    """
+    The native answer for one reach (manikin.reach.ReachResult wraps it).
+    """
+    fields: typing.ClassVar[tuple] = (('success', 'the hand tip reached the target (within reach_tolerance)'), ('reason', 'why not (out of reach: the distance left); empty on success'), ('target', '(3,) the target, m, hip frame (X right, Y forward, Z up)'), ('theta', '(steps + 1, 10) joint angles, rad, the start posture first'), ('points', '(steps + 1, 21) x, y, z of each point (reach_point_names), m'), ('hand_error', "(steps + 1,) the hand tip's distance from its path point, m"), ('trunk_residuals', '(steps + 1, 4) residuals of eqs (7)-(10), rad'), ('cost', '(steps + 1,) the joint-range cost'), ('trunk_flexion', "(steps + 1,) the hip-sternum line's flexion, rad"), ('trunk_bending', "(steps + 1,) the hip-sternum line's lateral bending, rad"), ('final_error', "the hand tip's distance from the target, m"), ('iterations', 'inner corrections over all steps'), ('solve_time_s', 'wall time of the native reach, s'))
+    @property
+    def cost(self) -> numpy.ndarray:
+        """
+        (steps + 1,) the joint-range cost
+        """
+    @property
+    def final_error(self) -> float:
+        """
+        the hand tip's distance from the target, m
+        """
+    @property
+    def hand_error(self) -> numpy.ndarray:
+        """
+        (steps + 1,) the hand tip's distance from its path point, m
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        inner corrections over all steps
+        """
+    @property
+    def points(self) -> numpy.ndarray:
+        """
+        (steps + 1, 21) x, y, z of each point (reach_point_names), m
+        """
+    @property
+    def reason(self) -> str:
+        """
+        why not (out of reach: the distance left); empty on success
+        """
+    @property
+    def solve_time_s(self) -> float:
+        """
+        wall time of the native reach, s
+        """
+    @property
+    def success(self) -> bool:
+        """
+        the hand tip reached the target (within reach_tolerance)
+        """
+    @property
+    def target(self) -> numpy.ndarray:
+        """
+        (3,) the target, m, hip frame (X right, Y forward, Z up)
+        """
+    @property
+    def theta(self) -> numpy.ndarray:
+        """
+        (steps + 1, 10) joint angles, rad, the start posture first
+        """
+    @property
+    def trunk_bending(self) -> numpy.ndarray:
+        """
+        (steps + 1,) the hip-sternum line's lateral bending, rad
+        """
+    @property
+    def trunk_flexion(self) -> numpy.ndarray:
+        """
+        (steps + 1,) the hip-sternum line's flexion, rad
+        """
+    @property
+    def trunk_residuals(self) -> numpy.ndarray:
+        """
+        (steps + 1, 4) residuals of eqs (7)-(10), rad
+        """
 def butterworth_lowpass(order: typing.SupportsInt | typing.SupportsIndex, cutoff_hz: typing.SupportsFloat | typing.SupportsIndex, sample_rate_hz: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     ...
 def chain_from_joints(joints: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]]:
@@ -705,15 +945,15 @@ def load_table_csv(path: os.PathLike | str | bytes) -> AnthropometricTable:
     ...
 def parse_table_csv(text: str, origin: str = '<text>') -> AnthropometricTable:
     ...
-def predict_posture(model: WorkerModel, task: PostureTask, options: PostureOptions, solver: SolverOptions) -> dict:
+def posture_result_table(results: collections.abc.Sequence, groups: collections.abc.Sequence[str] = []) -> dict:
     ...
-def predict_postures(model: WorkerModel, tasks: collections.abc.Sequence[PostureTask], options: PostureOptions, solver: SolverOptions, threads: typing.SupportsInt | typing.SupportsIndex, warm_start: bool, block: typing.SupportsInt | typing.SupportsIndex) -> list:
+def predict_posture(model: WorkerModel, task: PostureTask, options: PostureOptions, solver: SolverOptions) -> PostureResult:
     ...
-def predict_postures_table(model: WorkerModel, tasks: collections.abc.Sequence[PostureTask], options: PostureOptions, solver: SolverOptions, threads: typing.SupportsInt | typing.SupportsIndex) -> dict:
+def predict_postures(model: WorkerModel, tasks: collections.abc.Sequence[PostureTask], options: PostureOptions, solver: SolverOptions, threads: typing.SupportsInt | typing.SupportsIndex, warm_start: bool, block: typing.SupportsInt | typing.SupportsIndex) -> list[PostureResult]:
     ...
-def predict_reach(model: ReachModel, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], options: ReachOptions) -> dict:
+def predict_reach(model: ReachModel, target: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], options: ReachOptions) -> ReachResult:
     ...
-def predict_reaches(model: ReachModel, targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], options: ReachOptions, threads: typing.SupportsInt | typing.SupportsIndex) -> list:
+def predict_reaches(model: ReachModel, targets: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], options: ReachOptions, threads: typing.SupportsInt | typing.SupportsIndex) -> list[ReachResult]:
     ...
 def reach_envelope(model: ReachModel, directions: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], options: ReachOptions, threads: typing.SupportsInt | typing.SupportsIndex, resolution: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     ...

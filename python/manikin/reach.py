@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 from typing import Optional
 
 import numpy as np
@@ -118,12 +118,23 @@ class ReachBody:
         return self.upper_arm + self.forearm + self.hand
 
     def _native(self, trunk="two-segment"):
-        b = _core.ReachBody()
-        for f in fields(self):
-            setattr(b, f.name, real_number(getattr(self, f.name), f.name))
-        if trunk not in _TRUNK:
+        """The native model for ``trunk``, built once per trunk (the body is frozen; the reaches only read it)."""
+        if not isinstance(trunk, str) or trunk not in _TRUNK:
             raise ValueError(f"trunk is {trunk!r}; expected one of {list(_TRUNK)}")
-        return _core.ReachModel(b, _TRUNK[trunk])
+        cache = self.__dict__.get("_native_models")
+        if cache is None:
+            cache = {}
+            object.__setattr__(self, "_native_models", cache)
+        model = cache.get(trunk)
+        if model is None:
+            b = _core.ReachBody()
+            for f in fields(self):
+                setattr(b, f.name, real_number(getattr(self, f.name), f.name))
+            model = cache[trunk] = _core.ReachModel(b, _TRUNK[trunk])
+        return model
+
+    def __reduce__(self):  # the fields only (the cached native models are rebuilt on demand)
+        return type(self), tuple(getattr(self, f.name) for f in fields(self))
 
 
 def default_ranges_deg() -> dict:
@@ -144,45 +155,88 @@ def trunk_relations(trunk_flexion_deg, trunk_bending_deg=0.0) -> dict:
             "lumbar_bending_deg": v[3]}
 
 
-@dataclass
-class ReachResult:
-    """One predicted reach, a row per step (the start posture first).
+# The native result's fields (declared once, in C++: for_each_reach_result_field in predict_reach.hpp).
+_NATIVE_FIELDS = {name: doc for name, doc in _core.ReachResult.fields}
+# Native fields presented otherwise here: in degrees, by point name, or mirrored for the left hand.
+_PRESENTED = {"points", "target", "trunk_residuals", "trunk_flexion", "trunk_bending"}
 
-    ``theta``: (steps + 1, 10) joint angles, rad; ``points``: point name → (steps + 1, 3), m;
-    ``hand_error``: the hand tip's distance from its path point per step, m; ``trunk_residuals_deg``:
-    (steps + 1, 4) residuals of eqs (7)–(10), degrees (the first two imposed); ``cost``: the joint-range
-    cost per step; ``trunk_flexion_deg`` / ``trunk_bending_deg``: the hip → sternum line; ``final_error``:
-    the hand tip's distance from the target, m; ``success``: it reached (``reason`` otherwise: out of
-    reach, the distance left).
+
+class ReachResult:
+    """One predicted reach, a row per step (the start posture first): a view of the native result (nothing is
+    copied or converted until asked for), immutable.
+
+    Every native field is an attribute (``manikin._core.ReachResult.fields`` lists them with their meaning
+    and units): ``success`` (it reached; ``reason`` otherwise: out of reach, the distance left), ``theta``
+    (steps + 1, 10) joint angles, rad; ``hand_error``: the hand tip's distance from its path point per step,
+    m; ``cost``: the joint-range cost per step; ``final_error``: the hand tip's distance from the target, m;
+    ``iterations``; ``solve_time_s``; arrays are read-only views. Presented here: ``target`` (3,) m and
+    ``points``: point name → (steps + 1, 3), m (mirrored for the left hand); ``trunk_residuals_deg``:
+    (steps + 1, 4) residuals of eqs (7)–(10), degrees (the first two imposed); ``trunk_flexion_deg`` /
+    ``trunk_bending_deg``: the hip → sternum line; ``hand``, ``trunk``: what was asked.
     """
 
-    success: bool
-    reason: str
-    hand: str
-    trunk: str
-    target: np.ndarray
-    theta: np.ndarray
-    points: dict
-    hand_error: np.ndarray
-    trunk_residuals_deg: np.ndarray
-    cost: np.ndarray
-    trunk_flexion_deg: np.ndarray
-    trunk_bending_deg: np.ndarray
-    final_error: float
-    iterations: int
-    solve_time_s: float = field(default=0.0, repr=False)
+    __slots__ = ("_native", "hand", "trunk", "_mirror")
+
+    def __init__(self, native, hand, trunk, mirror):
+        object.__setattr__(self, "_native", native)
+        object.__setattr__(self, "hand", hand)
+        object.__setattr__(self, "trunk", trunk)
+        object.__setattr__(self, "_mirror", mirror)
+
+    def __getattr__(self, name):
+        if name in _NATIVE_FIELDS and name not in _PRESENTED:
+            return getattr(self._native, name)
+        raise AttributeError(f"ReachResult has no attribute {name!r}")
+
+    def __setattr__(self, name, value):
+        raise AttributeError("ReachResult is immutable")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | (set(_NATIVE_FIELDS) - _PRESENTED))
+
+    def __repr__(self):
+        state = "success" if self.success else f"failed: {self.reason}"
+        return (f"ReachResult(target={self.target.tolist()}, hand={self.hand!r}, {state}, "
+                f"final_error={self.final_error:.3g} m)")
+
+    @property
+    def target(self) -> np.ndarray:
+        """(3,) the target, m (hip frame)."""
+        return np.asarray(self._native.target) * self._mirror
+
+    @property
+    def points(self) -> dict:
+        """Point name → (steps + 1, 3), m."""
+        pts = np.asarray(self._native.points).reshape(-1, len(POINTS), 3) * self._mirror
+        return {p: pts[:, i, :] for i, p in enumerate(POINTS)}
+
+    @property
+    def trunk_residuals_deg(self) -> np.ndarray:
+        """(steps + 1, 4) residuals of eqs (7), (9), (8), (10), degrees."""
+        return np.degrees(self._native.trunk_residuals)
+
+    @property
+    def trunk_flexion_deg(self) -> np.ndarray:
+        """(steps + 1,) the hip → sternum line's flexion, degrees."""
+        return np.degrees(self._native.trunk_flexion)
+
+    @property
+    def trunk_bending_deg(self) -> np.ndarray:
+        """(steps + 1,) the hip → sternum line's lateral bending, degrees."""
+        return np.degrees(self._native.trunk_bending)
 
     @property
     def angles_deg(self) -> dict:
         """The final posture, degrees by joint."""
-        return {j: math.degrees(v) for j, v in zip(JOINTS, self.theta[-1])}
+        return {j: math.degrees(v) for j, v in zip(JOINTS, self._native.theta[-1])}
 
     @property
     def trunk_share(self) -> np.ndarray:
         """Per step, the share of the hand's displacement from the start that the trunk's motion causes:
         |Δsternum| / (|Δsternum| + |Δhand − Δsternum|) (0: arm only)."""
-        st = self.points["sternum"] - self.points["sternum"][0]
-        hand = self.points["hand_tip"] - self.points["hand_tip"][0]
+        points = self.points
+        st = points["sternum"] - points["sternum"][0]
+        hand = points["hand_tip"] - points["hand_tip"][0]
         a = np.linalg.norm(st, axis=1)
         b = np.linalg.norm(hand - st, axis=1)
         with np.errstate(invalid="ignore", divide="ignore"):
@@ -193,12 +247,13 @@ class ReachResult:
         the trunk angles and residuals (deg) and the cost."""
         import pandas as pd
 
-        data = {"step": np.arange(self.theta.shape[0])}
+        theta, points = self.theta, self.points
+        data = {"step": np.arange(theta.shape[0])}
         for i, j in enumerate(JOINTS):
-            data[f"{j}_deg"] = np.degrees(self.theta[:, i])
+            data[f"{j}_deg"] = np.degrees(theta[:, i])
         for p in POINTS:
             for k, axis in enumerate("xyz"):
-                data[f"{p}_{axis}"] = self.points[p][:, k]
+                data[f"{p}_{axis}"] = points[p][:, k]
         data["hand_error"] = self.hand_error
         data["trunk_flexion_deg"] = self.trunk_flexion_deg
         data["trunk_bending_deg"] = self.trunk_bending_deg
@@ -272,37 +327,22 @@ def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, 
     return o
 
 
+_MIRRORS = {"right": np.array([1.0, 1.0, 1.0]), "left": np.array([-1.0, 1.0, 1.0])}
+
+
 def _targets(target, hand):
     t = float_array(target, "target")
     single = t.ndim == 1
-    t = np.atleast_2d(t)
+    if single:
+        t = t[None]
     if t.ndim != 2 or t.shape[1] != 3 or t.shape[0] == 0:
         raise ValueError(f"target has shape {np.shape(target)}; expected (3,) or (N, 3), m")
-    check_finite(t, "target")
-    if hand not in _HANDS:
+    if not np.isfinite(t).all():
+        check_finite(t, "target")  # names the first bad entry
+    if not isinstance(hand, str) or hand not in _HANDS:
         raise ValueError(f"hand is {hand!r}; expected 'right' or 'left'")
-    mirror = np.array([-1.0 if hand == "left" else 1.0, 1.0, 1.0])
-    return np.ascontiguousarray(t * mirror), single, mirror
-
-
-def _result(raw, hand, trunk, mirror):
-    pts = np.asarray(raw["points"]).reshape(-1, len(POINTS), 3) * mirror
-    return ReachResult(
-        success=bool(raw["success"]),
-        reason=str(raw["reason"]),
-        hand=hand,
-        trunk=trunk,
-        target=np.asarray(raw["target"]) * mirror,
-        theta=np.asarray(raw["theta"]),
-        points={p: pts[:, i, :] for i, p in enumerate(POINTS)},
-        hand_error=np.asarray(raw["hand_error"]),
-        trunk_residuals_deg=np.degrees(np.asarray(raw["trunk_residuals"])),
-        cost=np.asarray(raw["cost"]),
-        trunk_flexion_deg=np.degrees(np.asarray(raw["trunk_flexion"])),
-        trunk_bending_deg=np.degrees(np.asarray(raw["trunk_bending"])),
-        final_error=float(raw["final_error"]),
-        iterations=int(raw["iterations"]),
-    )
+    mirror = _MIRRORS[hand]
+    return (t * mirror if hand == "left" else t), single, mirror
 
 
 def predict(
@@ -342,11 +382,32 @@ def predict(
     threads = integer(threads, "threads", 1, _core.max_threads)
     targets, single, mirror = _targets(target, hand)
     model = body._native(trunk)
-    options = _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step,
-                       trunk_relations, ranges_deg, weights, motion_weights, centres_deg)
-    raws = _core.predict_reaches(model, targets, options, int(threads))
-    results = [_result(r, hand, trunk, mirror) for r in raws]
-    return results[0] if single else results
+    options = _options_once(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step,
+                            trunk_relations, ranges_deg, weights, motion_weights, centres_deg)
+    if single:
+        return ReachResult(_core.predict_reach(model, targets[0], options), hand, trunk, mirror)
+    return [ReachResult(r, hand, trunk, mirror) for r in _core.predict_reaches(model, targets, options, int(threads))]
+
+
+_OPTIONS: dict = {}  # arguments → the validated native options (only read by the reaches; see _options_once)
+
+
+def _options_once(*args):
+    """_options(*args), built once per distinct arguments (a loop of predict() calls validates and builds
+    them once); arguments that cannot be hashed (mappings) are built every time. The key holds each value's
+    type, so that ``steps=True`` is never taken for ``steps=1``."""
+    try:
+        key = tuple((type(a), a) for a in args)
+        hash(key)
+    except TypeError:
+        return _options(*args)
+    hit = _OPTIONS.get(key)
+    if hit is None:
+        hit = _options(*args)
+        if len(_OPTIONS) >= 64:
+            _OPTIONS.clear()
+        _OPTIONS[key] = hit
+    return hit
 
 
 def envelope(

@@ -54,7 +54,9 @@ __all__ = [
 
 _POSTURE_AXES = {"hand_height", "load", "load_direction_deg", "hand_distance"}
 _REACH_AXES = {"distance", "distance_arm", "height", "azimuth_deg"}
-_OUTPUTS = {"posture": ("angles", "moments", "balance", "solver"), "reach": ("angles", "points", "trunk", "solver")}
+_OUTPUTS = {"posture": ("angles", "moments", "balance", "points", "solver"),
+            "reach": ("angles", "points", "trunk", "solver")}
+_DEFAULT_OUTPUTS = {"posture": ("angles", "moments", "balance", "solver"), "reach": _OUTPUTS["reach"]}
 _STUDY_KEYS = {"kind", "seed", "starts", "outputs", "chunk_size", "name", "hand", "trunk", "steps", "max_rows"}
 # Options a study sets itself, with the reason.
 _STUDY_OWNS = {"seed": "use the study's seed", "threads": "pass threads to run()", "body": "bodies come from "
@@ -524,41 +526,17 @@ def load(path) -> Study:
 
 # ---- computing one chunk ---------------------------------------------------------------------------------
 def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
-    """Solves one subject's block of posture tasks through the public predict's preparation (every option
-    honoured, every task a validated :class:`~manikin.posture.Task`) and the native batch call, and builds
-    the rows from the stacked results (a study needs a few columns, not full PostureResult objects)."""
+    """Solves one subject's block of posture tasks with the public :func:`manikin.posture.predict` (every option
+    honoured, every task a validated :class:`~manikin.posture.Task`, the native batch on ``threads``) and
+    tabulates the results with :func:`manikin.posture.results_table` (the columns of ``to_dataframe()``)."""
     import manikin.posture as mp
-    from manikin import _core
-    from manikin.posture.predict import _prepare
 
     body = mp.WorkerBody.from_anthropometry(subject.table, mass=subject.mass, stature=subject.stature,
                                             foot="scaled")
-    native = [_posture_task(t)._native() for t in tasks.itertuples()]
-    options, solver, _ = _prepare(**_posture_options(study))
-    raw = _core.predict_postures_table(body._native(), native, options, solver, int(threads))
-    groups = study.outputs or _OUTPUTS["posture"]
-    moments = np.asarray(raw["moment"])
-    peak = np.abs(moments).argmax(axis=1)
-    cols = {
-        "success": np.asarray(raw["success"], dtype=bool),
-        "time_limited": np.asarray(raw["time_limited"], dtype=bool),
-        "reason": list(raw["reason"]),
-        "objective": np.asarray(raw["objective"]),
-        "peak_joint": [mp.JOINTS[i] for i in peak],
-        "peak_moment": moments[np.arange(len(moments)), peak],
-    }
-    if "angles" in groups:
-        theta = np.degrees(np.asarray(raw["theta"]))
-        cols.update({f"{seg}_deg": theta[:, i] for i, seg in enumerate(mp.SEGMENTS)})
-    if "moments" in groups:
-        cols.update({f"{j}_moment": moments[:, i] for i, j in enumerate(mp.JOINTS)})
-    if "balance" in groups:
-        com, cop = np.asarray(raw["com"]), np.asarray(raw["cop"])
-        cols.update(balance_margin=np.asarray(raw["balance_margin"]), com_x=com[:, 0], com_y=com[:, 1],
-                    cop_x=cop[:, 0])
-    if "solver" in groups:
-        cols.update({k: np.asarray(raw[k]) for k in ("n_local_optima", "n_starts_at_best", "evaluations")})
-    return cols
+    results = mp.predict([_posture_task(t) for t in tasks.itertuples()], body=body, threads=int(threads),
+                         **_posture_options(study))
+    # without the task's columns: the grid's own axes describe the task
+    return mp.results_table(results, ("result", *(study.outputs or _DEFAULT_OUTPUTS["posture"])), task=False)
 
 
 def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
@@ -574,7 +552,7 @@ def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
         a = math.radians(float(getattr(t, "azimuth_deg", 0.0)))
         targets.append((shoulder_x + side * d * math.sin(a), d * math.cos(a), float(t.height)))
     results = mr.predict(body, np.array(targets), threads=threads, **study.options)
-    groups = study.outputs or _OUTPUTS["reach"]
+    groups = study.outputs or _DEFAULT_OUTPUTS["reach"]
     rows = []
     for r in results:
         row = {"success": r.success, "reason": r.reason, "final_error": r.final_error,

@@ -513,15 +513,23 @@ void project_start(PostureProblem& problem, Eigen::VectorXd& x) {
     x[i] = std::clamp(x[i], problem.lower()[i], problem.upper()[i]);
 }
 
-}  // namespace
+/// splitmix64 → uniform doubles in [0, 1): the starts' generator, the same on every platform.
+class StartGenerator {
+ public:
+  explicit StartGenerator(std::uint64_t seed) : state_(seed) {}
+  double uniform() {
+    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
 
-double StartGenerator::uniform() {
-  std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53;
-}
+ private:
+  std::uint64_t state_;
+};
+
+}  // namespace
 
 PostureResult predict_posture(const WorkerModel& model, const PostureTask& task, const PostureOptions& options,
                               const SolverOptions& so) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -148,6 +149,7 @@ ReachVector reach_start_posture(const ReachModel& model) {
 }
 
 ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const ReachOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
   check_all_finite(target, "target");
   check_options(o);
   const ReachBody& b = model.body();
@@ -264,6 +266,7 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
       << shoulder_distance << " m from the shoulder, arm " << model.body().arm_length() << " m)";
     out.reason = m.str();
   }
+  out.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }
 

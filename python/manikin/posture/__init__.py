@@ -35,6 +35,7 @@ from .predict import (
     evaluate,
     predict,
     results_dataframe,
+    results_table,
 )
 
 __all__ = [
@@ -61,6 +62,7 @@ __all__ = [
     "evaluate",
     "predict",
     "results_dataframe",
+    "results_table",
     "statics",
     "thesis",
     "thesis_criteria",

@@ -9,7 +9,7 @@ from __future__ import annotations
 import functools
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Callable, Optional, Union
 
 import numpy as np
@@ -17,7 +17,7 @@ import numpy as np
 from .. import _core
 from .._validation import check_finite, float_array, integer, real_number
 from ._worker import JOINTS, SEGMENTS, WorkerBody
-from .criteria import Criteria, PostureState, Term, _apply, _raw_points, thesis_criteria
+from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 
 __all__ = [
     "Constraints",
@@ -48,7 +48,8 @@ class Task:
             None: at the right hand (both hands on one load, as in the thesis).
     """
 
-    __slots__ = ("hand_height", "load_r", "load_l", "hand_distance", "left_hand")
+    _FIELDS = ("hand_height", "load_r", "load_l", "hand_distance", "left_hand")
+    __slots__ = (*_FIELDS, "_native_task")
 
     def __init__(self, hand_height, load=(0.0, 0.0), *, hand_distance=None, left_hand=None):
         h = real_number(hand_height, "hand_height")
@@ -84,6 +85,9 @@ class Task:
     def __setattr__(self, name, value):
         raise AttributeError("Task is immutable")
 
+    def __reduce__(self):  # the fields only (the cached native task is rebuilt on demand)
+        return _task, (self.hand_height, (self.load_r, self.load_l), self.hand_distance, self.left_hand)
+
     def __repr__(self):
         load = self.load_r if self.load_r == self.load_l else (self.load_r, self.load_l)
         extra = "" if self.hand_distance is None else f", hand_distance={self.hand_distance}"
@@ -91,12 +95,17 @@ class Task:
         return f"Task(hand_height={self.hand_height}, load={load}{extra})"
 
     def __eq__(self, other):
-        return isinstance(other, Task) and all(getattr(self, s) == getattr(other, s) for s in self.__slots__)
+        return isinstance(other, Task) and all(getattr(self, s) == getattr(other, s) for s in self._FIELDS)
 
     def __hash__(self):
-        return hash(tuple(getattr(self, s) for s in self.__slots__))
+        return hash(tuple(getattr(self, s) for s in self._FIELDS))
 
     def _native(self):
+        """The native task, built once (the task is immutable and the solves only read it)."""
+        try:
+            return self._native_task
+        except AttributeError:
+            pass
         t = _core.PostureTask()
         t.hand_height = self.hand_height
         t.load_r = np.array(self.load_r)
@@ -104,7 +113,12 @@ class Task:
         t.hand_distance = self.hand_distance
         if self.left_hand is not None:
             t.left_hand_offset = np.array([self.left_hand[0], self.left_hand[1] - self.hand_height])
+        object.__setattr__(self, "_native_task", t)
         return t
+
+
+def _task(hand_height, load, hand_distance, left_hand):
+    return Task(hand_height, load, hand_distance=hand_distance, left_hand=left_hand)
 
 
 @dataclass(frozen=True)
@@ -215,114 +229,130 @@ def _pair(value, name):
     return float(a[0]), float(a[1])
 
 
-@dataclass(frozen=True)
-class PostureResult:
-    """The predicted posture for one task.
+# The native result's fields (declared once, in C++: for_each_posture_result_field in predict_posture.hpp),
+# read through the native object: name → (layout, group, doc).
+_NATIVE_FIELDS = {name: (layout, group, doc) for name, layout, group, doc in _core.PostureResult.fields}
+# Native fields that the Python result presents by name instead (dicts by joint or segment, or pairs).
+_PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proximal": "proximal", "distal": "distal",
+              "heel_ball": "heel_moment, ball_moment", "terms": "terms", "term_names": "terms"}
 
-    ``success``: a feasible posture was found (``reason`` says why not otherwise: out of reach, tips over,
-    no line of sight, ...). ``time_limited``: ``max_time`` stopped a local solve or skipped starts, so the
-    same seed may give another answer without the limit (``reason`` then says so, also on success).
-    ``angles_deg``: absolute segment angles by name (degrees, counter-clockwise
-    from +x); ``joint_angles_deg``: relative joint angles (:data:`JOINT_ANGLES`); ``joint_moments``: N·m
-    on the distal segment by joint name; ``joint_forces``: (2,) N likewise; ``heel_moment`` /
-    ``ball_moment``: (right, left), N·m; ``reaction_r`` / ``reaction_l``: (2,) ground reaction on each
-    foot, N; ``com``, ``cop``: (2,) m; ``balance_margin``: m from the centre of
-    pressure to the nearer end of the base of support (< 0: outside); ``terms``: each objective term's
-    value (unweighted); ``n_starts_at_best``: starts whose objective is within 0.1 % of the best;
-    ``n_local_optima``: distinct feasible optima among the starts (postures differing by ≥ 0.5° in some
-    angle); ``solver_variables``: the variables NLopt solved for (the problem's, less two when the arms
-    are tied: 8 for a thesis task; 0 when no solve was needed). ``feet``: ``{"right": (3, 2), "left":
-    (3, 2)}`` heel, ankle and ball points, m. Positions are in the right ankle's frame (x = 0 at the right
-    ankle, y = 0 the floor).
+
+class PostureResult:
+    """The predicted posture for one task: a view of the native result (nothing is copied or converted until
+    asked for), immutable.
+
+    Every field of the native result is an attribute (``manikin._core.PostureResult.fields`` lists them with
+    their meaning and units): ``success``, ``reason``, ``time_limited``, ``status``, ``objective``,
+    ``theta`` (10,) rad, ``x``, ``split``, ``max_violation``, ``worst_constraint``, ``com``, ``cop``,
+    ``hand_r``, ``hand_l``, ``ankle_l``, ``hip``, ``reaction_r``, ``reaction_l`` ((2,) m or N),
+    ``balance_margin`` (m, < 0 outside the base of support), ``evaluations``, ``starts``,
+    ``starts_feasible``, ``n_starts_at_best``, ``n_local_optima``, ``solver_variables``, ``solve_time_s``;
+    arrays are read-only views. By name: ``angles_deg`` (absolute segment angles, degrees,
+    counter-clockwise from +x), ``joint_angles_deg`` (relative joint angles, :data:`JOINT_ANGLES`),
+    ``joint_moments`` (N·m on the distal segment by joint), ``joint_forces`` ((2,) N), ``heel_moment`` /
+    ``ball_moment`` ((right, left), N·m), ``terms`` (each objective term's value, unweighted),
+    ``proximal`` / ``distal`` (joint points by segment), ``feet`` (``{"right": (3, 2), "left": (3, 2)}``
+    heel, ankle and ball, m), ``extra`` (the extra variables), ``task``. Positions are in the right ankle's
+    frame (x = 0 at the right ankle, y = 0 the floor).
     """
 
-    task: Task
-    success: bool
-    reason: str
-    time_limited: bool
-    status: str
-    objective: float
-    terms: dict
-    theta: np.ndarray
-    angles_deg: dict
-    joint_angles_deg: dict
-    joint_moments: dict
-    joint_forces: dict
-    heel_moment: tuple
-    ball_moment: tuple
-    reaction_r: np.ndarray
-    reaction_l: np.ndarray
-    com: np.ndarray
-    cop: np.ndarray
-    hand_r: np.ndarray
-    hand_l: np.ndarray
-    hip: np.ndarray
-    ankle_l: np.ndarray
-    feet: dict
-    proximal: dict
-    distal: dict
-    balance_margin: float
-    split: float
-    extra: dict
-    max_violation: float
-    worst_constraint: str
-    starts: int
-    starts_feasible: int
-    n_starts_at_best: int
-    n_local_optima: int
-    evaluations: int
-    solve_time_s: float
-    solver_variables: int
-    x: np.ndarray = field(repr=False, default=None)
+    __slots__ = ("_native", "task", "_extra_names", "_foot")
+
+    def __init__(self, native, task, extra_names=(), foot=None):
+        object.__setattr__(self, "_native", native)
+        object.__setattr__(self, "task", task)
+        object.__setattr__(self, "_extra_names", tuple(extra_names))
+        object.__setattr__(self, "_foot", foot)
+
+    def __getattr__(self, name):
+        # the native fields, declared once in C++ (only reached for names not defined on this class)
+        if name in _NATIVE_FIELDS and name not in _PRESENTED:
+            return getattr(self._native, name)
+        raise AttributeError(f"PostureResult has no attribute {name!r}")
+
+    def __setattr__(self, name, value):
+        raise AttributeError("PostureResult is immutable")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | (set(_NATIVE_FIELDS) - set(_PRESENTED)))
+
+    def __repr__(self):
+        state = "success" if self.success else f"failed: {self.reason}"
+        return (f"PostureResult({self.task!r}, {state}, objective={self.objective:.6g}, "
+                f"balance_margin={self.balance_margin:.4g} m)")
+
+    @property
+    def angles_deg(self) -> dict:
+        """Absolute segment angles by segment, degrees, counter-clockwise from +x."""
+        return {s: math.degrees(v) for s, v in zip(SEGMENTS, self._native.theta)}
+
+    @property
+    def joint_angles_deg(self) -> dict:
+        """Relative joint angles by name (:data:`JOINT_ANGLES`), degrees."""
+        theta = self._native.theta
+        return {name: math.degrees(theta[segment] - (theta[reference] if reference >= 0 else 0.0) + offset)
+                for name, segment, reference, offset in _joint_angle_defs()}
+
+    @property
+    def joint_moments(self) -> dict:
+        """N·m on the distal segment, by joint name."""
+        return dict(zip(JOINTS, self._native.moment.tolist()))
+
+    @property
+    def joint_forces(self) -> dict:
+        """(2,) N on the distal segment, by joint name."""
+        return dict(zip(JOINTS, self._native.force))
+
+    @property
+    def heel_moment(self) -> tuple:
+        """Kerk's moments about the heel of each foot (right, left), N·m."""
+        hb = self._native.heel_ball
+        return float(hb[0]), float(hb[2])
+
+    @property
+    def ball_moment(self) -> tuple:
+        """Kerk's moments about the ball of each foot (right, left), N·m."""
+        hb = self._native.heel_ball
+        return float(hb[1]), float(hb[3])
+
+    @property
+    def terms(self) -> dict:
+        """Each objective term's value (unweighted), by name."""
+        return dict(zip(self._native.term_names, self._native.terms.tolist()))
+
+    @property
+    def proximal(self) -> dict:
+        """(2,) proximal joint of each segment, m."""
+        return dict(zip(SEGMENTS, self._native.proximal))
+
+    @property
+    def distal(self) -> dict:
+        """(2,) distal joint of each segment, m."""
+        return dict(zip(SEGMENTS, self._native.distal))
+
+    @property
+    def feet(self) -> dict:
+        """Heel, ankle and ball points (3, 2) of each foot, m."""
+        foot = self._foot
+        return {"right": _foot_points((0.0, -foot["sole_y"]), foot), "left": _foot_points(self._native.ankle_l, foot)}
+
+    @property
+    def extra(self) -> dict:
+        """The extra variables' values, by name."""
+        x = self._native.x
+        start = x.size - len(self._extra_names)
+        return {n: float(x[start + i]) for i, n in enumerate(self._extra_names)}
 
     @property
     def peak_moment(self) -> tuple:
         """(joint, N·m) of the largest absolute joint moment."""
-        j = max(self.joint_moments, key=lambda k: abs(self.joint_moments[k]))
-        return j, self.joint_moments[j]
+        moment = self._native.moment
+        j = int(np.abs(moment).argmax())
+        return JOINTS[j], float(moment[j])
 
     def to_dataframe(self):
-        """One row: the task, success and reason, objective and terms, angles (deg), moments (N·m), COM,
-        COP, balance margin and the solve figures."""
-        import pandas as pd
-
-        return pd.DataFrame([self._row()])
-
-    def _row(self):
-        row = {
-            "hand_height": self.task.hand_height,
-            "load_r_x": self.task.load_r[0],
-            "load_r_y": self.task.load_r[1],
-            "load_l_x": self.task.load_l[0],
-            "load_l_y": self.task.load_l[1],
-            "hand_distance": self.task.hand_distance,
-            "success": self.success,
-            "reason": self.reason,
-            "time_limited": self.time_limited,
-            "objective": self.objective,
-        }
-        row.update({f"term_{k}": v for k, v in self.terms.items()})
-        row.update({f"{k}_deg": v for k, v in self.angles_deg.items()})
-        row.update({f"{k}_joint_deg": v for k, v in self.joint_angles_deg.items()})
-        row.update({f"{k}_moment": v for k, v in self.joint_moments.items()})
-        row.update(
-            {
-                "peak_joint": self.peak_moment[0],
-                "peak_moment": self.peak_moment[1],
-                "com_x": self.com[0],
-                "com_y": self.com[1],
-                "cop_x": self.cop[0],
-                "balance_margin": self.balance_margin,
-                "split": self.split,
-                "max_violation": self.max_violation,
-                "starts": self.starts,
-                "n_starts_at_best": self.n_starts_at_best,
-                "n_local_optima": self.n_local_optima,
-                "evaluations": self.evaluations,
-                "solve_time_s": self.solve_time_s,
-            }
-        )
-        return row
+        """One row: the task, then every tabulated field of the result (:func:`results_dataframe`)."""
+        return results_dataframe([self])
 
     def plot(self, ax=None, **line):
         """Stick figure of the posture (both sides, feet, hands, COM and COP). Returns the axes."""
@@ -337,51 +367,45 @@ def _joint_angle_defs():
     return tuple((r.name, r.segment, r.reference, r.offset) for r in _core.thesis_joint_ranges())
 
 
-def _result(raw, task, extra_names, foot):
-    theta = np.asarray(raw["theta"])
-    x = np.asarray(raw["x"])
-    rel = {}
-    for name, segment, reference, offset in _joint_angle_defs():
-        ref = theta[reference] if reference >= 0 else 0.0
-        rel[name] = math.degrees(theta[segment] - ref + offset)
-    moment = np.asarray(raw["moment"])
-    hb = np.asarray(raw["heel_ball"])
-    start = x.size - len(extra_names)
-    return PostureResult(
-        task=task,
-        success=bool(raw["success"]),
-        reason=str(raw["reason"]),
-        time_limited=bool(raw["time_limited"]),
-        status=str(raw["status"]),
-        objective=float(raw["objective"]),
-        terms={n: float(v) for n, v in zip(raw["term_names"], raw["terms"])},
-        theta=theta,
-        angles_deg={s: math.degrees(v) for s, v in zip(SEGMENTS, theta)},
-        joint_angles_deg=rel,
-        joint_moments=dict(zip(JOINTS, moment.tolist())),
-        joint_forces=dict(zip(JOINTS, np.asarray(raw["force"]))),
-        heel_moment=(float(hb[0]), float(hb[2])),
-        ball_moment=(float(hb[1]), float(hb[3])),
-        reaction_r=np.asarray(raw["reaction_r"]),
-        reaction_l=np.asarray(raw["reaction_l"]),
-        **_raw_points(raw),
-        feet={"right": _foot_points((0.0, -foot["sole_y"]), foot), "left": _foot_points(raw["ankle_l"], foot)},
-        proximal=dict(zip(SEGMENTS, np.asarray(raw["proximal"]))),
-        distal=dict(zip(SEGMENTS, np.asarray(raw["distal"]))),
-        balance_margin=float(raw["balance_margin"]),
-        split=float(raw["split"]),
-        extra={n: float(x[start + i]) for i, n in enumerate(extra_names)},
-        max_violation=float(raw["max_violation"]),
-        worst_constraint=str(raw["worst_constraint"]),
-        starts=int(raw["starts"]),
-        starts_feasible=int(raw["starts_feasible"]),
-        n_starts_at_best=int(raw["n_starts_at_best"]),
-        n_local_optima=int(raw["n_local_optima"]),
-        evaluations=int(raw["evaluations"]),
-        solve_time_s=float(raw["solve_time_s"]),
-        solver_variables=int(raw["solver_variables"]),
-        x=x,
-    )
+def results_table(results, groups=(), *, task=True) -> dict:
+    """Columns (name → array or list) of a table with one row per result: the task (unless ``task`` is
+    False: ``hand_height``, ``load_r_x``, ``load_r_y``, ``load_l_x``, ``load_l_y``, ``hand_distance``), then
+    the native fields of ``groups`` ("result", "angles", "moments", "balance", "points", "solver", "timing";
+    all when empty) as
+    ``manikin._core.posture_result_table`` lays them out (from the one list of fields), then the derived
+    columns: ``term_<name>`` (result), ``<joint angle>_joint_deg`` (angles), ``peak_joint`` and
+    ``peak_moment`` (result). Names: docs/names.md."""
+    results = list(results)
+    for i, r in enumerate(results):
+        if not isinstance(r, PostureResult):
+            raise TypeError(f"results[{i}] is {type(r).__name__}; expected manikin.posture.PostureResult")
+    groups = tuple(groups)
+    native = [r._native for r in results]
+    tasks = [r.task for r in results]
+    cols = {} if not task else {
+        "hand_height": np.array([t.hand_height for t in tasks], dtype=float),
+        "load_r_x": np.array([t.load_r[0] for t in tasks], dtype=float),
+        "load_r_y": np.array([t.load_r[1] for t in tasks], dtype=float),
+        "load_l_x": np.array([t.load_l[0] for t in tasks], dtype=float),
+        "load_l_y": np.array([t.load_l[1] for t in tasks], dtype=float),
+        "hand_distance": np.array([np.nan if t.hand_distance is None else t.hand_distance for t in tasks]),
+    }
+    cols.update(_core.posture_result_table(native, list(groups)))
+    if not groups or "result" in groups:
+        names = sorted({n for r in native for n in r.term_names}, key=lambda n: (n not in native[0].term_names, n))
+        for name in names:
+            cols[f"term_{name}"] = np.array([dict(zip(r.term_names, r.terms.tolist())).get(name, np.nan)
+                                             for r in native])
+        moments = np.array([r.moment for r in native]).reshape(len(native), len(JOINTS))
+        peak = np.abs(moments).argmax(axis=1)
+        cols["peak_joint"] = [JOINTS[i] for i in peak]
+        cols["peak_moment"] = moments[np.arange(len(native)), peak]
+    if not groups or "angles" in groups:
+        theta = np.array([r.theta for r in native]).reshape(len(native), len(SEGMENTS))
+        for name, segment, reference, offset in _joint_angle_defs():
+            ref = theta[:, reference] if reference >= 0 else 0.0
+            cols[f"{name}_joint_deg"] = np.degrees(theta[:, segment] - ref + offset)
+    return cols
 
 
 def _foot_points(ankle, foot) -> np.ndarray:
@@ -478,20 +502,43 @@ def predict(
     body = WorkerBody.from_anthropometry() if body is None else body
     if not isinstance(body, WorkerBody):
         raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
-    options, solver, extra_names = _prepare(
+    options, solver, extra_names = _prepared(
         criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
         extra_variables=extra_variables, starts=starts, seed=seed, initial=initial, algorithm=algorithm,
         max_evaluations=max_evaluations, max_time=max_time, gravity=gravity, project_starts=project_starts,
         tie_arms=tie_arms, defer_ranges=defer_ranges, closure_steps=closure_steps,
     )
-    model = body._native()
+    model, foot = body._native(), body.foot
     if single:
-        raw = _core.predict_posture(model, task_list[0]._native(), options, solver)
-        return _result(raw, task_list[0], extra_names, body.foot)
-    raws = _core.predict_postures(
-        model, [t._native() for t in task_list], options, solver, threads, bool(warm_start), 16
+        native = _core.predict_posture(model, task_list[0]._native(), options, solver)
+        return PostureResult(native, task_list[0], extra_names, foot)
+    natives = _core.predict_postures(
+        model, [t._native() for t in task_list], options, solver, threads, bool(warm_start), _WARM_BLOCK
     )
-    return [_result(r, t, extra_names, body.foot) for r, t in zip(raws, task_list)]
+    return [PostureResult(r, t, extra_names, foot) for r, t in zip(natives, task_list)]
+
+
+_WARM_BLOCK = 16  # tasks per warm-started block: the answers do not depend on threads
+_PREPARED: dict = {}  # keywords → the validated native options (immutable once built; see _prepared)
+
+
+def _prepared(**kw):
+    """_prepare(**kw), built once per distinct keywords: the native options are only read by the solves, so
+    a loop of predict() calls with the same options validates and builds them once. Keywords that cannot
+    be hashed (a mapping, an array) are prepared every time; the key holds each value's type, so that
+    ``starts=True`` is never taken for ``starts=1``."""
+    try:
+        key = tuple((k, type(v), v) for k, v in sorted(kw.items()))
+        hash(key)
+    except TypeError:
+        return _prepare(**kw)
+    hit = _PREPARED.get(key)
+    if hit is None:
+        hit = _prepare(**kw)
+        if len(_PREPARED) >= 64:
+            _PREPARED.clear()
+        _PREPARED[key] = hit
+    return hit
 
 
 def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=1,
@@ -543,11 +590,11 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
     return options, solver, extra_names
 
 
-def results_dataframe(results):
-    """One row per result (see :meth:`PostureResult.to_dataframe`)."""
+def results_dataframe(results, groups=()):
+    """One row per result: the columns of :func:`results_table` (names: docs/names.md)."""
     import pandas as pd
 
-    return pd.DataFrame([r._row() for r in results])
+    return pd.DataFrame(results_table(results, groups))
 
 
 @dataclass(frozen=True)

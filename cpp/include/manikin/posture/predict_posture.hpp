@@ -90,6 +90,64 @@ struct PostureResult {
   double solve_time_s = 0.0;
 };
 
+/// How a PostureResult field is tabulated (one row per result; see for_each_posture_result_field).
+enum class FieldLayout {
+  value,         ///< bool, int, double or string: one column, the field's name
+  point,         ///< (2,) position or force: columns <name>_x, <name>_y
+  per_joint,     ///< (12,) by joint (worker_joint_names): columns <joint>_<name>
+  segment_angle, ///< (10,) absolute segment angles, rad: columns <segment>_deg, in degrees
+  array          ///< other arrays (x, terms, force, proximal, distal, heel_ball): not tabulated
+};
+
+/// Every field of PostureResult, once, with its layout, its group (which outputs of a study hold it:
+/// "result", "angles", "moments", "balance", "points", "solver"; "timing", the one field that differs from
+/// run to run, is in no study) and its meaning (units). The Python
+/// binding (the result's attributes and their docs), the result tables of Python and of studies all read
+/// this list: a field added to the struct and here appears in each of them.
+template <class Visit>
+void for_each_posture_result_field(Visit&& visit) {
+  using R = PostureResult;
+  visit("success", &R::success, FieldLayout::value, "result", "a feasible posture was found");
+  visit("reason", &R::reason, FieldLayout::value, "result",
+        "why not, when not success; on success empty unless time_limited (then what the limit cut short)");
+  visit("time_limited", &R::time_limited, FieldLayout::value, "result",
+        "max_time stopped a local solve or skipped starts: the same seed may give another answer untimed");
+  visit("status", &R::status, FieldLayout::value, "solver", "NLopt's result of the best start");
+  visit("objective", &R::objective, FieldLayout::value, "result", "the objective (the criteria's units)");
+  visit("x", &R::x, FieldLayout::array, "solver", "the problem's variables (angles rad, then split, extras)");
+  visit("theta", &R::theta, FieldLayout::segment_angle, "angles", "(10,) absolute segment angles, rad, counter-clockwise from +x");
+  visit("split", &R::split, FieldLayout::value, "balance", "the right leg's share of the upper-body load");
+  visit("max_violation", &R::max_violation, FieldLayout::value, "solver",
+        "the largest constraint violation of the posture (m, rad or a custom constraint's units)");
+  visit("worst_constraint", &R::worst_constraint, FieldLayout::value, "solver", "the most violated constraint (empty if none)");
+  visit("terms", &R::terms, FieldLayout::array, "result", "each objective term's value (unweighted), in term_names order");
+  visit("term_names", &R::term_names, FieldLayout::array, "result", "the objective terms' names");
+  visit("moment", &R::moment, FieldLayout::per_joint, "moments", "(12,) joint moments on the distal segment, N·m");
+  visit("force", &R::force, FieldLayout::array, "moments", "(12, 2) joint forces on the distal segment, N");
+  visit("proximal", &R::proximal, FieldLayout::array, "points", "(10, 2) each segment's proximal joint, m");
+  visit("distal", &R::distal, FieldLayout::array, "points", "(10, 2) each segment's distal joint, m");
+  visit("heel_ball", &R::heel_ball, FieldLayout::array, "balance", "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m");
+  visit("com", &R::com, FieldLayout::point, "balance", "(2,) centre of mass, m");
+  visit("cop", &R::cop, FieldLayout::point, "balance", "(2,) centre of pressure of both feet, m");
+  visit("hand_r", &R::hand_r, FieldLayout::point, "points", "(2,) right hand, m");
+  visit("hand_l", &R::hand_l, FieldLayout::point, "points", "(2,) left hand, m");
+  visit("ankle_l", &R::ankle_l, FieldLayout::point, "points", "(2,) left ankle, m (the right one is at x = 0)");
+  visit("hip", &R::hip, FieldLayout::point, "points", "(2,) hip joint, m");
+  visit("reaction_r", &R::reaction_r, FieldLayout::point, "balance", "(2,) ground reaction on the right foot, N");
+  visit("reaction_l", &R::reaction_l, FieldLayout::point, "balance", "(2,) ground reaction on the left foot, N");
+  visit("balance_margin", &R::balance_margin, FieldLayout::value, "balance",
+        "distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)");
+  visit("evaluations", &R::evaluations, FieldLayout::value, "solver", "objective evaluations over all starts");
+  visit("starts", &R::starts, FieldLayout::value, "solver", "local solves run");
+  visit("starts_feasible", &R::starts_feasible, FieldLayout::value, "solver", "local solves that ended feasible");
+  visit("n_starts_at_best", &R::n_starts_at_best, FieldLayout::value, "solver", "starts within best_tolerance of the best objective");
+  visit("n_local_optima", &R::n_local_optima, FieldLayout::value, "solver",
+        "distinct feasible optima among the starts (postures differing by same_optimum in some angle)");
+  visit("solver_variables", &R::solver_variables, FieldLayout::value, "solver",
+        "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)");
+  visit("solve_time_s", &R::solve_time_s, FieldLayout::value, "timing", "wall time of the native solve, s");
+}
+
 /// Solves one task. Throws InvalidArgument for malformed input; an infeasible task is a result with
 /// success = false and the reason (out of reach, tips over, no line of sight, ...).
 PostureResult predict_posture(const WorkerModel& model, const PostureTask& task, const PostureOptions& options = {},
@@ -100,15 +158,5 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
 std::vector<PostureResult> predict_postures(const WorkerModel& model, const std::vector<PostureTask>& tasks,
                                             const PostureOptions& options = {}, const SolverOptions& solver = {},
                                             int threads = 1, bool warm_start = false, int block = 16);
-
-/// splitmix64 → uniform doubles in [0, 1): the starts' generator, the same on every platform.
-class StartGenerator {
- public:
-  explicit StartGenerator(std::uint64_t seed) : state_(seed) {}
-  double uniform();
-
- private:
-  std::uint64_t state_;
-};
 
 }  // namespace manikin::posture

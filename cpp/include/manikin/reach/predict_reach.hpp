@@ -81,7 +81,28 @@ struct ReachResult {
   Eigen::VectorXd trunk_flexion, trunk_bending;  ///< (steps + 1), rad
   double final_error = 0.0;          ///< m, |hand tip − target|
   int iterations = 0;                ///< inner corrections, all steps
+  double solve_time_s = 0.0;         ///< wall time of the native reach, s
 };
+
+/// Every field of ReachResult, once, with its meaning (units): the Python binding (the result's attributes
+/// and their docs) reads this list, so a field added to the struct and here appears there.
+template <class Visit>
+void for_each_reach_result_field(Visit&& visit) {
+  using R = ReachResult;
+  visit("success", &R::success, "the hand tip reached the target (within reach_tolerance)");
+  visit("reason", &R::reason, "why not (out of reach: the distance left); empty on success");
+  visit("target", &R::target, "(3,) the target, m, hip frame (X right, Y forward, Z up)");
+  visit("theta", &R::theta, "(steps + 1, 10) joint angles, rad, the start posture first");
+  visit("points", &R::points, "(steps + 1, 21) x, y, z of each point (reach_point_names), m");
+  visit("hand_error", &R::hand_error, "(steps + 1,) the hand tip's distance from its path point, m");
+  visit("trunk_residuals", &R::trunk_residuals, "(steps + 1, 4) residuals of eqs (7)-(10), rad");
+  visit("cost", &R::cost, "(steps + 1,) the joint-range cost");
+  visit("trunk_flexion", &R::trunk_flexion, "(steps + 1,) the hip-sternum line's flexion, rad");
+  visit("trunk_bending", &R::trunk_bending, "(steps + 1,) the hip-sternum line's lateral bending, rad");
+  visit("final_error", &R::final_error, "the hand tip's distance from the target, m");
+  visit("iterations", &R::iterations, "inner corrections over all steps");
+  visit("solve_time_s", &R::solve_time_s, "wall time of the native reach, s");
+}
 
 /// One reach. Throws InvalidArgument for malformed input; a target out of reach is a result with
 /// success = false, the closest posture reached and the distance left (final_error).
