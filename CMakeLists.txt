@@ -42,7 +42,7 @@ add_library(manikin
   cpp/src/kinematics/jacobian.cpp
   cpp/src/kinematics/trajectory.cpp
   cpp/src/dynamics/newton_euler.cpp
-  cpp/src/dynamics/filter.cpp
+  cpp/src/signal/filter.cpp
   cpp/src/dynamics/decomposition.cpp
   cpp/src/dynamics/statics_derivatives.cpp
   cpp/src/kinematics/markers.cpp
@@ -53,8 +53,11 @@ add_library(manikin
   cpp/src/reach/predict_reach.cpp
 )
 add_library(manikin::manikin ALIAS manikin)
+# manikin/version.hpp from the project's version (the one source)
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/manikin/version.hpp @ONLY)
 target_include_directories(manikin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/cpp/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 target_link_libraries(manikin PUBLIC Eigen3::Eigen ${MANIKIN_NLOPT_TARGET} Threads::Threads)
@@ -72,11 +75,10 @@ if(MANIKIN_BUILD_PYTHON)
     python/bindings/bind_body.cpp
     python/bindings/bind_kinematics.cpp
     python/bindings/bind_dynamics.cpp
-    python/bindings/bind_predict.cpp
     python/bindings/bind_posture.cpp
-    python/bindings/bind_reach.cpp)
+    python/bindings/bind_reach.cpp
+    python/bindings/bind_signal.cpp)
   target_link_libraries(_core PRIVATE manikin)
-  target_compile_definitions(_core PRIVATE MANIKIN_VERSION="${PROJECT_VERSION}")
   install(TARGETS _core LIBRARY DESTINATION manikin COMPONENT python)
   if(MANIKIN_NLOPT_BUNDLED)
     # The NLopt compiled here goes into the package beside _core, which finds it through its run path.
@@ -111,6 +113,8 @@ if(MANIKIN_INSTALL)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT cpp
           INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(DIRECTORY cpp/include/manikin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT cpp)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/manikin/version.hpp
+          DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manikin COMPONENT cpp)
   install(DIRECTORY python/manikin/data/anthropometry DESTINATION ${CMAKE_INSTALL_DATADIR}/manikin
           COMPONENT cpp FILES_MATCHING PATTERN "*.csv")
   set(MANIKIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manikin)

@@ -43,15 +43,15 @@ def scipy_solve(problem, x0, scale, ftol):
         return cache[key]
 
     constraints = [
-        {"type": "eq", "fun": lambda x: at(x)["equalities"], "jac": lambda x: at(x)["equality_jacobian"]},
+        {"type": "eq", "fun": lambda x: at(x).equalities, "jac": lambda x: at(x).equality_jacobian},
         {
             "type": "ineq",
-            "fun": lambda x: -at(x)["inequalities"],
-            "jac": lambda x: -at(x)["inequality_jacobian"],
+            "fun": lambda x: -at(x).inequalities,
+            "jac": lambda x: -at(x).inequality_jacobian,
         },
     ]
     r = minimize(
-        lambda x: (at(x)["objective"] / scale, at(x)["gradient"] / scale),
+        lambda x: (at(x).objective / scale, at(x).gradient / scale),
         x0,
         jac=True,
         method="SLSQP",
@@ -100,10 +100,10 @@ def main(argv=None):
             xs, _ = scipy_solve(problem, x0, scale, ftol)
             scipy_t.append(time.perf_counter() - t0)
             e = problem.evaluate(xs)
-            ok = e["max_violation"] <= solver.feasibility_tolerance
-            feasible["SciPy"] += ok
+            ok = e.max_violation <= solver.feasibility_tolerance
+            feasible.SciPy += ok
             if r.success and ok:
-                gaps.append(abs(e["objective"] - r.objective) / r.objective)
+                gaps.append(abs(e.objective - r.objective) / r.objective)
     n_local = len(scipy_t)
     med_scipy = statistics.median(scipy_t)
     print(f"local solve from INIT, {n_local} solves per solver:")
@@ -144,8 +144,8 @@ def main(argv=None):
         for x0 in xs0:
             xs, _ = scipy_solve(problem, x0, scale, ftol)
             e = problem.evaluate(xs)
-            if e["max_violation"] <= solver.feasibility_tolerance:
-                best = min(best, e["objective"])
+            if e.max_violation <= solver.feasibility_tolerance:
+                best = min(best, e.objective)
         best_scipy.append(best)
     scipy_s = time.perf_counter() - t0
     n = len(tasks) * args.starts

@@ -194,6 +194,9 @@ def test_one_version_source(root):
     project = (root / "pyproject.toml").read_text().split("[project]", 1)[1].split("\n[", 1)[0]
     assert 'dynamic = ["version"]' in project and not re.search(r"^version\s*=", project, re.M)
     assert not re.search(r"__version__\s*=\s*['\"]", (root / "python" / "manikin" / "__init__.py").read_text())
+    # the C++ header is generated from the same line; no other file spells the version out
+    assert "@PROJECT_VERSION@" in (root / "cmake" / "version.hpp.in").read_text()
+    assert not list((root / "cpp" / "include").rglob("version.hpp"))
 
 
 def test_type_stubs_of_the_core_are_current(root, tmp_path):

@@ -160,7 +160,7 @@ def test_motion_weights_keep_the_trunk_still_early(body):
     p = start_points(body)
     target = (p["shoulder"][0], 1.3 * body.arm_length, p["shoulder"][2])
     plain = reach.predict(body, target)
-    stiff = reach.predict(body, target, motion_weights={j: 100.0 for j in reach.JOINTS[:5]})
+    stiff = reach.predict(body, target, motion_weights={j: 100.0 for j in reach.DOFS[:5]})
     assert plain.success and stiff.success
     assert plain.trunk_share[2] > 0.4
     assert stiff.trunk_share[2] < 0.15 < stiff.trunk_share[10]

@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "manikin/dynamics/filter.hpp"
+#include "manikin/signal/filter.hpp"
 #include "manikin/kinematics/markers.hpp"
 #include "test_util.hpp"
 
-using namespace manikin::dynamics;
+using namespace manikin::signal;
 using manikin::test::error_of;
 
 TEST(Filter, ButterworthMatchesScipyDesign) {

@@ -1,7 +1,5 @@
 #include "manikin/dynamics/decomposition.hpp"
-#include "manikin/dynamics/filter.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
-#include "manikin/kinematics/markers.hpp"
 #include "pybind.hpp"
 
 namespace manikin::python {
@@ -56,28 +54,6 @@ void bind_dynamics(py::module_& m) {
       py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
       py::arg("base_acceleration"), py::arg("base_position"), py::arg("loads"));
 
-  m.def(
-      "butterworth_lowpass",
-      [](int order, double cutoff_hz, double rate_hz) {
-        auto f = butterworth_lowpass(order, cutoff_hz, rate_hz);
-        return py::make_tuple(f.b, f.a);
-      },
-      py::arg("order"), py::arg("cutoff_hz"), py::arg("sample_rate_hz"));
-  m.def(
-      "filtfilt",
-      [](Eigen::VectorXd b, Eigen::VectorXd a, Eigen::Ref<const RowMatrixXd> x) {
-        return filtfilt(FilterCoefficients{std::move(b), std::move(a)}, x);
-      },
-      py::arg("b"), py::arg("a"), py::arg("x"), py::call_guard<py::gil_scoped_release>());
-  m.def("differentiate", &differentiate, py::arg("x"), py::arg("dt"), py::arg("derivative"),
-        py::call_guard<py::gil_scoped_release>());
-  m.def(
-      "chain_from_joints",
-      [](Eigen::Ref<const RowMatrixXd> joints) {
-        auto c = kinematics::chain_from_joints(joints);
-        return py::make_tuple(std::move(c.theta), std::move(c.length));
-      },
-      py::arg("joints"));
 }
 
 }  // namespace manikin::python

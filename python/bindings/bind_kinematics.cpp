@@ -1,3 +1,4 @@
+#include "manikin/kinematics/markers.hpp"
 #include "manikin/kinematics/planar_tree.hpp"
 #include "manikin/kinematics/trajectory.hpp"
 #include "pybind.hpp"
@@ -68,6 +69,14 @@ void bind_kinematics(py::module_& m) {
         py::arg("segment"), py::arg("fraction"), py::call_guard<py::gil_scoped_release>());
   m.def("trajectory_com_jacobian", &kinematics::trajectory_com_jacobian, py::arg("tree"), py::arg("theta"),
         py::call_guard<py::gil_scoped_release>());
+  // markers → a chain's angles and lengths (kinematics/markers.hpp)
+  m.def(
+      "chain_from_joints",
+      [](Eigen::Ref<const RowMatrixXd> joints) {
+        auto c = kinematics::chain_from_joints(joints);
+        return py::make_tuple(std::move(c.theta), std::move(c.length));
+      },
+      py::arg("joints"));
 }
 
 }  // namespace manikin::python

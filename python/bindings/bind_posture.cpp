@@ -1,10 +1,116 @@
+// Posture (Dendamrongvit 2002): the worker model and its statics; the task, options and result structs,
+// custom Python terms and constraints, and the solve calls (GIL released; Python callbacks take it back).
+#include <algorithm>
+#include <limits>
+#include <type_traits>
+
+#include "manikin/core/error.hpp"
+#include "manikin/core/math.hpp"
+#include "manikin/posture/predict_posture.hpp"
 #include "manikin/posture/worker.hpp"
 #include "pybind.hpp"
 
 namespace manikin::python {
+namespace {
+
+using namespace manikin::posture;
+
+/// The state handed to a Python term or constraint (copies: the C++ state lives only during the call).
+py::dict state_dict(const PostureState& s) {
+  const auto& w = s.statics;
+  const auto& d = s.derivatives;
+  py::dict out;
+  out["x"] = Eigen::VectorXd(s.x);
+  out["moment"] = Eigen::VectorXd(w.moment);
+  out["force"] = Eigen::MatrixXd(w.force.transpose());
+  out["dmoment"] = Eigen::MatrixXd(d.moment);
+  out["heel_ball"] = Eigen::Vector4d(w.heel_moment_r, w.ball_moment_r, w.heel_moment_l, w.ball_moment_l);
+  out["dheel_ball"] = Eigen::MatrixXd(d.heel_ball);
+  out["dcom"] = Eigen::MatrixXd(d.com);
+  out["proximal"] = Eigen::MatrixXd(w.proximal.leftCols(worker_segment_count).transpose());
+  out["distal"] = Eigen::MatrixXd(w.distal.leftCols(worker_segment_count).transpose());
+  for (const auto& [name, v] : {std::pair{"hip", &w.hip}, std::pair{"hand_r", &w.hand_r}, std::pair{"hand_l", &w.hand_l},
+                                std::pair{"ankle_r", &w.ankle_r}, std::pair{"ankle_l", &w.ankle_l},
+                                std::pair{"cop", &w.cop}, std::pair{"com", &w.com}})
+    out[name] = Eigen::Vector2d(*v);
+  out["split"] = w.split;
+  return out;
+}
+
+const char* layout_name(FieldLayout layout) {
+  switch (layout) {
+    case FieldLayout::value: return "value";
+    case FieldLayout::point: return "point";
+    case FieldLayout::per_joint: return "per_joint";
+    case FieldLayout::segment_angle: return "segment_angle";
+    case FieldLayout::per_term: return "per_term";
+    case FieldLayout::array: return "array";
+  }
+  return "array";
+}
+
+/// The columns of a table with one row per result, from for_each_posture_result_field (the one list of the
+/// fields): values by name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as
+/// term_<name>, segment angles as <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
+/// empty). Runs with the GIL (it builds Python objects); the results are not copied.
+py::dict result_table(const std::vector<const PostureResult*>& rs, const std::vector<std::string>& groups) {
+  const auto n = static_cast<py::ssize_t>(rs.size());
+  py::dict cols;
+  auto column = [&](const std::string& name, auto value) {  // value(r) → double, int or bool
+    using T = decltype(value(*rs.front()));
+    py::array_t<T> a(n);
+    auto out = a.template mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) out(i) = value(*rs[static_cast<std::size_t>(i)]);
+    cols[py::str(name)] = a;
+  };
+  if (rs.empty()) return cols;
+  for_each_posture_result_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char*) {
+    if (!groups.empty() && std::find(groups.begin(), groups.end(), group) == groups.end()) return;
+    using T = std::decay_t<decltype(std::declval<PostureResult>().*member)>;
+    if constexpr (std::is_same_v<T, std::string>) {
+      py::list l;
+      for (const auto* r : rs) l.append(r->*member);
+      cols[name] = l;
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      column(name, [member](const PostureResult& r) { return r.*member; });
+    } else if constexpr (is_eigen<T>) {
+      // NaN where a result lacks the entry (no solve): a column is never silently shifted
+      auto entry = [member](const PostureResult& r, Eigen::Index i) {
+        const auto& v = r.*member;
+        return i < v.size() ? static_cast<double>(v.data()[i]) : std::numeric_limits<double>::quiet_NaN();
+      };
+      const std::string base = name;
+      if (layout == FieldLayout::point) {
+        column(base + "_x", [&](const PostureResult& r) { return entry(r, 0); });
+        column(base + "_y", [&](const PostureResult& r) { return entry(r, 1); });
+      } else if (layout == FieldLayout::per_joint) {
+        for (Eigen::Index j = 0; j < worker_joint_count; ++j)
+          column(std::string(worker_joint_names()[j]) + "_" + base, [&](const PostureResult& r) { return entry(r, j); });
+      } else if (layout == FieldLayout::per_term) {
+        std::vector<std::string> names;  // every result's term names, in order of first appearance
+        for (const auto* r : rs)
+          for (const auto& t : r->term_names)
+            if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
+        for (const auto& t : names)
+          column("term_" + t, [&](const PostureResult& r) {
+            const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
+            return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
+                                            : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
+          });
+      } else if (layout == FieldLayout::segment_angle) {
+        for (Eigen::Index k = 0; k < worker_segment_count; ++k)
+          column(std::string(worker_segment_names()[k]) + "_deg",
+                 [&](const PostureResult& r) { return entry(r, k) / deg; });
+      }
+    }
+  });
+  return cols;
+}
+
+}  // namespace
 
 void bind_posture(py::module_& m) {
-  using namespace manikin::posture;
+  // the worker: its model and statics (worker.hpp)
   py::class_<Foot>(m, "Foot")
       .def(py::init<>())
       .def_readwrite("heel_x", &Foot::heel_x)
@@ -51,6 +157,211 @@ void bind_posture(py::module_& m) {
       },
       py::arg("model"), py::arg("theta"), py::arg("right_ankle"), py::arg("hand_r"), py::arg("hand_l"),
       py::arg("split"), py::arg("gravity"));
+  // the problem, its options and the solves (posture_problem.hpp, predict_posture.hpp)
+  py::class_<PostureTask>(m, "PostureTask")
+      .def(py::init<>())
+      .def_readwrite("hand_height", &PostureTask::hand_height)
+      .def_readwrite("left_hand_offset", &PostureTask::left_hand_offset)
+      .def_readwrite("hand_distance", &PostureTask::hand_distance)
+      .def_readwrite("load_r", &PostureTask::load_r)
+      .def_readwrite("load_l", &PostureTask::load_l);
+  py::class_<JointRange>(m, "JointRange")
+      .def(py::init([](std::string name, int segment, int reference, double offset, double lower, double upper) {
+             return JointRange{std::move(name), segment, reference, offset, lower, upper};
+           }),
+           py::arg("name"), py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("lower"), py::arg("upper"))
+      .def_readonly("name", &JointRange::name)
+      .def_readonly("segment", &JointRange::segment)
+      .def_readonly("reference", &JointRange::reference)
+      .def_readonly("offset", &JointRange::offset)
+      .def_readonly("lower", &JointRange::lower)
+      .def_readonly("upper", &JointRange::upper);
+  m.def("thesis_joint_ranges", &thesis_joint_ranges);
+  m.def("thesis_segment_bounds", [] {
+    Eigen::VectorXd lo(worker_segment_count), hi(worker_segment_count);
+    thesis_segment_bounds(lo, hi);
+    return py::make_tuple(lo, hi);
+  });
+  m.def("thesis_initial_posture", &thesis_initial_posture);
+  // The solver's documented bounds (predict_posture.hpp), read by the Python edge's checks.
+  py::dict limits;
+  limits["starts"] = max_starts;
+  limits["max_evaluations"] = max_evaluations_limit;
+  limits["max_time"] = max_time_limit;
+  m.attr("posture_limits") = limits;
+  py::class_<PostureConstraints>(m, "PostureConstraints")
+      .def(py::init<>())
+      .def_readwrite("feet_on_floor", &PostureConstraints::feet_on_floor)
+      .def_readwrite("hands", &PostureConstraints::hands)
+      .def_readwrite("range_of_motion", &PostureConstraints::range_of_motion)
+      .def_readwrite("ranges", &PostureConstraints::ranges)
+      .def_readwrite("lower", &PostureConstraints::lower)
+      .def_readwrite("upper", &PostureConstraints::upper)
+      .def_readwrite("stability", &PostureConstraints::stability)
+      .def_readwrite("stability_margin", &PostureConstraints::stability_margin)
+      .def_readwrite("stability_smoothing", &PostureConstraints::stability_smoothing)
+      .def_readwrite("line_of_sight", &PostureConstraints::line_of_sight)
+      .def_readwrite("sight_up", &PostureConstraints::sight_up)
+      .def_readwrite("sight_down", &PostureConstraints::sight_down)
+      .def_readwrite("eye_fraction", &PostureConstraints::eye_fraction);
+  py::class_<PostureCriteria>(m, "PostureCriteria")
+      .def(py::init<>())
+      .def_readwrite("squared_moments", &PostureCriteria::squared_moments)
+      .def_readwrite("moment_weights", &PostureCriteria::moment_weights)
+      .def_readwrite("balance", &PostureCriteria::balance)
+      .def_readwrite("total_torque", &PostureCriteria::total_torque)
+      .def_readwrite("torque_smoothing", &PostureCriteria::torque_smoothing)
+      .def_readwrite("strength", &PostureCriteria::strength)
+      .def_readwrite("strength_positive", &PostureCriteria::strength_positive)
+      .def_readwrite("strength_negative", &PostureCriteria::strength_negative)
+      .def_readwrite("strength_temperature", &PostureCriteria::strength_temperature)
+      .def_readwrite("strength_smoothing", &PostureCriteria::strength_smoothing);
+  py::class_<PostureOptions>(m, "PostureOptions")
+      .def(py::init<>())
+      .def_readwrite("criteria", &PostureOptions::criteria)
+      .def_readwrite("constraints", &PostureOptions::constraints)
+      .def_readwrite("split", &PostureOptions::split)
+      .def_readwrite("optimize_split", &PostureOptions::optimize_split)
+      .def_readwrite("gravity", &PostureOptions::gravity)
+      .def("add_extra_variable",
+           [](PostureOptions& o, std::string name, double lower, double upper, double initial) {
+             o.extra_variables.push_back({std::move(name), lower, upper, initial});
+           })
+      // A Python term: fn(state: dict, need_gradient: bool) -> value, or (value, gradient) when asked.
+      // It runs with the GIL taken back from the solve that released it. The options (and so the term)
+      // are copied and destroyed by the native worker threads of a batch without the GIL: the callable is
+      // held by a SharedCallable, whose copies touch no Python object.
+      .def("add_custom_term",
+           [](PostureOptions& o, std::string name, double weight, py::function fn, bool has_gradient) {
+             auto term = [fn = SharedCallable(std::move(fn)), name](const PostureState& s,
+                                                                    Eigen::Ref<Eigen::VectorXd> gradient) -> double {
+               py::gil_scoped_acquire gil;
+               const bool need = gradient.size() > 0;
+               py::object r = fn(state_dict(s), need);
+               if (!need) return callback_number(r, "PythonTerm '" + name + "' value");
+               if (!py::isinstance<py::tuple>(r) || py::len(r) != 2)
+                 throw manikin::InvalidArgument("PythonTerm '" + name + "' must return (value, gradient) when asked for a gradient");
+               auto pair = r.cast<py::tuple>();
+               gradient = callback_vector(pair[1], gradient.size(), "PythonTerm '" + name + "' gradient");
+               return callback_number(pair[0], "PythonTerm '" + name + "' value");
+             };
+             o.criteria.custom.push_back({std::move(name), weight, std::move(term), has_gradient});
+           })
+      // A Python constraint block: fn(state, need_jacobian) -> values, or (values, jacobian) when asked.
+      .def("add_custom_constraint",
+           [](PostureOptions& o, std::string name, int size, bool equality, py::function fn, bool has_jacobian) {
+             // Held as in add_custom_term (copied and destroyed by worker threads without the GIL).
+             auto block = [fn = SharedCallable(std::move(fn)), name](const PostureState& s, Eigen::Ref<Eigen::VectorXd> values,
+                                                                     Eigen::Ref<Eigen::MatrixXd> jacobian) {
+               py::gil_scoped_acquire gil;
+               const bool need = jacobian.size() > 0;
+               py::object r = fn(state_dict(s), need);
+               if (need && (!py::isinstance<py::tuple>(r) || py::len(r) != 2))
+                 throw manikin::InvalidArgument("PythonConstraint '" + name + "' must return (values, jacobian) when asked for a Jacobian");
+               values = callback_vector(need ? py::object(r.cast<py::tuple>()[0]) : r, values.size(),
+                                        "PythonConstraint '" + name + "' values");
+               if (need)
+                 jacobian = callback_matrix(r.cast<py::tuple>()[1], jacobian.rows(), jacobian.cols(),
+                                            "PythonConstraint '" + name + "' jacobian");
+             };
+             o.custom_constraints.push_back({std::move(name), size, equality, has_jacobian, std::move(block)});
+           });
+  py::enum_<PostureAlgorithm>(m, "PostureAlgorithm")
+      .value("slsqp", PostureAlgorithm::slsqp)
+      .value("auglag_lbfgs", PostureAlgorithm::auglag_lbfgs);
+  py::class_<SolverOptions>(m, "SolverOptions")
+      .def(py::init<>())
+      .def_readwrite("algorithm", &SolverOptions::algorithm)
+      .def_readwrite("starts", &SolverOptions::starts)
+      .def_readwrite("seed", &SolverOptions::seed)
+      .def_readwrite("initial", &SolverOptions::initial)
+      .def_readwrite("max_evaluations", &SolverOptions::max_evaluations)
+      .def_readwrite("max_time", &SolverOptions::max_time)
+      .def_readwrite("ftol_rel", &SolverOptions::ftol_rel)
+      .def_readwrite("xtol_rel", &SolverOptions::xtol_rel)
+      .def_readwrite("objective_scale", &SolverOptions::objective_scale)
+      .def_readwrite("feasibility_tolerance", &SolverOptions::feasibility_tolerance)
+      .def_readwrite("same_optimum", &SolverOptions::same_optimum)
+      .def_readwrite("best_tolerance", &SolverOptions::best_tolerance)
+      .def_readwrite("project_starts", &SolverOptions::project_starts)
+      .def_readwrite("tie_arms", &SolverOptions::tie_arms)
+      .def_readwrite("defer_ranges", &SolverOptions::defer_ranges)
+      .def_readwrite("closure_steps", &SolverOptions::closure_steps);
+  py::class_<PostureEvaluation>(m, "PostureEvaluation", "What PostureProblem.evaluate computed at one point (a copy).")
+      .def_readonly("objective", &PostureEvaluation::objective)
+      .def_property_readonly("gradient", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().gradient, self); })
+      .def_property_readonly("inequalities", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().inequalities, self); })
+      .def_property_readonly("equalities", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().equalities, self); })
+      .def_property_readonly("terms", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().terms, self); })
+      .def_property_readonly("inequality_jacobian",
+                             [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().inequality_jacobian, self); })
+      .def_property_readonly("equality_jacobian",
+                             [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().equality_jacobian, self); })
+      .def_readonly("max_violation", &PostureEvaluation::max_violation)
+      .def_readonly("worst_constraint", &PostureEvaluation::worst_constraint);
+  py::class_<PostureProblem>(m, "PostureProblem")
+      .def(py::init<const WorkerModel&, const PostureTask&, const PostureOptions&>(), py::keep_alive<1, 2>())
+      .def_property_readonly("size", &PostureProblem::size)
+      .def_property_readonly("lower", &PostureProblem::lower)
+      .def_property_readonly("upper", &PostureProblem::upper)
+      .def_property_readonly("inequality_names", &PostureProblem::inequality_names)
+      .def_property_readonly("equality_names", &PostureProblem::equality_names)
+      .def_property_readonly("term_names", &PostureProblem::term_names)
+      .def("initial", &PostureProblem::initial)
+      .def(
+          "evaluate",
+          [](PostureProblem& p, const Eigen::VectorXd& x) {
+            p.evaluate(x);
+            return p.evaluation();
+          },
+          py::arg("x"));
+  // The result: the native struct itself, its fields declared once (for_each_posture_result_field) and
+  // bound from that list (arrays as read-only views that keep the result alive).
+  py::class_<PostureResult> result(m, "PostureResult", "The native answer for one task (manikin.posture.PostureResult wraps it).");
+  py::list fields;
+  for_each_posture_result_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char* doc) {
+    using T = std::decay_t<decltype(std::declval<PostureResult>().*member)>;
+    if constexpr (is_eigen<T>) {
+      result.def_property_readonly(
+          name,
+          [member](py::object self) {
+            // the 2 × n points and forces as n rows of (x, y): one row per joint or segment
+            return readonly_view(self.cast<const PostureResult&>().*member, self, T::RowsAtCompileTime == 2);
+          },
+          doc);
+    } else {
+      result.def_readonly(name, member, doc);
+    }
+    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+  });
+  result.attr("fields") = py::tuple(fields);
+  m.def(
+      "posture_result_table",
+      [](const py::sequence& results, const std::vector<std::string>& groups) {
+        std::vector<const PostureResult*> rs;
+        rs.reserve(py::len(results));
+        for (const auto& h : results) rs.push_back(&h.cast<const PostureResult&>());
+        return result_table(rs, groups);
+      },
+      py::arg("results"), py::arg("groups") = std::vector<std::string>{});
+  m.def(
+      "predict_posture",
+      [](const WorkerModel& model, const PostureTask& task, const PostureOptions& options, const SolverOptions& solver) {
+        // Safe without the GIL: the solve reads only C++ objects owned by the caller's frame; Python terms
+        // re-acquire the GIL (SharedCallable), and Ctrl-C is polled with it.
+        return without_gil([&] { return predict_posture(model, task, options, solver); });
+      },
+      py::arg("model"), py::arg("task"), py::arg("options"), py::arg("solver"));
+  m.def(
+      "predict_postures",
+      [](const WorkerModel& model, const std::vector<PostureTask>& tasks, const PostureOptions& options,
+         const SolverOptions& solver, int threads, bool warm_start, int block) {
+        // Safe as above; each thread owns its problem and NLopt object, the model is shared read-only, and
+        // the options' Python callables are SharedCallables (copied and destroyed without the GIL).
+        return without_gil([&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
+      },
+      py::arg("model"), py::arg("tasks"), py::arg("options"), py::arg("solver"), py::arg("threads"),
+      py::arg("warm_start"), py::arg("block"));
 }
 
 }  // namespace manikin::python

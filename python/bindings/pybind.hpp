@@ -98,6 +98,6 @@ void bind_body(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_dynamics(py::module_& m);
 void bind_posture(py::module_& m);
-void bind_predict(py::module_& m);
 void bind_reach(py::module_& m);
+void bind_signal(py::module_& m);
 }  // namespace manikin::python

@@ -1,30 +1,29 @@
 """manikin: an open engine for occupational biomechanics.
 
-Units are SI everywhere (m, kg, N, N·m, rad, s); functions that take or return degrees say so in their
-names (``*_deg``). The sagittal frame has x forward, y up; segment angles are absolute, counter-clockwise
-from +x.
+Units are SI everywhere (m, kg, N, N·m, rad, s); degrees only in names ending ``_deg``. The sagittal frame
+has x forward, y up; segment angles are absolute, counter-clockwise from +x.
 
 Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables and scaling),
-:mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``), :mod:`manikin.dynamics`
-(``inverse_dynamics``, ``statics``), :mod:`manikin.posture` (standing posture prediction),
-:mod:`manikin.reach` (seated reach prediction, 3-D: X right, Y forward, Z up).
+:mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``), :mod:`manikin.signal` (``lowpass``,
+``derivative``), :mod:`manikin.dynamics` (``inverse_dynamics``, ``statics``), :mod:`manikin.posture`
+(standing posture prediction), :mod:`manikin.reach` (seated reach prediction, 3-D: X right, Y forward,
+Z up).
 """
 
-from . import anthropometry, plot, posture, reach
+from . import anthropometry, plot, posture, reach, signal
 from ._core import InvalidArgumentError, ManikinError, __version__
 from .body import Segment
 from .dynamics import (
     ContributionResult,
     ExternalForce,
     InverseDynamicsResult,
-    derivative,
     inverse_dynamics,
     inverse_dynamics_from_markers,
-    lowpass,
     segment_contribution,
     statics,
 )
 from .kinematics import Kinematics, PlanarChain, PlanarTree
+from .signal import derivative, lowpass
 
 # __version__: the CMake project's version (CMakeLists.txt, the one source), compiled into the core; the
 # package metadata reads the same line (pyproject.toml, tool.scikit-build.metadata.version).
@@ -48,6 +47,7 @@ __all__ = [
     "reach",
     "plot",
     "posture",
+    "signal",
     "inverse_dynamics",
     "statics",
 ]

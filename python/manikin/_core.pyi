@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
+__all__: list[str] = ['AnthropometricTable', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -487,10 +487,41 @@ class SolverOptions:
     @xtol_rel.setter
     def xtol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
+class PostureEvaluation:
+    """
+    What PostureProblem.evaluate computed at one point (a copy).
+    """
+    @property
+    def equalities(self) -> numpy.ndarray:
+        ...
+    @property
+    def equality_jacobian(self) -> numpy.ndarray:
+        ...
+    @property
+    def gradient(self) -> numpy.ndarray:
+        ...
+    @property
+    def inequalities(self) -> numpy.ndarray:
+        ...
+    @property
+    def inequality_jacobian(self) -> numpy.ndarray:
+        ...
+    @property
+    def max_violation(self) -> float:
+        ...
+    @property
+    def objective(self) -> float:
+        ...
+    @property
+    def terms(self) -> numpy.ndarray:
+        ...
+    @property
+    def worst_constraint(self) -> str:
+        ...
 class PostureProblem:
     def __init__(self, arg0: WorkerModel, arg1: PostureTask, arg2: PostureOptions) -> None:
         ...
-    def evaluate(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> dict:
+    def evaluate(self, x: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> PostureEvaluation:
         ...
     def initial(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
@@ -516,7 +547,7 @@ class PostureResult:
     """
     The native answer for one task (manikin.posture.PostureResult wraps it).
     """
-    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('terms', 'array', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'))
+    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'))
     @property
     def ankle_l(self) -> numpy.ndarray:
         """

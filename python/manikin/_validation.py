@@ -22,6 +22,8 @@ def real_number(value, name: str) -> float:
 def integer(value, name: str, lo: int, hi: int) -> int:
     """``value`` as an int in [lo, hi]; TypeError unless it is an integer (bool excluded), ValueError
     naming the bounds otherwise. Every count the native core takes has such a documented upper bound."""
+    if type(value) is int and lo <= value <= hi:  # the common case, without the ABC check
+        return value
     if isinstance(value, bool) or not isinstance(value, numbers.Integral):
         raise TypeError(f"{name} must be an integer, not {type(value).__name__} ({value!r})")
     v = int(value)
@@ -37,6 +39,8 @@ def float_array(value, name: str) -> np.ndarray:
         array = np.asarray(value)
     except Exception as exc:  # ragged nested lists and the like
         raise TypeError(f"{name} must be an array of real numbers: {exc}") from None
+    if array.dtype == np.float64 and array.flags.c_contiguous:
+        return array
     if array.dtype.kind not in "iuf":
         raise TypeError(f"{name} must be an array of real numbers, not dtype {array.dtype}")
     return np.require(array, dtype=np.float64, requirements="C")  # keeps 0-d (ascontiguousarray would not)

@@ -2,7 +2,7 @@
 
 Frame: X to the worker's right, Y forward, Z up, origin at the hip joint (the midpoint of the hip joint
 centres), m. Angles: radians in arrays (``theta``), degrees in the ``*_deg`` dicts. The ten degrees of
-freedom (:data:`JOINTS`): pelvis flexion and lateral bending (absolute, from the vertical), L5/S1 flexion,
+freedom (:data:`DOFS`): pelvis flexion and lateral bending (absolute, from the vertical), L5/S1 flexion,
 bending and rotation, shoulder flexion, abduction and rotation, elbow flexion, wrist flexion; see
 ``docs/validation.md`` for the conventions, the defaults and where they come from.
 
@@ -24,7 +24,7 @@ from . import _core, anthropometry
 from ._validation import check_finite, float_array, integer, real_number
 
 __all__ = [
-    "JOINTS",
+    "DOFS",
     "POINTS",
     "ReachBody",
     "ReachResult",
@@ -36,7 +36,7 @@ __all__ = [
 ]
 
 #: The ten degrees of freedom, in order.
-JOINTS = tuple(_core.reach_joint_names)
+DOFS = tuple(_core.reach_joint_names)
 #: The chain's points, in order.
 POINTS = tuple(_core.reach_point_names)
 _LIMITS = _core.reach_limits
@@ -140,7 +140,7 @@ class ReachBody:
 def default_ranges_deg() -> dict:
     """The default joint limits (lower, upper), degrees, by joint (see docs/validation.md for sources)."""
     r = _core.default_joint_ranges()
-    return {j: (math.degrees(lo), math.degrees(hi)) for j, lo, hi in zip(JOINTS, r.lower, r.upper)}
+    return {j: (math.degrees(lo), math.degrees(hi)) for j, lo, hi in zip(DOFS, r.lower, r.upper)}
 
 
 def trunk_relations(trunk_flexion_deg, trunk_bending_deg=0.0) -> dict:
@@ -228,7 +228,7 @@ class ReachResult:
     @property
     def angles_deg(self) -> dict:
         """The final posture, degrees by joint."""
-        return {j: math.degrees(v) for j, v in zip(JOINTS, self._native.theta[-1])}
+        return {j: math.degrees(v) for j, v in zip(DOFS, self._native.theta[-1])}
 
     @property
     def trunk_share(self) -> np.ndarray:
@@ -249,7 +249,7 @@ class ReachResult:
 
         theta, points = self.theta, self.points
         data = {"step": np.arange(theta.shape[0])}
-        for i, j in enumerate(JOINTS):
+        for i, j in enumerate(DOFS):
             data[f"{j}_deg"] = np.degrees(theta[:, i])
         for p in POINTS:
             for k, axis in enumerate("xyz"):
@@ -274,30 +274,30 @@ def _ranges(ranges_deg, weights, centres_deg=None):
     r = _core.default_joint_ranges()
     lower, upper, weight = np.array(r.lower), np.array(r.upper), np.array(r.weight)
     for name, value in dict(ranges_deg or {}).items():
-        if name not in JOINTS:
-            raise ValueError(f"ranges_deg has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        if name not in DOFS:
+            raise ValueError(f"ranges_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         lo, hi = (real_number(v, f"ranges_deg[{name!r}]") for v in value)
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
             raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected finite lower <= upper")
-        lower[JOINTS.index(name)], upper[JOINTS.index(name)] = math.radians(lo), math.radians(hi)
+        lower[DOFS.index(name)], upper[DOFS.index(name)] = math.radians(lo), math.radians(hi)
     for name, value in dict(weights or {}).items():
-        if name not in JOINTS:
-            raise ValueError(f"weights has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        if name not in DOFS:
+            raise ValueError(f"weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         w = real_number(value, f"weights[{name!r}]")
         if not (math.isfinite(w) and w >= 0):
             raise ValueError(f"weights[{name!r}] is {w}; it must be finite and >= 0")
-        weight[JOINTS.index(name)] = w
+        weight[DOFS.index(name)] = w
     r.lower, r.upper, r.weight = lower, upper, weight
     # Centres (mid-range unless given) and half-ranges follow the limits (a locked joint keeps a nominal
     # half-range for the cost).
     centre = (lower + upper) / 2
     for name, value in dict(centres_deg or {}).items():
-        if name not in JOINTS:
-            raise ValueError(f"centres_deg has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        if name not in DOFS:
+            raise ValueError(f"centres_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         c = real_number(value, f"centres_deg[{name!r}]")
         if not math.isfinite(c):
             raise ValueError(f"centres_deg[{name!r}] is {c}; it must be finite (degrees)")
-        centre[JOINTS.index(name)] = math.radians(c)
+        centre[DOFS.index(name)] = math.radians(c)
     r.centre = centre
     r.half_range = np.where(upper > lower, (upper - lower) / 2, math.radians(1.0))
     return r
@@ -315,14 +315,14 @@ def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, 
     o.max_step = real_number(max_step, "max_step")
     o.trunk_relations = bool(trunk_relations)
     o.ranges = _ranges(ranges_deg, weights, centres_deg)
-    m = np.ones(len(JOINTS))
+    m = np.ones(len(DOFS))
     for name, value in dict(motion_weights or {}).items():
-        if name not in JOINTS:
-            raise ValueError(f"motion_weights has the unknown joint {name!r}; expected one of {list(JOINTS)}")
+        if name not in DOFS:
+            raise ValueError(f"motion_weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         w = real_number(value, f"motion_weights[{name!r}]")
         if not (math.isfinite(w) and w > 0):
             raise ValueError(f"motion_weights[{name!r}] is {w}; it must be finite and > 0")
-        m[JOINTS.index(name)] = w
+        m[DOFS.index(name)] = w
     o.motion_weights = m
     return o
 
@@ -333,12 +333,10 @@ _MIRRORS = {"right": np.array([1.0, 1.0, 1.0]), "left": np.array([-1.0, 1.0, 1.0
 def _targets(target, hand):
     t = float_array(target, "target")
     single = t.ndim == 1
-    if single:
-        t = t[None]
-    if t.ndim != 2 or t.shape[1] != 3 or t.shape[0] == 0:
+    if single and t.shape != (3,) or not single and (t.ndim != 2 or t.shape[1] != 3 or t.shape[0] == 0):
         raise ValueError(f"target has shape {np.shape(target)}; expected (3,) or (N, 3), m")
     if not np.isfinite(t).all():
-        check_finite(t, "target")  # names the first bad entry
+        check_finite(np.atleast_2d(t), "target")  # names the first bad entry
     if not isinstance(hand, str) or hand not in _HANDS:
         raise ValueError(f"hand is {hand!r}; expected 'right' or 'left'")
     mirror = _MIRRORS[hand]
@@ -385,7 +383,7 @@ def predict(
     options = _options_once(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, max_step,
                             trunk_relations, ranges_deg, weights, motion_weights, centres_deg)
     if single:
-        return ReachResult(_core.predict_reach(model, targets[0], options), hand, trunk, mirror)
+        return ReachResult(_core.predict_reach(model, targets, options), hand, trunk, mirror)
     return [ReachResult(r, hand, trunk, mirror) for r in _core.predict_reaches(model, targets, options, int(threads))]
 
 
@@ -397,7 +395,7 @@ def _options_once(*args):
     them once); arguments that cannot be hashed (mappings) are built every time. The key holds each value's
     type, so that ``steps=True`` is never taken for ``steps=1``."""
     try:
-        key = tuple((type(a), a) for a in args)
+        key = (args, tuple(map(type, args)))
         hash(key)
     except TypeError:
         return _options(*args)
@@ -431,6 +429,7 @@ def envelope(
     if not isinstance(body, ReachBody):
         raise TypeError(f"body must be a manikin.reach.ReachBody, not {type(body).__name__}")
     d, _, mirror = _targets(directions, hand)
+    d = np.atleast_2d(d)
     if np.any(np.linalg.norm(d, axis=1) == 0):
         raise ValueError("directions holds a zero row; each row must be a direction")
     model = body._native(trunk)
@@ -438,8 +437,8 @@ def envelope(
     relations = True
     if not trunk_motion:
         start = np.degrees(_core.reach_start_posture(model))
-        for j in JOINTS[:5]:
-            ranges_deg[j] = (start[JOINTS.index(j)], start[JOINTS.index(j)])
+        for j in DOFS[:5]:
+            ranges_deg[j] = (start[DOFS.index(j)], start[DOFS.index(j)])
         relations = False
     options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges_deg, weights, motion_weights)
     threads = integer(threads, "threads", 1, _core.max_threads)

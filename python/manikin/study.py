@@ -36,6 +36,7 @@ from __future__ import annotations
 
 import contextvars
 import dataclasses
+import functools
 import itertools
 import math
 import os
@@ -525,14 +526,29 @@ def load(path) -> Study:
 
 
 # ---- computing one chunk ---------------------------------------------------------------------------------
+@functools.lru_cache(maxsize=64)
+def _worker_body(table, mass, stature):
+    """A subject's body, built once for all its chunks (the body is immutable; building it reads the table)."""
+    import manikin.posture as mp
+
+    return mp.WorkerBody.from_anthropometry(table, mass=mass, stature=stature, foot="scaled")
+
+
+@functools.lru_cache(maxsize=64)
+def _reach_body(table, stature):
+    """A subject's seated body, built once for all its chunks."""
+    import manikin.reach as mr
+
+    return mr.ReachBody.from_anthropometry(table, stature=stature)
+
+
 def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
     """Solves one subject's block of posture tasks with the public :func:`manikin.posture.predict` (every option
     honoured, every task a validated :class:`~manikin.posture.Task`, the native batch on ``threads``) and
     tabulates the results with :func:`manikin.posture.results_table` (the columns of ``to_dataframe()``)."""
     import manikin.posture as mp
 
-    body = mp.WorkerBody.from_anthropometry(subject.table, mass=subject.mass, stature=subject.stature,
-                                            foot="scaled")
+    body = _worker_body(subject.table, subject.mass, subject.stature)
     results = mp.predict([_posture_task(t) for t in tasks.itertuples()], body=body, threads=int(threads),
                          **_posture_options(study))
     # without the task's columns: the grid's own axes describe the task
@@ -542,7 +558,7 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
 def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
     import manikin.reach as mr
 
-    body = mr.ReachBody.from_anthropometry(subject.table, stature=subject.stature)
+    body = _reach_body(subject.table, subject.stature)
     hand = study.options.get("hand", "right")
     side = -1.0 if hand == "left" else 1.0
     shoulder_x = side * body.clavicle

@@ -4,14 +4,12 @@
 #include <cmath>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
 
 namespace manikin::posture {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
 
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 void check_vector(const Eigen::Vector2d& v, const char* name) {
   // The message is built only on error: a problem is built for every task of a batch.
@@ -420,7 +418,7 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
     // the origin, W the weight they press on the floor (constant).
     const double M = model_.total_mass(), g = o.gravity;
     const double W = M * g - task_.load_r.y() - task_.load_l.y();
-    const double M0 = -g * M * s.com.x() + cross(s.hand_r, task_.load_r) + cross(s.hand_l, task_.load_l);
+    const double M0 = -g * M * s.com.x() + cross2(s.hand_r, task_.load_r) + cross2(s.hand_l, task_.load_l);
     Eigen::Matrix<double, 1, worker_segment_count> dM0 = -g * M * d.com.row(0);
     dM0 += task_.load_r.y() * J_hr.row(0) - task_.load_r.x() * J_hr.row(1);
     dM0 += task_.load_l.y() * J_hl.row(0) - task_.load_l.x() * J_hl.row(1);
@@ -491,6 +489,10 @@ std::string PostureProblem::worst_constraint() const {
   for (Index r = 0; r < h_.size(); ++r)
     if (std::abs(h_[r]) > worst) worst = std::abs(h_[r]), name = eq_names_[static_cast<std::size_t>(r)];
   return name;
+}
+
+PostureEvaluation PostureProblem::evaluation() const {
+  return PostureEvaluation{f_, grad_, c_, h_, terms_, jc_, jh_, max_violation(), worst_constraint()};
 }
 
 }  // namespace manikin::posture

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/core/interrupt.hpp"
 #include "manikin/core/parallel.hpp"
 
@@ -18,7 +19,6 @@ namespace manikin::posture {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr double pi = 3.14159265358979323846;
 
 /// What NLopt sees of a PostureProblem: variables y with x = expand(y), and a subset of the rows. Both
 /// reductions are exact (the answer is a local solution of the whole problem, checked on all of it):

@@ -3,14 +3,12 @@
 #include <cmath>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/dynamics/statics_derivatives.hpp"
 
 namespace manikin::posture {
 namespace {
 
-constexpr double pi = 3.14159265358979323846;
-
-double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 /// A segment walked from its distal to its proximal end: the COM fraction measured from the other end.
@@ -164,14 +162,14 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
     com += C * f.mass;
     const Eigen::Vector2d R = -(F_foot + W);
     *s.reaction = R;
-    const double about_ankle = M_foot + cross(C - A, W);
+    const double about_ankle = M_foot + cross2(C - A, W);
     // (p − A) × R = −about_ankle with p = (px, A_y + sole_y); a foot not pressed on the floor has its
     // centre of pressure reported at the ankle's vertical (the reaction says why).
     const double px = R.y() > 1e-12 ? A.x() + (-about_ankle + f.sole_y * R.x()) / R.y() : A.x();
     *s.cop = Eigen::Vector2d(px, A.y() + f.sole_y);
     const Eigen::Vector2d heel = A + Eigen::Vector2d(f.heel_x, f.sole_y), ball = A + Eigen::Vector2d(f.ball_x, f.sole_y);
-    *s.heel = M_foot + cross(A - heel, F_foot) + cross(C - heel, W);
-    *s.ball = M_foot + cross(A - ball, F_foot) + cross(C - ball, W);
+    *s.heel = M_foot + cross2(A - heel, F_foot) + cross2(C - heel, W);
+    *s.ball = M_foot + cross2(A - ball, F_foot) + cross2(C - ball, W);
   }
   const double Ry = out.reaction_r.y() + out.reaction_l.y();
   out.cop = Ry > 1e-12 ? Eigen::Vector2d((out.reaction_r.y() * out.cop_r.x() + out.reaction_l.y() * out.cop_l.x()) / Ry,

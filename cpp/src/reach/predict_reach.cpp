@@ -7,14 +7,13 @@
 #include <sstream>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/core/error.hpp"
 #include "manikin/core/interrupt.hpp"
 #include "manikin/core/parallel.hpp"
 
 namespace manikin::reach {
 namespace {
-constexpr double pi = 3.14159265358979323846;
-constexpr double deg = pi / 180.0;
 using Eigen::Vector3d;
 using Matrix10 = Eigen::Matrix<double, reach_dof, reach_dof>;
 

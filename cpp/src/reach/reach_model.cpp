@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/core/error.hpp"
 
 namespace manikin::reach {
@@ -53,7 +54,7 @@ ReachModel::ReachModel(const ReachBody& body, TrunkModel trunk) : body_(body), t
     if (body.trunk > 0) {
       lumbar_ = body.trunk;
     } else {
-      const double pf = 29.989 * 3.14159265358979323846 / 180.0;
+      const double pf = 29.989 * deg;
       const double s = body.pelvis * std::sin(pf) / body.lumbar_thoracic;
       if (!(body.lumbar_thoracic > 0) || s >= 1)
         throw InvalidArgument("the one-segment trunk needs trunk > 0 (m), or lumbar_thoracic > pelvis·sin 29.989°");

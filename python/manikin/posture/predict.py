@@ -56,15 +56,15 @@ class Task:
         if not math.isfinite(h) or h < 0:
             raise ValueError(f"hand_height is {h} m; it must be >= 0 (above the floor)")
         f = float_array(load, "load")
-        if f.shape == (2,):
-            f = np.stack([f, f])
-        if f.shape != (2, 2):
+        if f.shape != (2,) and f.shape != (2, 2):
             raise ValueError(f"load has shape {f.shape}; expected (Fx, Fy) or ((Fx, Fy), (Fx, Fy))")
-        check_finite(f, "load")
-        if np.abs(f).max() > _MAX_LOAD:
-            raise ValueError(
-                f"load has {np.abs(f).max():.3g} N; loads above {_MAX_LOAD:.0e} N are not a task"
-            )
+        values = f.ravel().tolist()
+        if not all(map(math.isfinite, values)):
+            check_finite(f, "load")  # names the first bad entry
+        if max(map(abs, values)) > _MAX_LOAD:
+            raise ValueError(f"load has {max(map(abs, values)):.3g} N; loads above {_MAX_LOAD:.0e} N are not a task")
+        load_r = tuple(values[:2])
+        load_l = tuple(values[2:]) if len(values) == 4 else load_r
         d = None if hand_distance is None else real_number(hand_distance, "hand_distance")
         if d is not None and not math.isfinite(d):
             raise ValueError(f"hand_distance is {d}; it must be finite (or None: the feet are free)")
@@ -77,8 +77,8 @@ class Task:
                 raise ValueError(f"left_hand height is {lh[1]} m; it must be >= 0")
             left_hand = (float(lh[0]), float(lh[1]))
         object.__setattr__(self, "hand_height", h)
-        object.__setattr__(self, "load_r", tuple(map(float, f[0])))
-        object.__setattr__(self, "load_l", tuple(map(float, f[1])))
+        object.__setattr__(self, "load_r", load_r)
+        object.__setattr__(self, "load_l", load_l)
         object.__setattr__(self, "hand_distance", d)
         object.__setattr__(self, "left_hand", left_hand)
 
@@ -371,10 +371,9 @@ def results_table(results, groups=(), *, task=True) -> dict:
     """Columns (name → array or list) of a table with one row per result: the task (unless ``task`` is
     False: ``hand_height``, ``load_r_x``, ``load_r_y``, ``load_l_x``, ``load_l_y``, ``hand_distance``), then
     the native fields of ``groups`` ("result", "angles", "moments", "balance", "points", "solver", "timing";
-    all when empty) as
-    ``manikin._core.posture_result_table`` lays them out (from the one list of fields), then the derived
-    columns: ``term_<name>`` (result), ``<joint angle>_joint_deg`` (angles), ``peak_joint`` and
-    ``peak_moment`` (result). Names: docs/names.md."""
+    all when empty) as ``manikin._core.posture_result_table`` lays them out from the one list of fields
+    (``term_<name>`` for the objective's terms), then the derived columns ``peak_joint``, ``peak_moment``
+    (result) and ``<joint angle>_joint_deg`` (angles). Names: docs/names.md."""
     results = list(results)
     for i, r in enumerate(results):
         if not isinstance(r, PostureResult):
@@ -391,20 +390,17 @@ def results_table(results, groups=(), *, task=True) -> dict:
         "hand_distance": np.array([np.nan if t.hand_distance is None else t.hand_distance for t in tasks]),
     }
     cols.update(_core.posture_result_table(native, list(groups)))
+    # Derived columns, from the native table's columns (no per-result work in Python).
     if not groups or "result" in groups:
-        names = sorted({n for r in native for n in r.term_names}, key=lambda n: (n not in native[0].term_names, n))
-        for name in names:
-            cols[f"term_{name}"] = np.array([dict(zip(r.term_names, r.terms.tolist())).get(name, np.nan)
-                                             for r in native])
-        moments = np.array([r.moment for r in native]).reshape(len(native), len(JOINTS))
+        moments = cols if not groups or "moments" in groups else _core.posture_result_table(native, ["moments"])
+        moments = np.column_stack([moments[f"{j}_moment"] for j in JOINTS]) if native else np.zeros((0, len(JOINTS)))
         peak = np.abs(moments).argmax(axis=1)
         cols["peak_joint"] = [JOINTS[i] for i in peak]
         cols["peak_moment"] = moments[np.arange(len(native)), peak]
-    if not groups or "angles" in groups:
-        theta = np.array([r.theta for r in native]).reshape(len(native), len(SEGMENTS))
+    if (not groups or "angles" in groups) and native:
         for name, segment, reference, offset in _joint_angle_defs():
-            ref = theta[:, reference] if reference >= 0 else 0.0
-            cols[f"{name}_joint_deg"] = np.degrees(theta[:, segment] - ref + offset)
+            ref = cols[f"{SEGMENTS[reference]}_deg"] if reference >= 0 else 0.0
+            cols[f"{name}_joint_deg"] = cols[f"{SEGMENTS[segment]}_deg"] - ref + math.degrees(offset)
     return cols
 
 
@@ -642,14 +638,12 @@ def evaluate(
         raise ValueError(f"x has shape {v.shape}; the problem has {n} variables")
     check_finite(v, "x")
     problem = _core.PostureProblem(body._native(), task._native(), options)
-    raw = problem.evaluate(v)
-    eq = dict(zip(problem.equality_names, np.asarray(raw["equalities"]).tolist()))
-    ineq = dict(zip(problem.inequality_names, np.asarray(raw["inequalities"]).tolist()))
+    e = problem.evaluate(v)
     return PostureEvaluation(
-        objective=float(raw["objective"]),
-        terms=dict(zip(problem.term_names, np.asarray(raw["terms"]).tolist())),
-        max_violation=float(raw["max_violation"]),
-        worst_constraint=str(raw["worst_constraint"]),
-        equalities=eq,
-        inequalities=ineq,
+        objective=e.objective,
+        terms=dict(zip(problem.term_names, e.terms.tolist())),
+        max_violation=e.max_violation,
+        worst_constraint=e.worst_constraint,
+        equalities=dict(zip(problem.equality_names, e.equalities.tolist())),
+        inequalities=dict(zip(problem.inequality_names, e.inequalities.tolist())),
     )

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "manikin/core/math.hpp"
 #include "manikin/kinematics/forward_kinematics.hpp"
 
 namespace manikin::dynamics {
@@ -52,7 +53,7 @@ void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
 void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
              double gravity = 9.81, const std::vector<ExternalLoad>& loads = {});
 
-using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using manikin::RowMatrixXd;
 
 /// A load on one segment over T frames: point and force T × 2 (m, N), moment T entries (N·m) or empty.
 struct TrajectoryLoad {

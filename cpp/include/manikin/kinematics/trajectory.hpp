@@ -6,11 +6,12 @@
 
 #include <Eigen/Core>
 
+#include "manikin/core/math.hpp"
 #include "manikin/kinematics/planar_tree.hpp"
 
 namespace manikin::kinematics {
 
-using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using manikin::RowMatrixXd;
 
 /// Kinematics of T frames; the velocity and acceleration members are empty unless computed.
 struct TrajectoryKinematics {

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "manikin/core/error.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/posture/worker.hpp"
 
 namespace manikin::posture {
@@ -72,7 +73,7 @@ struct PostureConstraints {
   /// the head's line of sight (perpendicular to the neck_head segment, forward), seen from the eye at
   /// eye_fraction of the neck_head's length (1: its end, as the thesis). Pheasant (1986): 10° and 24°.
   bool line_of_sight = true;
-  double sight_up = 10.0 * 3.14159265358979323846 / 180.0, sight_down = 24.0 * 3.14159265358979323846 / 180.0;
+  double sight_up = 10.0 * deg, sight_down = 24.0 * deg;
   double eye_fraction = 1.0;
 };
 
@@ -149,6 +150,18 @@ class DeadlineReached : public Error {
   DeadlineReached() : Error("the evaluation deadline (max_time) has passed") {}
 };
 
+/// What PostureProblem::evaluate computes at one point x, copied out: the objective (the criteria's units)
+/// and its gradient, the inequalities (≤ 0 when met) and equalities (= 0) with their Jacobians (rows ×
+/// problem size), each objective term's value (unweighted), the largest violation and the most violated
+/// constraint ("" when none is).
+struct PostureEvaluation {
+  double objective = 0.0;
+  Eigen::VectorXd gradient, inequalities, equalities, terms;
+  Eigen::MatrixXd inequality_jacobian, equality_jacobian;
+  double max_violation = 0.0;
+  std::string worst_constraint;
+};
+
 /// The problem for one task: evaluates f(x), c(x) ≤ 0, h(x) = 0 and their gradients, caching the last x.
 class PostureProblem {
  public:
@@ -168,6 +181,8 @@ class PostureProblem {
   Eigen::VectorXd initial() const;
   /// Evaluates everything at x (a no-op when x is the last point).
   void evaluate(const Eigen::VectorXd& x);
+  /// A copy of everything evaluate() computed at the last point (it outlives the next evaluate()).
+  PostureEvaluation evaluation() const;
   /// Evaluates the objective, terms and constraint values at x; the derivatives of custom terms and
   /// constraints are not computed (their Python functions are called once, without derivatives; the
   /// gradients of custom parts are left zero).

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "manikin/core/math.hpp"
 #include "manikin/posture/posture_problem.hpp"
 
 namespace manikin::posture {
@@ -39,7 +40,7 @@ struct SolverOptions {
   /// The objective is divided by this for NLopt; 0: automatic, (0.1 × body weight × height)², N²·m².
   double objective_scale = 0.0;
   double feasibility_tolerance = 1e-6;  ///< max constraint violation (m, rad) of a feasible posture
-  double same_optimum = 0.5 * 3.14159265358979323846 / 180.0;  ///< rad: two optima closer than this in every angle are one
+  double same_optimum = 0.5 * deg;  ///< rad: two optima closer than this in every angle are one
   double best_tolerance = 1e-3;  ///< relative: starts within 0.1 % of the best objective "reach the best"
   /// Put each random start on the hand and feet closures (arms and left leg by two-link inverse
   /// kinematics, the anatomical bend) before its solve; only with the hands and feet constraints on.
@@ -96,7 +97,8 @@ enum class FieldLayout {
   point,         ///< (2,) position or force: columns <name>_x, <name>_y
   per_joint,     ///< (12,) by joint (worker_joint_names): columns <joint>_<name>
   segment_angle, ///< (10,) absolute segment angles, rad: columns <segment>_deg, in degrees
-  array          ///< other arrays (x, terms, force, proximal, distal, heel_ball): not tabulated
+  per_term,      ///< the objective terms' values: columns term_<name> (names from term_names)
+  array          ///< other arrays (x, term_names, force, proximal, distal, heel_ball): not tabulated
 };
 
 /// Every field of PostureResult, once, with its layout, its group (which outputs of a study hold it:
@@ -120,7 +122,7 @@ void for_each_posture_result_field(Visit&& visit) {
   visit("max_violation", &R::max_violation, FieldLayout::value, "solver",
         "the largest constraint violation of the posture (m, rad or a custom constraint's units)");
   visit("worst_constraint", &R::worst_constraint, FieldLayout::value, "solver", "the most violated constraint (empty if none)");
-  visit("terms", &R::terms, FieldLayout::array, "result", "each objective term's value (unweighted), in term_names order");
+  visit("terms", &R::terms, FieldLayout::per_term, "result", "each objective term's value (unweighted), in term_names order");
   visit("term_names", &R::term_names, FieldLayout::array, "result", "the objective terms' names");
   visit("moment", &R::moment, FieldLayout::per_joint, "moments", "(12,) joint moments on the distal segment, N·m");
   visit("force", &R::force, FieldLayout::array, "moments", "(12, 2) joint forces on the distal segment, N");

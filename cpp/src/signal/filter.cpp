@@ -1,4 +1,4 @@
-#include "manikin/dynamics/filter.hpp"
+#include "manikin/signal/filter.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +10,7 @@
 
 #include "manikin/core/check.hpp"
 
-namespace manikin::dynamics {
+namespace manikin::signal {
 namespace {
 
 using Complex = std::complex<double>;
@@ -140,4 +140,4 @@ RowMatrixXd differentiate(const Eigen::Ref<const RowMatrixXd>& x, double dt, int
   return d;
 }
 
-}  // namespace manikin::dynamics
+}  // namespace manikin::signal

@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// Zero-lag low-pass filtering and numerical differentiation of sampled signals (for marker data).
+/// Zero-lag low-pass filtering and numerical differentiation of sampled signals (for marker data): signal
+/// processing, its own room (the dynamics read its results, nothing in it is mechanics).
 ///
 /// butterworth_lowpass designs the digital Butterworth filter that scipy.signal.butter(order, cutoff /
 /// (rate / 2)) designs (analog prototype, pre-warped bilinear transform). filtfilt runs it forward and
@@ -10,9 +11,11 @@
 
 #include <Eigen/Core>
 
-namespace manikin::dynamics {
+#include "manikin/core/math.hpp"
 
-using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+namespace manikin::signal {
+
+using manikin::RowMatrixXd;
 
 /// Transfer-function coefficients, a[0] = 1.
 struct FilterCoefficients {
@@ -32,4 +35,4 @@ RowMatrixXd filtfilt(const FilterCoefficients& filter, const Eigen::Ref<const Ro
 /// derivative, T ≥ 4 for the second). Equal to numpy.gradient(x, dt, axis=0, edge_order=2) for the first.
 RowMatrixXd differentiate(const Eigen::Ref<const RowMatrixXd>& x, double dt, int derivative);
 
-}  // namespace manikin::dynamics
+}  // namespace manikin::signal
