@@ -48,6 +48,10 @@ add_library(manikin
   cpp/src/kinematics/markers.cpp
   cpp/src/posture/worker.cpp
   cpp/src/posture/posture_problem.cpp
+  cpp/src/posture/reduction.cpp
+  cpp/src/posture/local_solve.cpp
+  cpp/src/posture/diagnosis.cpp
+  cpp/src/posture/starts.cpp
   cpp/src/posture/predict_posture.cpp
   cpp/src/reach/reach_model.cpp
   cpp/src/reach/predict_reach.cpp

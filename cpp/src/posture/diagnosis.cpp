@@ -1,0 +1,147 @@
+// The answer's figures, the answers that need no solve, why a task is infeasible, the solver options' checks (solve_detail.hpp).
+#include "solve_detail.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "manikin/core/check.hpp"
+#include "manikin/core/math.hpp"
+
+namespace manikin::posture::detail {
+/// Why the best posture found is infeasible: every group of constraints it violates beyond `tol`, the
+/// physical causes first (tipping, then the hands' reach, the feet, the line of sight, the ranges of
+/// motion), each with its largest violation (m, or rad for the ranges).
+std::string describe(const PostureProblem& p, double tol) {
+  struct Group {
+    const char* prefix;
+    double worst = 0.0;
+    std::string name;
+  };
+  std::array<Group, 6> groups{{{"stability", 0.0, {}}, {"hand", 0.0, {}}, {"feet_on_floor", 0.0, {}},
+                                {"line_of_sight", 0.0, {}}, {"range_of_motion", 0.0, {}}, {"", 0.0, {}}}};
+  auto add = [&](const std::string& name, double v) {
+    for (auto& g : groups)
+      if (name.rfind(g.prefix, 0) == 0 || (g.prefix == std::string("hand") && name.rfind("left_hand", 0) == 0)) {
+        if (v > g.worst) g.worst = v, g.name = name;
+        return;
+      }
+  };
+  for (Index i = 0; i < p.inequalities().size(); ++i) add(p.inequality_names()[static_cast<std::size_t>(i)], p.inequalities()[i]);
+  for (Index i = 0; i < p.equalities().size(); ++i) add(p.equality_names()[static_cast<std::size_t>(i)], std::abs(p.equalities()[i]));
+  std::string out;
+  char buf[256];
+  for (const auto& g : groups) {
+    if (g.worst <= tol) continue;
+    const std::string prefix(g.prefix);
+    if (prefix == "stability")
+      std::snprintf(buf, sizeof buf, "tips over %s: the centre of pressure stays %.3g m outside the base of support",
+                    g.name == "stability.backward" ? "backward" : "forward", g.worst);
+    else if (prefix == "hand")
+      std::snprintf(buf, sizeof buf, "out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)",
+                    g.worst, g.name.c_str());
+    else if (prefix == "feet_on_floor")
+      std::snprintf(buf, sizeof buf, "the feet cannot both stay on the floor (%.3g m off)", g.worst);
+    else if (prefix == "line_of_sight")
+      std::snprintf(buf, sizeof buf, "no line of sight: the hands stay %.3g m outside the visual cone (%s)", g.worst,
+                    g.name.c_str());
+    else if (prefix == "range_of_motion")
+      std::snprintf(buf, sizeof buf, "no posture within the ranges of motion (%s, by %.3g rad)", g.name.c_str(), g.worst);
+    else
+      std::snprintf(buf, sizeof buf, "most violated: %s, by %.3g", g.name.c_str(), g.worst);
+    out += out.empty() ? std::string(buf) : "; also " + std::string(buf);
+  }
+  return out.empty() ? "no feasible posture found (the bounds are violated by " + format_number(p.max_violation()) + ")"
+                     : out;
+}
+
+void fill(PostureResult& r, const PostureProblem& p) {
+  const auto& s = p.statics();
+  r.objective = p.objective();
+  r.terms = p.terms();
+  r.term_names = p.term_names();
+  r.max_violation = p.max_violation();
+  r.worst_constraint = p.worst_constraint();
+  r.moment = s.moment;
+  r.force = s.force;
+  r.proximal = s.proximal.leftCols(worker_segment_count);
+  r.distal = s.distal.leftCols(worker_segment_count);
+  r.heel_ball << s.heel_moment_r, s.ball_moment_r, s.heel_moment_l, s.ball_moment_l;
+  r.com = s.com;
+  r.cop = s.cop;
+  r.hand_r = s.hand_r;
+  r.hand_l = s.hand_l;
+  r.ankle_l = s.ankle_l;
+  r.hip = s.hip;
+  r.reaction_r = s.reaction_r;
+  r.reaction_l = s.reaction_l;
+  r.split = s.split;
+  const Foot& f = p.model().body().foot;
+  const double rear = std::min(s.ankle_r.x(), s.ankle_l.x()) + f.heel_x;
+  const double front = std::max(s.ankle_r.x(), s.ankle_l.x()) + f.ball_x;
+  r.balance_margin = std::min(s.cop.x() - rear, front - s.cop.x());
+}
+
+/// Answers that need no solve: a hand too high or too far for the body, loads that lift the worker.
+bool precheck(const PostureProblem& p, PostureResult& r) {
+  const auto& b = p.model().body();
+  const auto& t = p.task();
+  const auto& o = p.options();
+  char buf[256];
+  const double arm = b.upper_arm.length + b.forearm.length;
+  const double top = p.ankle_height() + b.shank.length + b.thigh.length + b.shoulder_attach * b.torso.length + arm;
+  if (o.constraints.hands) {
+    const double highest = std::max(t.hand_height, t.hand_height + t.left_hand_offset.y());
+    if (highest > top) {
+      std::snprintf(buf, sizeof buf, "out of reach: a hand at %.3f m is above the highest the body reaches (%.3f m)",
+                    highest, top);
+      r.reason = buf;
+      return true;
+    }
+    if (t.left_hand_offset.norm() > 2 * arm) {
+      std::snprintf(buf, sizeof buf, "out of reach: the hands are %.3f m apart; the arms span at most %.3f m",
+                    t.left_hand_offset.norm(), 2 * arm);
+      r.reason = buf;
+      return true;
+    }
+  }
+  const double W = p.model().total_mass() * o.gravity - t.load_r.y() - t.load_l.y();
+  if (o.constraints.stability && !(W > 0)) {
+    std::snprintf(buf, sizeof buf, "the hand loads (%.1f N upward in all) lift the worker off the floor (weight %.1f N)",
+                  t.load_r.y() + t.load_l.y(), p.model().total_mass() * o.gravity);
+    r.reason = buf;
+    return true;
+  }
+  return false;
+}
+
+void check_solver(const SolverOptions& so, const PostureProblem& p) {
+  if (so.starts < 1 || so.starts > max_starts)
+    throw InvalidArgument("starts is " + std::to_string(so.starts) + "; it must be in [1, " + std::to_string(max_starts) + "]");
+  if (so.max_evaluations < 1 || so.max_evaluations > max_evaluations_limit)
+    throw InvalidArgument("max_evaluations is " + std::to_string(so.max_evaluations) + "; it must be in [1, " +
+                          std::to_string(max_evaluations_limit) + "]");
+  check_positive(so.max_time, "max_time");
+  if (so.max_time > max_time_limit)
+    throw InvalidArgument("max_time is " + format_number(so.max_time) + " s; it must be at most " +
+                          format_number(max_time_limit) + " s");
+  check_positive(so.ftol_rel, "ftol_rel");
+  check_positive(so.xtol_rel, "xtol_rel");
+  if (so.closure_steps < 0 || so.closure_steps > 100)
+    throw InvalidArgument("closure_steps is " + std::to_string(so.closure_steps) + "; it must be in [0, 100]");
+  check_positive(so.feasibility_tolerance, "feasibility_tolerance");
+  check_positive(so.same_optimum, "same_optimum");
+  check_positive(so.best_tolerance, "best_tolerance");
+  check_finite(so.objective_scale, "objective_scale");
+  if (so.objective_scale < 0) throw InvalidArgument("objective_scale is " + format_number(so.objective_scale) + "; it must be >= 0 (0: automatic)");
+  if (so.initial.size() != 0) {
+    if (so.initial.size() != p.size())
+      throw InvalidArgument("initial has " + std::to_string(so.initial.size()) + " entries; the problem has " +
+                            std::to_string(p.size()) + " variables");
+    for (Index i = 0; i < so.initial.size(); ++i)
+      if (!std::isfinite(so.initial[i])) throw InvalidArgument("initial[" + std::to_string(i) + "] is " + format_number(so.initial[i]));
+  }
+}
+
+}  // namespace manikin::posture::detail
