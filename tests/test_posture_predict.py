@@ -432,3 +432,21 @@ def test_a_sum_of_terms_is_the_sum_of_their_values(body):
     assert both.terms["total_torque"] == pytest.approx(alone["total_torque"], rel=1e-12)
     assert both.terms["strength"] == pytest.approx(alone["strength"], rel=1e-12)
     assert both.objective == pytest.approx(alone["total_torque"] + alone["strength"], rel=1e-12)
+
+
+def test_results_table_lays_out_the_native_fields_by_group():
+    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=2, seed=1)
+    angles = mp.results_table([r], ("angles",))
+    assert "torso_deg" in angles and "elbow_r_joint_deg" in angles and "ankle_r_moment" not in angles
+    assert angles["torso_deg"][0] == pytest.approx(r.angles_deg["torso"], abs=1e-12)
+    assert angles["elbow_r_joint_deg"][0] == pytest.approx(r.joint_angles_deg["elbow_r"], abs=1e-9)
+    row = r.to_dataframe().iloc[0]
+    assert row["reaction_r_y"] == r.reaction_r[1] and row["peak_moment"] == r.peak_moment[1]
+    assert row["term_squared_moments"] == r.terms["squared_moments"]
+    with pytest.raises(ValueError, match="anlges"):
+        mp.results_table([r], ("anlges",))
+    with pytest.raises(TypeError, match=r"results\[0\]"):
+        mp.results_table([1.0])
+    with pytest.raises(AttributeError, match="immutable"):
+        r.objective = 0.0
+    assert not r.theta.flags.writeable

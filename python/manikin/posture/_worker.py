@@ -12,7 +12,6 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
-from types import MappingProxyType
 from typing import Optional, Union
 
 import numpy as np
@@ -65,7 +64,7 @@ class WorkerBody:
         if missing:
             raise ValueError(f"foot misses {missing} (m, and mass in kg); it has {sorted(self.foot)}")
         foot = {k: real_number(self.foot.get(k, 0.0), f"foot[{k!r}]") for k in _FOOT_KEYS}
-        object.__setattr__(self, "foot", MappingProxyType(foot))  # read-only: the native model is cached
+        object.__setattr__(self, "foot", foot)
 
     @classmethod
     def from_anthropometry(
@@ -127,17 +126,16 @@ class WorkerBody:
         foot = {**dict(foot), "mass": dict(foot).get("mass", seg["foot"].mass)}
         return cls(*(seg[n].scaled() for n in names[:-1]), foot=foot)
 
-    def __reduce__(self):
-        # the fields only (the cached native model is rebuilt on demand; the foot is a read-only view)
-        values = [getattr(self, f.name) for f in fields(self)]
-        return type(self), tuple(dict(v) if isinstance(v, MappingProxyType) else v for v in values)
+    def __reduce__(self):  # the fields only (the cached native model is rebuilt on demand)
+        return type(self), tuple(getattr(self, f.name) for f in fields(self))
 
     def _native(self):
-        """The native model, built once: the body is immutable (frozen, its foot a read-only mapping) and the
-        solves only read the model."""
+        """The native model, built once: the body is frozen and the solves only read the model. The foot is a
+        dict, so the cache is keyed by its values (a changed foot gets a new model)."""
+        foot_values = tuple(self.foot.get(k) for k in _FOOT_KEYS)
         cached = self.__dict__.get("_native_model")
-        if cached is not None:
-            return cached
+        if cached is not None and cached[0] == foot_values:
+            return cached[1]
         f = _core.Foot()
         for key in _FOOT_KEYS:
             setattr(f, key, self.foot[key])
@@ -152,7 +150,7 @@ class WorkerBody:
             real_number(self.shoulder_attach, "shoulder_attach"),
             real_number(self.neck_attach, "neck_attach"),
         )
-        object.__setattr__(self, "_native_model", model)
+        object.__setattr__(self, "_native_model", (foot_values, model))
         return model
 
     @property

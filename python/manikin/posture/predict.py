@@ -232,6 +232,7 @@ def _pair(value, name):
 # The native result's fields (declared once, in C++: for_each_posture_result_field in predict_posture.hpp),
 # read through the native object: name → (layout, group, doc).
 _NATIVE_FIELDS = {name: (layout, group, doc) for name, layout, group, doc in _core.PostureResult.fields}
+_GROUPS = {group for _, group, _ in _NATIVE_FIELDS.values()}  # the tables' groups of fields
 # Native fields that the Python result presents by name instead (dicts by joint or segment, or pairs).
 _PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proximal": "proximal", "distal": "distal",
               "heel_ball": "heel_moment, ball_moment", "terms": "terms", "term_names": "terms"}
@@ -379,6 +380,9 @@ def results_table(results, groups=(), *, task=True) -> dict:
         if not isinstance(r, PostureResult):
             raise TypeError(f"results[{i}] is {type(r).__name__}; expected manikin.posture.PostureResult")
     groups = tuple(groups)
+    unknown = [g for g in groups if g not in _GROUPS]
+    if unknown:
+        raise ValueError(f"groups has {unknown}; the result's groups are {sorted(_GROUPS)}")
     native = [r._native for r in results]
     tasks = [r.task for r in results]
     cols = {} if not task else {
