@@ -287,16 +287,18 @@ void bind_posture(py::module_& m) {
       .def_readwrite("tie_arms", &SolverOptions::tie_arms)
       .def_readwrite("defer_ranges", &SolverOptions::defer_ranges)
       .def_readwrite("closure_steps", &SolverOptions::closure_steps);
+  // the arrays as read-only views of the evaluation (which they keep alive)
+  auto evaluation_view = [](auto member) {
+    return [member](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().*member, self); };
+  };
   py::class_<PostureEvaluation>(m, "PostureEvaluation", "What PostureProblem.evaluate computed at one point (a copy).")
       .def_readonly("objective", &PostureEvaluation::objective)
-      .def_property_readonly("gradient", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().gradient, self); })
-      .def_property_readonly("inequalities", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().inequalities, self); })
-      .def_property_readonly("equalities", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().equalities, self); })
-      .def_property_readonly("terms", [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().terms, self); })
-      .def_property_readonly("inequality_jacobian",
-                             [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().inequality_jacobian, self); })
-      .def_property_readonly("equality_jacobian",
-                             [](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().equality_jacobian, self); })
+      .def_property_readonly("gradient", evaluation_view(&PostureEvaluation::gradient))
+      .def_property_readonly("inequalities", evaluation_view(&PostureEvaluation::inequalities))
+      .def_property_readonly("equalities", evaluation_view(&PostureEvaluation::equalities))
+      .def_property_readonly("terms", evaluation_view(&PostureEvaluation::terms))
+      .def_property_readonly("inequality_jacobian", evaluation_view(&PostureEvaluation::inequality_jacobian))
+      .def_property_readonly("equality_jacobian", evaluation_view(&PostureEvaluation::equality_jacobian))
       .def_readonly("max_violation", &PostureEvaluation::max_violation)
       .def_readonly("worst_constraint", &PostureEvaluation::worst_constraint);
   py::class_<PostureProblem>(m, "PostureProblem")

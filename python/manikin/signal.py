@@ -12,6 +12,18 @@ from ._validation import check_finite, float_array, real_number
 __all__ = ["derivative", "lowpass"]
 
 
+def _samples(x):
+    """``x`` as a float array with a time axis, and its finite (T, K) C-contiguous view for the core."""
+    arr = float_array(x, "x")
+    if arr.ndim == 0:
+        raise ValueError("x must have a time axis")
+    if arr.size == 0:  # reshape(T, -1) of an empty array is ambiguous
+        raise ValueError(f"x has shape {arr.shape}; it holds no samples")
+    flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
+    check_finite(flat, "x")
+    return arr, flat
+
+
 def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
     """Zero-lag low-pass Butterworth filter along axis 0 (time) of ``x`` (T,) or (T, ...), sampled every
     ``dt`` s: the same design and edge handling as ``scipy.signal.filtfilt(*butter(order, cutoff_hz /
@@ -23,13 +35,7 @@ def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
     if not dt > 0 or not np.isfinite(dt):
         raise ValueError(f"dt is {dt}; it must be > 0")
     b, a = _core.butterworth_lowpass(int(order), real_number(cutoff_hz, "cutoff_hz"), 1.0 / dt)
-    arr = float_array(x, "x")
-    if arr.ndim == 0:
-        raise ValueError("x must have a time axis")
-    if arr.size == 0:  # reshape(T, -1) of an empty array is ambiguous
-        raise ValueError(f"x has shape {arr.shape}; it holds no samples")
-    flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
-    check_finite(flat, "x")
+    arr, flat = _samples(x)
     return _core.filtfilt(b, a, flat).reshape(arr.shape)
 
 
@@ -37,13 +43,7 @@ def derivative(x, dt: float, order: int = 1) -> np.ndarray:
     """First (``order=1``) or second (2) time derivative along axis 0 of ``x`` (T,) or (T, ...), sampled
     every ``dt`` s: central differences inside, second-order one-sided ones at the ends (for order 1, equal
     to ``numpy.gradient(x, dt, axis=0, edge_order=2)``)."""
-    arr = float_array(x, "x")
-    if arr.ndim == 0:
-        raise ValueError("x must have a time axis")
-    if arr.size == 0:  # reshape(T, -1) of an empty array is ambiguous
-        raise ValueError(f"x has shape {arr.shape}; it holds no samples")
-    flat = np.ascontiguousarray(arr.reshape(arr.shape[0], -1))
-    check_finite(flat, "x")
+    arr, flat = _samples(x)
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)):
         raise TypeError(f"order must be an int, not {type(order).__name__}")
     return _core.differentiate(flat, real_number(dt, "dt"), int(order)).reshape(arr.shape)

@@ -43,13 +43,11 @@ struct Callbacks {
           throw nlopt::forced_stop();
         }
   }
-  static double objective(unsigned /*n: reduced.size()*/, const double* ys, double* grad, void* data) {
-    auto* cb = static_cast<Callbacks*>(data);
+  /// Runs fn; an exception stops NLopt (forced_stop), the deadline marked, any other error kept for rethrowing.
+  template <class F>
+  static auto guarded(Callbacks* cb, F&& fn) {
     try {
-      cb->at(ys);
-      ++cb->evaluations;
-      if (grad) cb->reduced.gather(cb->problem.gradient().data(), 1, grad, cb->scale);
-      return cb->problem.objective() / cb->scale;
+      return fn();
     } catch (const nlopt::forced_stop&) {
       throw;
     } catch (const DeadlineReached&) {
@@ -60,9 +58,18 @@ struct Callbacks {
       throw nlopt::forced_stop();
     }
   }
+  static double objective(unsigned /*n: reduced.size()*/, const double* ys, double* grad, void* data) {
+    auto* cb = static_cast<Callbacks*>(data);
+    return guarded(cb, [&] {
+      cb->at(ys);
+      ++cb->evaluations;
+      if (grad) cb->reduced.gather(cb->problem.gradient().data(), 1, grad, cb->scale);
+      return cb->problem.objective() / cb->scale;
+    });
+  }
   static void block(unsigned m, double* result, unsigned n, const double* ys, double* grad, void* data, bool equality) {
     auto* cb = static_cast<Callbacks*>(data);
-    try {
+    guarded(cb, [&] {
       cb->at(ys);
       const auto& p = cb->problem;
       const std::vector<int>& rows = equality ? cb->reduced.equalities : cb->reduced.inequalities;
@@ -74,15 +81,7 @@ struct Callbacks {
         // NLopt's layout: grad[r * n + j] = ∂c_r/∂y_j (row-major m × n); the Jacobian is column-major.
         if (grad) cb->reduced.gather(jacobian.data() + k, jacobian.rows(), grad + static_cast<std::size_t>(r) * n);
       }
-    } catch (const nlopt::forced_stop&) {
-      throw;
-    } catch (const DeadlineReached&) {
-      cb->timed_out = true;
-      throw nlopt::forced_stop();
-    } catch (...) {
-      cb->error = std::current_exception();
-      throw nlopt::forced_stop();
-    }
+    });
   }
   static void inequalities(unsigned m, double* r, unsigned n, const double* x, double* g, void* d) { block(m, r, n, x, g, d, false); }
   static void equalities(unsigned m, double* r, unsigned n, const double* x, double* g, void* d) { block(m, r, n, x, g, d, true); }
