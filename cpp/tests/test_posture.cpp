@@ -61,6 +61,47 @@ TEST(PostureProblem, CentreOfPressureOfTheConstraintIsTheStaticsOne) {
   EXPECT_NEAR(rear - p.inequalities()[k], s.cop.x(), 1e-6);
 }
 
+TEST(PostureProblem, RowsAndNamesComeFromTheBlockTable) {
+  const WorkerModel model(thesis_worker_body());
+  PostureOptions o;
+  o.constraints.line_of_sight = false;
+  CustomConstraint reach{"reach", 2, false, true,
+                         [](const PostureState& s, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+                           v << s.x[0] - 10.0, s.x[1] + 2.0;  // the second row is violated when x[1] > −2
+                           if (J.size()) J.setZero(), J(0, 0) = 1.0, J(1, 1) = 1.0;
+                         }};
+  o.custom_constraints.push_back(reach);
+  PostureTask t = task(1.0, 30.0, -20.0);
+  t.hand_distance = 0.4;
+  PostureProblem p(model, t, o);
+  int eq = 0, ineq = 0;
+  std::vector<std::string> names;
+  for (const auto& b : p.constraint_blocks()) {
+    EXPECT_EQ(b.first, b.equality ? eq : ineq) << b.name;  // each kind's rows follow one another
+    (b.equality ? eq : ineq) += b.rows;
+    names.push_back(b.name);
+    const auto& rows = b.equality ? p.equality_names() : p.inequality_names();
+    for (int r = b.first; r < b.first + b.rows; ++r)
+      EXPECT_TRUE(rows[static_cast<std::size_t>(r)].rfind(b.name, 0) == 0 || b.name == "hands") << rows[static_cast<std::size_t>(r)];
+  }
+  EXPECT_EQ(eq, p.equality_count());
+  EXPECT_EQ(ineq, p.inequality_count());
+  EXPECT_EQ(names, (std::vector<std::string>{"feet_on_floor", "hands", "range_of_motion", "stability", "reach"}));
+  EXPECT_EQ(p.constraint_block("line_of_sight"), nullptr);  // a family switched off has no block
+  EXPECT_EQ(p.constraint_block("hands")->rows, 4);          // with hand_distance
+  EXPECT_TRUE(p.constraint_block("range_of_motion")->linear);
+  EXPECT_EQ(p.equality_row("left_hand_y"), 3);
+  EXPECT_EQ(p.term_names(), (std::vector<std::string>{"squared_moments", "balance", "total_torque", "strength"}));
+  // The reason names every violated family, the physical causes first, each with its worst row.
+  Eigen::VectorXd x = p.initial();
+  p.evaluate(x);
+  const std::string why = p.explain_violations(1e-6);
+  EXPECT_NE(why.find("out of reach"), std::string::npos) << why;
+  EXPECT_NE(why.find("most violated: reach[1]"), std::string::npos) << why;
+  EXPECT_LT(why.find("out of reach"), why.find("reach[1]")) << why;
+  EXPECT_EQ(p.explain_violations(1e6), "");
+}
+
 TEST(PredictPosture, ThesisTaskIsSolvedFeasiblyAndDeterministically) {
   const WorkerModel model(thesis_worker_body());
   SolverOptions so;

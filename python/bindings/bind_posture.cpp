@@ -301,6 +301,16 @@ void bind_posture(py::module_& m) {
       .def_property_readonly("equality_jacobian", evaluation_view(&PostureEvaluation::equality_jacobian))
       .def_readonly("max_violation", &PostureEvaluation::max_violation)
       .def_readonly("worst_constraint", &PostureEvaluation::worst_constraint);
+  py::class_<ConstraintBlock>(m, "ConstraintBlock", "One family of constraint rows of a PostureProblem.")
+      .def_readonly("name", &ConstraintBlock::name)
+      .def_readonly("equality", &ConstraintBlock::equality, "equalities (= 0), else inequalities (<= 0)")
+      .def_readonly("first", &ConstraintBlock::first, "its first row among the rows of its kind")
+      .def_readonly("rows", &ConstraintBlock::rows)
+      .def_readonly("linear", &ConstraintBlock::linear, "linear in x (rows in rad); the solver may defer them")
+      .def("__repr__", [](const ConstraintBlock& b) {
+        return "ConstraintBlock('" + b.name + "', " + (b.equality ? "equality" : "inequality") + ", rows " +
+               std::to_string(b.first) + ".." + std::to_string(b.first + b.rows - 1) + ")";
+      });
   py::class_<PostureProblem>(m, "PostureProblem")
       .def(py::init<const WorkerModel&, const PostureTask&, const PostureOptions&>(), py::keep_alive<1, 2>())
       .def_property_readonly("size", &PostureProblem::size)
@@ -309,6 +319,8 @@ void bind_posture(py::module_& m) {
       .def_property_readonly("inequality_names", &PostureProblem::inequality_names)
       .def_property_readonly("equality_names", &PostureProblem::equality_names)
       .def_property_readonly("term_names", &PostureProblem::term_names)
+      .def_property_readonly("constraint_blocks", &PostureProblem::constraint_blocks,
+                             "the constraint families, in evaluation order")
       .def("initial", &PostureProblem::initial)
       .def(
           "evaluate",

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
+__all__: list[str] = ['AnthropometricTable', 'ConstraintBlock', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -518,6 +518,33 @@ class PostureEvaluation:
     @property
     def worst_constraint(self) -> str:
         ...
+class ConstraintBlock:
+    """
+    One family of constraint rows of a PostureProblem.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def equality(self) -> bool:
+        """
+        equalities (= 0), else inequalities (<= 0)
+        """
+    @property
+    def first(self) -> int:
+        """
+        its first row among the rows of its kind
+        """
+    @property
+    def linear(self) -> bool:
+        """
+        linear in x (rows in rad); the solver may defer them
+        """
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def rows(self) -> int:
+        ...
 class PostureProblem:
     def __init__(self, arg0: WorkerModel, arg1: PostureTask, arg2: PostureOptions) -> None:
         ...
@@ -525,6 +552,11 @@ class PostureProblem:
         ...
     def initial(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
         ...
+    @property
+    def constraint_blocks(self) -> list[ConstraintBlock]:
+        """
+        the constraint families, in evaluation order
+        """
     @property
     def equality_names(self) -> list[str]:
         ...

@@ -2,7 +2,6 @@
 #include "solve_detail.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <string>
 
@@ -10,48 +9,10 @@
 #include "manikin/core/math.hpp"
 
 namespace manikin::posture::detail {
-/// Why the best posture found is infeasible: every group of constraints it violates beyond `tol`, the
-/// physical causes first (tipping, then the hands' reach, the feet, the line of sight, the ranges of
-/// motion), each with its largest violation (m, or rad for the ranges).
+/// Why the best posture found is infeasible: the sentence of every constraint block it violates beyond
+/// `tol`, the physical causes first (PostureProblem::explain_violations), or the bounds.
 std::string describe(const PostureProblem& p, double tol) {
-  struct Group {
-    const char* prefix;
-    double worst = 0.0;
-    std::string name;
-  };
-  std::array<Group, 6> groups{{{"stability", 0.0, {}}, {"hand", 0.0, {}}, {"feet_on_floor", 0.0, {}},
-                                {"line_of_sight", 0.0, {}}, {"range_of_motion", 0.0, {}}, {"", 0.0, {}}}};
-  auto add = [&](const std::string& name, double v) {
-    for (auto& g : groups)
-      if (name.rfind(g.prefix, 0) == 0 || (g.prefix == std::string("hand") && name.rfind("left_hand", 0) == 0)) {
-        if (v > g.worst) g.worst = v, g.name = name;
-        return;
-      }
-  };
-  for (Index i = 0; i < p.inequalities().size(); ++i) add(p.inequality_names()[static_cast<std::size_t>(i)], p.inequalities()[i]);
-  for (Index i = 0; i < p.equalities().size(); ++i) add(p.equality_names()[static_cast<std::size_t>(i)], std::abs(p.equalities()[i]));
-  std::string out;
-  char buf[256];
-  for (const auto& g : groups) {
-    if (g.worst <= tol) continue;
-    const std::string prefix(g.prefix);
-    if (prefix == "stability")
-      std::snprintf(buf, sizeof buf, "tips over %s: the centre of pressure stays %.3g m outside the base of support",
-                    g.name == "stability.backward" ? "backward" : "forward", g.worst);
-    else if (prefix == "hand")
-      std::snprintf(buf, sizeof buf, "out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)",
-                    g.worst, g.name.c_str());
-    else if (prefix == "feet_on_floor")
-      std::snprintf(buf, sizeof buf, "the feet cannot both stay on the floor (%.3g m off)", g.worst);
-    else if (prefix == "line_of_sight")
-      std::snprintf(buf, sizeof buf, "no line of sight: the hands stay %.3g m outside the visual cone (%s)", g.worst,
-                    g.name.c_str());
-    else if (prefix == "range_of_motion")
-      std::snprintf(buf, sizeof buf, "no posture within the ranges of motion (%s, by %.3g rad)", g.name.c_str(), g.worst);
-    else
-      std::snprintf(buf, sizeof buf, "most violated: %s, by %.3g", g.name.c_str(), g.worst);
-    out += out.empty() ? std::string(buf) : "; also " + std::string(buf);
-  }
+  std::string out = p.explain_violations(tol);
   return out.empty() ? "no feasible posture found (the bounds are violated by " + format_number(p.max_violation()) + ")"
                      : out;
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "manikin/core/check.hpp"
 #include "manikin/core/math.hpp"
@@ -48,6 +50,184 @@ Eigen::VectorXd thesis_initial_posture() {
       -25 * deg, -25 * deg, 45 * deg;
   return q;
 }
+
+/// The quantities every block may read at one point: the variables, the statics and their derivatives,
+/// and the point Jacobians (∂/∂θ) of the hands and the left ankle.
+struct PostureProblem::Frame {
+  const Eigen::VectorXd& x;
+  const WorkerStatics& s;
+  const WorkerDerivatives& d;
+  WorkerPointJacobian hand_r, hand_l, ankle_l;
+};
+
+namespace {
+using Frame = PostureProblem::Frame;
+using Row = Eigen::Matrix<double, 1, worker_segment_count>;
+
+// Criteria: the value (unweighted) and its gradient in the statics' variables.
+
+double squared_moments(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
+  const auto& w = p.options().criteria.moment_weights;
+  double v = 0.0;
+  for (int j = 0; j < worker_joint_count; ++j) {
+    v += w[j] * f.s.moment[j] * f.s.moment[j];
+    g += 2.0 * w[j] * f.s.moment[j] * f.d.moment.row(j);
+  }
+  return v;
+}
+
+double balance(const PostureProblem&, const Frame& f, WorkerRowJacobian& g) {
+  const double sum = f.s.heel_moment_r + f.s.ball_moment_r + f.s.heel_moment_l + f.s.ball_moment_l;
+  g = 2.0 * sum * f.d.heel_ball.colwise().sum();
+  return sum * sum;
+}
+
+double total_torque(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
+  const auto& cr = p.options().criteria;
+  const double delta = cr.torque_smoothing;
+  double v = 0.0;
+  for (int j = 0; j < worker_joint_count; ++j) {
+    const double r = std::sqrt(f.s.moment[j] * f.s.moment[j] + delta * delta);
+    v += cr.moment_weights[j] * (r - delta);
+    g += cr.moment_weights[j] * (f.s.moment[j] / r) * f.d.moment.row(j);
+  }
+  return v;
+}
+
+double strength(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
+  const auto& cr = p.options().criteria;
+  const double delta = cr.strength_smoothing, tau = cr.strength_temperature;
+  double ratio[worker_joint_count], dratio[worker_joint_count], top = -1e300;
+  bool used[worker_joint_count];
+  for (int j = 0; j < worker_joint_count; ++j) {
+    const double M = f.s.moment[j], r = std::sqrt(M * M + delta * delta);
+    const double sp = cr.strength_positive[j], sn = cr.strength_negative[j];
+    used[j] = sp > 0 || sn > 0;
+    ratio[j] = (sp > 0 ? 0.5 * (r + M) / sp : 0.0) + (sn > 0 ? 0.5 * (r - M) / sn : 0.0);
+    dratio[j] = (sp > 0 ? 0.5 * (M / r + 1.0) / sp : 0.0) + (sn > 0 ? 0.5 * (M / r - 1.0) / sn : 0.0);
+    if (used[j]) top = std::max(top, ratio[j]);
+  }
+  double z = 0.0;
+  for (int j = 0; j < worker_joint_count; ++j)
+    if (used[j]) z += std::exp((ratio[j] - top) / tau);
+  for (int j = 0; j < worker_joint_count; ++j)
+    if (used[j]) g += std::exp((ratio[j] - top) / tau) / z * dratio[j] * f.d.moment.row(j);
+  return top + tau * std::log(z);
+}
+
+// Constraint families: the rows' values and their Jacobian (the angles' columns; the rows do not depend
+// on the split).
+
+void feet_on_floor(const PostureProblem&, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+  v[0] = f.s.ankle_l.y() - f.s.ankle_r.y();
+  J.row(0).head(worker_segment_count) = f.ankle_l.row(1);
+}
+
+void hands(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+  const auto& t = p.task();
+  v[0] = f.s.hand_r.y() - t.hand_height;
+  J.row(0).head(worker_segment_count) = f.hand_r.row(1);
+  const Eigen::Vector2d gap = f.s.hand_l - f.s.hand_r - t.left_hand_offset;
+  for (int axis = 0; axis < 2; ++axis) {
+    v[1 + axis] = gap[axis];
+    J.row(1 + axis).head(worker_segment_count) = f.hand_l.row(axis) - f.hand_r.row(axis);
+  }
+  if (t.hand_distance) {
+    v[3] = f.s.hand_r.x() - f.s.ankle_r.x() - *t.hand_distance;
+    J.row(3).head(worker_segment_count) = f.hand_r.row(0);
+  }
+}
+
+void ranges_of_motion(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+  Index i = 0;
+  for (const auto& r : p.options().constraints.ranges) {
+    const double phi = f.x[r.segment] - (r.reference >= 0 ? f.x[r.reference] : 0.0) + r.offset;
+    v[i] = r.lower - phi;
+    J(i, r.segment) = -1.0;
+    if (r.reference >= 0) J(i, r.reference) = 1.0;
+    ++i;
+    v[i] = phi - r.upper;
+    J(i, r.segment) = 1.0;
+    if (r.reference >= 0) J(i, r.reference) = -1.0;
+    ++i;
+  }
+}
+
+void stability(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+  // Centre of pressure of all the loads on the body but the ground's: p = −M0 / W, M0 their moment about
+  // the origin, W the weight they press on the floor (constant).
+  const auto& t = p.task();
+  const auto& k = p.options().constraints;
+  const auto& s = f.s;
+  const double M = p.model().total_mass(), g = p.options().gravity;
+  const double W = M * g - t.load_r.y() - t.load_l.y();
+  const double M0 = -g * M * s.com.x() + cross2(s.hand_r, t.load_r) + cross2(s.hand_l, t.load_l);
+  Row dM0 = -g * M * f.d.com.row(0);
+  dM0 += t.load_r.y() * f.hand_r.row(0) - t.load_r.x() * f.hand_r.row(1);
+  dM0 += t.load_l.y() * f.hand_l.row(0) - t.load_l.x() * f.hand_l.row(1);
+  const double cop = -M0 / W;
+  const Row dcop = -dM0 / W;
+  const Foot& foot = p.model().body().foot;
+  const double eps = k.stability_smoothing;
+  const double hr = s.ankle_r.x() + foot.heel_x, hl = s.ankle_l.x() + foot.heel_x;
+  const double br = s.ankle_r.x() + foot.ball_x, bl = s.ankle_l.x() + foot.ball_x;
+  const double rh = std::sqrt((hr - hl) * (hr - hl) + eps * eps), rb = std::sqrt((br - bl) * (br - bl) + eps * eps);
+  const double rear = 0.5 * (hr + hl - rh) + 0.5 * eps, front = 0.5 * (br + bl + rb) - 0.5 * eps;
+  const double drear_dhl = 0.5 * (1.0 + (hr - hl) / rh), dfront_dbl = 0.5 * (1.0 - (br - bl) / rb);
+  v[0] = rear + k.stability_margin - cop;
+  J.row(0).head(worker_segment_count) = drear_dhl * f.ankle_l.row(0) - dcop;
+  v[1] = cop - front + k.stability_margin;
+  J.row(1).head(worker_segment_count) = dcop - dfront_dbl * f.ankle_l.row(0);
+}
+
+void line_of_sight(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+  const auto& k = p.options().constraints;
+  const auto& s = f.s;
+  WorkerPointJacobian J_eye;
+  worker_point_jacobian(p.model(), s, neck_head, k.eye_fraction, J_eye);
+  const Eigen::Vector2d eye = s.proximal.col(neck_head) + k.eye_fraction * (s.distal.col(neck_head) - s.proximal.col(neck_head));
+  const Eigen::Vector2d dv = 0.5 * (s.hand_r + s.hand_l) - eye;
+  const WorkerPointJacobian J_d = 0.5 * (f.hand_r + f.hand_l) - J_eye;
+  const double a = f.x[neck_head];
+  const Eigen::Vector2d u(std::sin(a), -std::cos(a)), nv(std::cos(a), std::sin(a));  // line of sight, its "up"
+  const double along = dv.dot(u), up = dv.dot(nv);
+  Row d_along = u.transpose() * J_d, d_up = nv.transpose() * J_d;
+  d_along[neck_head] += dv.dot(nv);
+  d_up[neck_head] -= dv.dot(u);
+  const double tu = std::tan(k.sight_up), td = std::tan(k.sight_down);
+  v[0] = up - tu * along;
+  J.row(0).head(worker_segment_count) = d_up - tu * d_along;
+  v[1] = -up - td * along;
+  J.row(1).head(worker_segment_count) = -d_up - td * d_along;
+}
+
+// The families' sentences for an infeasible answer.
+
+std::string sentence(const char* format, double v, const std::string& row = {}) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, format, v, row.c_str());
+  return buf;
+}
+std::string explain_stability(const std::string& row, double v) {
+  return sentence(row == "stability.backward" ? "tips over backward: the centre of pressure stays %.3g m outside the base of support"
+                                              : "tips over forward: the centre of pressure stays %.3g m outside the base of support",
+                  v);
+}
+std::string explain_hands(const std::string& row, double v) {
+  return sentence("out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)", v, row);
+}
+std::string explain_feet(const std::string&, double v) {
+  return sentence("the feet cannot both stay on the floor (%.3g m off)", v);
+}
+std::string explain_sight(const std::string& row, double v) {
+  return sentence("no line of sight: the hands stay %.3g m outside the visual cone (%s)", v, row);
+}
+std::string explain_ranges(const std::string& row, double v) {
+  return "no posture within the ranges of motion (" + row + ", by " + sentence("%.3g", v) + " rad)";
+}
+std::string explain_other(const std::string& row, double v) { return "most violated: " + row + ", by " + sentence("%.3g", v); }
+
+}  // namespace
 
 PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task, const PostureOptions& options)
     : model_(model), task_(task), options_(options), statics_(model) {
@@ -133,8 +313,6 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   check_positive(k.stability_smoothing, "constraints.stability_smoothing");
   check_in_range(k.sight_up, 0.0, pi / 2 - 1e-6, "constraints.sight_up");
   check_in_range(k.sight_down, 0.0, pi / 2 - 1e-6, "constraints.sight_down");
-  tan_up_ = std::tan(k.sight_up);
-  tan_down_ = std::tan(k.sight_down);
   check_finite(k.eye_fraction, "constraints.eye_fraction");
   for (const auto& e : o.extra_variables) {
     if (std::isnan(e.lower) || std::isnan(e.upper) || !std::isfinite(e.initial) || e.lower > e.upper ||
@@ -164,13 +342,6 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
     lower_[i] = o.extra_variables[e].lower;
     upper_[i] = o.extra_variables[e].upper;
   }
-  // Constraint and term names (the order of evaluate()).
-  if (k.feet_on_floor) eq_names_.push_back("feet_on_floor");
-  if (k.hands) {
-    left_hand_row_ = static_cast<int>(eq_names_.size()) + 1;
-    eq_names_.insert(eq_names_.end(), {"hand_height", "left_hand_x", "left_hand_y"});
-    if (task.hand_distance) eq_names_.push_back("hand_distance");
-  }
   // A range against the floor is a bound on one angle: fold it into the bounds (SLSQP's cost grows with
   // the number of general constraints).
   if (k.range_of_motion) {
@@ -189,22 +360,43 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
     }
     k.ranges = relative;
   }
-  if (k.range_of_motion)
+
+  // The tables: one registration per criterion and per constraint family (evaluation order).
+  add_criterion("squared_moments", cr.squared_moments, squared_moments);
+  add_criterion("balance", cr.balance, balance);
+  add_criterion("total_torque", cr.total_torque, total_torque);
+  add_criterion("strength", cr.strength, strength);
+  for (std::size_t c = 0; c < cr.custom.size(); ++c)
+    add_criterion(cr.custom[c].name, cr.custom[c].weight, nullptr, static_cast<int>(c));
+  if (k.feet_on_floor) add_constraint({"feet_on_floor", true, 0, 0, false, 2, explain_feet}, {"feet_on_floor"}, feet_on_floor);
+  if (k.hands) {
+    std::vector<std::string> rows{"hand_height", "left_hand_x", "left_hand_y"};
+    if (task.hand_distance) rows.emplace_back("hand_distance");
+    add_constraint({"hands", true, 0, 0, false, 1, explain_hands}, std::move(rows), hands);
+  }
+  if (k.range_of_motion && !k.ranges.empty()) {
+    std::vector<std::string> rows;
+    rows.reserve(2 * k.ranges.size());
     for (const auto& r : k.ranges)
       for (const char* end : {".lower", ".upper"}) {
         std::string name;  // one allocation per name (a solve builds a problem per task)
         name.reserve(22 + r.name.size());
-        ineq_names_.push_back(std::move(name.append("range_of_motion.").append(r.name).append(end)));
+        rows.push_back(std::move(name.append("range_of_motion.").append(r.name).append(end)));
       }
-  range_rows_ = static_cast<int>(ineq_names_.size());
-  if (k.stability) ineq_names_.insert(ineq_names_.end(), {"stability.backward", "stability.forward"});
-  if (k.line_of_sight) ineq_names_.insert(ineq_names_.end(), {"line_of_sight.above", "line_of_sight.below"});
-  for (const auto& c : o.custom_constraints)
-    for (int r = 0; r < c.size; ++r)
-      (c.equality ? eq_names_ : ineq_names_).push_back(c.size == 1 ? c.name : c.name + "[" + std::to_string(r) + "]");
-  term_names_ = {"squared_moments", "balance", "total_torque", "strength"};
-  for (const auto& c : cr.custom) term_names_.push_back(c.name);
-  moment_w_ = cr.moment_weights;
+    add_constraint({"range_of_motion", false, 0, 0, true, 4, explain_ranges}, std::move(rows), ranges_of_motion);
+  }
+  if (k.stability)
+    add_constraint({"stability", false, 0, 0, false, 0, explain_stability}, {"stability.backward", "stability.forward"},
+                   stability);
+  if (k.line_of_sight)
+    add_constraint({"line_of_sight", false, 0, 0, false, 3, explain_sight}, {"line_of_sight.above", "line_of_sight.below"},
+                   line_of_sight);
+  for (std::size_t c = 0; c < o.custom_constraints.size(); ++c) {
+    const auto& cc = o.custom_constraints[c];
+    std::vector<std::string> rows;
+    for (int r = 0; r < cc.size; ++r) rows.push_back(cc.size == 1 ? cc.name : cc.name + "[" + std::to_string(r) + "]");
+    add_constraint({cc.name, cc.equality, 0, 0, false, 5, explain_other}, std::move(rows), nullptr, static_cast<int>(c));
+  }
   grad_.setZero(n_);
   scratch_grad_.setZero(n_);
   c_.setZero(inequality_count());
@@ -214,6 +406,33 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   terms_.setZero(static_cast<Index>(term_names_.size()));
 }
 
+void PostureProblem::add_criterion(std::string name, double weight, CriterionFill fill, int custom) {
+  term_names_.push_back(std::move(name));
+  criteria_.push_back({weight, fill, custom});
+}
+
+void PostureProblem::add_constraint(ConstraintBlock block, std::vector<std::string> row_names, ConstraintFill fill,
+                                    int custom) {
+  auto& names = block.equality ? eq_names_ : ineq_names_;
+  block.first = static_cast<int>(names.size());
+  block.rows = static_cast<int>(row_names.size());
+  for (auto& r : row_names) names.push_back(std::move(r));
+  blocks_.push_back(std::move(block));
+  fills_.push_back(fill);
+  custom_.push_back(custom);
+}
+
+const ConstraintBlock* PostureProblem::constraint_block(const std::string& name) const {
+  for (const auto& b : blocks_)
+    if (b.name == name) return &b;
+  return nullptr;
+}
+
+int PostureProblem::equality_row(const std::string& name) const {
+  const auto it = std::find(eq_names_.begin(), eq_names_.end(), name);
+  return it == eq_names_.end() ? -1 : static_cast<int>(it - eq_names_.begin());
+}
+
 Eigen::VectorXd PostureProblem::initial() const {
   Eigen::VectorXd x(n_);
   x.head(worker_segment_count) = thesis_initial_posture().cwiseMax(lower_.head(worker_segment_count)).cwiseMin(upper_.head(worker_segment_count));
@@ -221,11 +440,6 @@ Eigen::VectorXd PostureProblem::initial() const {
   for (std::size_t e = 0; e < options_.extra_variables.size(); ++e)
     x[n_ - static_cast<Index>(options_.extra_variables.size()) + static_cast<Index>(e)] = options_.extra_variables[e].initial;
   return x;
-}
-
-void PostureProblem::add_gradient(double weight, const Eigen::Ref<const WorkerRowJacobian>& g) {
-  grad_.head(worker_segment_count) += weight * g.head(worker_segment_count).transpose();
-  if (split_index_ >= 0) grad_[split_index_] += weight * g[worker_segment_count];
 }
 
 void PostureProblem::statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const {
@@ -311,163 +525,55 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   check_deadline();
   for (Index i = 0; i < n_; ++i)
     if (!std::isfinite(x[i])) throw InvalidArgument("x[" + std::to_string(i) + "] is " + format_number(x[i]));
-  const auto& o = options_;
-  const auto theta = x.head(worker_segment_count);
   statics_at(x, statics_, deriv_);
-  const auto& s = statics_;
-  const auto& d = deriv_;
-  const auto& cr = o.criteria;
+  Frame frame{x, statics_, deriv_, {}, {}, {}};
+  worker_point_jacobian(model_, statics_, forearm_r, 1.0, frame.hand_r);
+  worker_point_jacobian(model_, statics_, forearm_l, 1.0, frame.hand_l);
+  worker_point_jacobian(model_, statics_, shank_l, 1.0, frame.ankle_l);
 
-  // Objective.
+  // The objective: Σ weight · term over the criteria (a weight of 0 leaves a built-in term at 0).
   f_ = 0.0;
   grad_.setZero();
   terms_.setZero();
-  if (cr.squared_moments > 0) {
-    WorkerRowJacobian g = WorkerRowJacobian::Zero();
-    for (int j = 0; j < worker_joint_count; ++j) {
-      terms_[0] += moment_w_[j] * s.moment[j] * s.moment[j];
-      g += 2.0 * moment_w_[j] * s.moment[j] * d.moment.row(j);
+  for (std::size_t t = 0; t < criteria_.size(); ++t) {
+    const auto& c = criteria_[t];
+    const Index row = static_cast<Index>(t);
+    if (c.custom >= 0) {
+      const double v = custom_term(static_cast<std::size_t>(c.custom), x, scratch_grad_);
+      if (!std::isfinite(v)) throw InvalidArgument("custom term '" + term_names_[t] + "' returned " + format_number(v));
+      terms_[row] = v;
+      f_ += c.weight * v;
+      grad_ += c.weight * scratch_grad_;
+      continue;
     }
-    add_gradient(cr.squared_moments, g);
-  }
-  if (cr.balance > 0) {
-    const double sum = s.heel_moment_r + s.ball_moment_r + s.heel_moment_l + s.ball_moment_l;
-    terms_[1] = sum * sum;
-    add_gradient(cr.balance, 2.0 * sum * d.heel_ball.colwise().sum());
-  }
-  if (cr.total_torque > 0) {
-    const double delta = cr.torque_smoothing;
+    if (!(c.weight > 0)) continue;
     WorkerRowJacobian g = WorkerRowJacobian::Zero();
-    for (int j = 0; j < worker_joint_count; ++j) {
-      const double r = std::sqrt(s.moment[j] * s.moment[j] + delta * delta);
-      terms_[2] += moment_w_[j] * (r - delta);
-      g += moment_w_[j] * (s.moment[j] / r) * d.moment.row(j);
-    }
-    add_gradient(cr.total_torque, g);
-  }
-  if (cr.strength > 0) {
-    const double delta = cr.strength_smoothing, tau = cr.strength_temperature;
-    double ratio[worker_joint_count], dratio[worker_joint_count], top = -1e300;
-    bool used[worker_joint_count];
-    for (int j = 0; j < worker_joint_count; ++j) {
-      const double M = s.moment[j], r = std::sqrt(M * M + delta * delta);
-      const double sp = cr.strength_positive[j], sn = cr.strength_negative[j];
-      used[j] = sp > 0 || sn > 0;
-      ratio[j] = (sp > 0 ? 0.5 * (r + M) / sp : 0.0) + (sn > 0 ? 0.5 * (r - M) / sn : 0.0);
-      dratio[j] = (sp > 0 ? 0.5 * (M / r + 1.0) / sp : 0.0) + (sn > 0 ? 0.5 * (M / r - 1.0) / sn : 0.0);
-      if (used[j]) top = std::max(top, ratio[j]);
-    }
-    double z = 0.0;
-    for (int j = 0; j < worker_joint_count; ++j)
-      if (used[j]) z += std::exp((ratio[j] - top) / tau);
-    terms_[3] = top + tau * std::log(z);
-    WorkerRowJacobian g = WorkerRowJacobian::Zero();
-    for (int j = 0; j < worker_joint_count; ++j)
-      if (used[j]) g += std::exp((ratio[j] - top) / tau) / z * dratio[j] * d.moment.row(j);
-    add_gradient(cr.strength, g);
-  }
-  f_ = cr.squared_moments * terms_[0] + cr.balance * terms_[1] + cr.total_torque * terms_[2] + cr.strength * terms_[3];
-  for (std::size_t k = 0; k < cr.custom.size(); ++k) {
-    const double v = custom_term(k, x, scratch_grad_);
-    if (!std::isfinite(v)) throw InvalidArgument("custom term '" + cr.custom[k].name + "' returned " + format_number(v));
-    terms_[4 + static_cast<Index>(k)] = v;
-    f_ += cr.custom[k].weight * v;
-    grad_ += cr.custom[k].weight * scratch_grad_;
+    terms_[row] = c.fill(*this, frame, g);
+    f_ += c.weight * terms_[row];
+    grad_.head(worker_segment_count) += c.weight * g.head(worker_segment_count).transpose();
+    if (split_index_ >= 0) grad_[split_index_] += c.weight * g[worker_segment_count];
   }
 
-  // Constraints.
-  const auto& k = o.constraints;
+  // The constraints, block by block.
   jc_.setZero();
   jh_.setZero();
-  WorkerPointJacobian J_hr, J_hl, J_al;
-  worker_point_jacobian(model_, s, forearm_r, 1.0, J_hr);
-  worker_point_jacobian(model_, s, forearm_l, 1.0, J_hl);
-  worker_point_jacobian(model_, s, shank_l, 1.0, J_al);
-  Index e = 0, i = 0;
-  if (k.feet_on_floor) {
-    h_[e] = s.ankle_l.y() - s.ankle_r.y();
-    jh_.row(e++).head(worker_segment_count) = J_al.row(1);
-  }
-  if (k.hands) {
-    h_[e] = s.hand_r.y() - task_.hand_height;
-    jh_.row(e++).head(worker_segment_count) = J_hr.row(1);
-    const Eigen::Vector2d gap = s.hand_l - s.hand_r - task_.left_hand_offset;
-    for (int axis = 0; axis < 2; ++axis) {
-      h_[e] = gap[axis];
-      jh_.row(e++).head(worker_segment_count) = J_hl.row(axis) - J_hr.row(axis);
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const auto& block = blocks_[b];
+    auto values = (block.equality ? h_ : c_).segment(block.first, block.rows);
+    auto jacobian = (block.equality ? jh_ : jc_).middleRows(block.first, block.rows);
+    if (fills_[b]) {
+      fills_[b](*this, frame, values, jacobian);
+      continue;
     }
-    if (task_.hand_distance) {
-      h_[e] = s.hand_r.x() - s.ankle_r.x() - *task_.hand_distance;
-      jh_.row(e++).head(worker_segment_count) = J_hr.row(0);
-    }
-  }
-  if (k.range_of_motion)
-    for (const auto& r : k.ranges) {
-      const double phi = theta[r.segment] - (r.reference >= 0 ? theta[r.reference] : 0.0) + r.offset;
-      c_[i] = r.lower - phi;
-      jc_(i, r.segment) = -1.0;
-      if (r.reference >= 0) jc_(i, r.reference) = 1.0;
-      ++i;
-      c_[i] = phi - r.upper;
-      jc_(i, r.segment) = 1.0;
-      if (r.reference >= 0) jc_(i, r.reference) = -1.0;
-      ++i;
-    }
-  if (k.stability) {
-    // Centre of pressure of all the loads on the body but the ground's: p = −M0 / W, M0 their moment about
-    // the origin, W the weight they press on the floor (constant).
-    const double M = model_.total_mass(), g = o.gravity;
-    const double W = M * g - task_.load_r.y() - task_.load_l.y();
-    const double M0 = -g * M * s.com.x() + cross2(s.hand_r, task_.load_r) + cross2(s.hand_l, task_.load_l);
-    Eigen::Matrix<double, 1, worker_segment_count> dM0 = -g * M * d.com.row(0);
-    dM0 += task_.load_r.y() * J_hr.row(0) - task_.load_r.x() * J_hr.row(1);
-    dM0 += task_.load_l.y() * J_hl.row(0) - task_.load_l.x() * J_hl.row(1);
-    const double p = -M0 / W;
-    const Eigen::Matrix<double, 1, worker_segment_count> dp = -dM0 / W;
-    const Foot& f = model_.body().foot;
-    const double eps = k.stability_smoothing;
-    const double hr = s.ankle_r.x() + f.heel_x, hl = s.ankle_l.x() + f.heel_x;
-    const double br = s.ankle_r.x() + f.ball_x, bl = s.ankle_l.x() + f.ball_x;
-    const double rh = std::sqrt((hr - hl) * (hr - hl) + eps * eps), rb = std::sqrt((br - bl) * (br - bl) + eps * eps);
-    const double rear = 0.5 * (hr + hl - rh) + 0.5 * eps, front = 0.5 * (br + bl + rb) - 0.5 * eps;
-    const double drear_dhl = 0.5 * (1.0 + (hr - hl) / rh), dfront_dbl = 0.5 * (1.0 - (br - bl) / rb);
-    c_[i] = rear + k.stability_margin - p;
-    jc_.row(i++).head(worker_segment_count) = drear_dhl * J_al.row(0) - dp;
-    c_[i] = p - front + k.stability_margin;
-    jc_.row(i++).head(worker_segment_count) = dp - dfront_dbl * J_al.row(0);
-  }
-  if (k.line_of_sight) {
-    WorkerPointJacobian J_eye;
-    worker_point_jacobian(model_, s, neck_head, k.eye_fraction, J_eye);
-    const Eigen::Vector2d eye = s.proximal.col(neck_head) + k.eye_fraction * (s.distal.col(neck_head) - s.proximal.col(neck_head));
-    const Eigen::Vector2d dv = 0.5 * (s.hand_r + s.hand_l) - eye;
-    const WorkerPointJacobian J_d = 0.5 * (J_hr + J_hl) - J_eye;
-    const double a = theta[neck_head];
-    const Eigen::Vector2d u(std::sin(a), -std::cos(a)), nv(std::cos(a), std::sin(a));  // line of sight, its "up"
-    const double along = dv.dot(u), up = dv.dot(nv);
-    Eigen::Matrix<double, 1, worker_segment_count> d_along = u.transpose() * J_d, d_up = nv.transpose() * J_d;
-    d_along[neck_head] += dv.dot(nv);
-    d_up[neck_head] -= dv.dot(u);
-    const double tu = tan_up_, td = tan_down_;
-    c_[i] = up - tu * along;
-    jc_.row(i++).head(worker_segment_count) = d_up - tu * d_along;
-    c_[i] = -up - td * along;
-    jc_.row(i++).head(worker_segment_count) = -d_up - td * d_along;
-  }
-  for (const auto& c : o.custom_constraints) {
-    auto& values = c.equality ? h_ : c_;
-    auto& jac = c.equality ? jh_ : jc_;
-    Index& row = c.equality ? e : i;
-    custom_constraint(c, x, values.segment(row, c.size), jac.middleRows(row, c.size));
-    for (int r = 0; r < c.size; ++r)
-      if (!std::isfinite(values[row + r]))
-        throw InvalidArgument("custom constraint '" + c.name + "' returned " + format_number(values[row + r]));
-    row += c.size;
+    custom_constraint(options_.custom_constraints[static_cast<std::size_t>(custom_[b])], x, values, jacobian);
+    for (int r = 0; r < block.rows; ++r)
+      if (!std::isfinite(values[r]))
+        throw InvalidArgument("custom constraint '" + block.name + "' returned " + format_number(values[r]));
   }
   x_last_ = x;
   evaluated_ = true;
   // Only custom parts skip their derivatives in evaluate_values(): without them, the evaluation is whole.
-  with_derivatives_ = want_derivatives_ || (o.criteria.custom.empty() && o.custom_constraints.empty());
+  with_derivatives_ = want_derivatives_ || (options_.criteria.custom.empty() && options_.custom_constraints.empty());
 }
 
 double PostureProblem::max_violation() const {
@@ -489,6 +595,33 @@ std::string PostureProblem::worst_constraint() const {
   for (Index r = 0; r < h_.size(); ++r)
     if (std::abs(h_[r]) > worst) worst = std::abs(h_[r]), name = eq_names_[static_cast<std::size_t>(r)];
   return name;
+}
+
+std::string PostureProblem::explain_violations(double tol) const {
+  struct Worst {
+    double violation = 0.0;
+    int block = -1, row = -1;
+  };
+  std::vector<Worst> worst(blocks_.size());
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const auto& block = blocks_[b];
+    for (int r = 0; r < block.rows; ++r) {
+      const double v = block.equality ? std::abs(h_[block.first + r]) : c_[block.first + r];
+      if (v > worst[b].violation) worst[b] = {v, static_cast<int>(b), block.first + r};
+    }
+  }
+  std::stable_sort(worst.begin(), worst.end(), [&](const Worst& a, const Worst& b) {
+    return (a.block < 0 ? 1 << 30 : blocks_[a.block].priority) < (b.block < 0 ? 1 << 30 : blocks_[b.block].priority);
+  });
+  std::string out;
+  for (const auto& w : worst) {
+    if (w.block < 0 || !(w.violation > tol)) continue;
+    const auto& block = blocks_[static_cast<std::size_t>(w.block)];
+    const auto& row = (block.equality ? eq_names_ : ineq_names_)[static_cast<std::size_t>(w.row)];
+    const std::string s = block.explain ? block.explain(row, w.violation) : explain_other(row, w.violation);
+    out += out.empty() ? s : "; also " + s;
+  }
+  return out;
 }
 
 PostureEvaluation PostureProblem::evaluation() const {

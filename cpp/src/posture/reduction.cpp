@@ -58,10 +58,13 @@ Reduction reduction(const PostureProblem& p, const SolverOptions& so) {
     r.lower[j] = std::max(r.lower[j], p.lower()[i]);
     r.upper[j] = std::min(r.upper[j], p.upper()[i]);
   }
+  const int left_x = tie ? p.equality_row("left_hand_x") : -1, left_y = tie ? p.equality_row("left_hand_y") : -1;
   for (int e = 0; e < p.equality_count(); ++e)
-    if (!tie || (e != p.left_hand_row() && e != p.left_hand_row() + 1)) r.equalities.push_back(e);
-  for (int c = 0; c < p.inequality_count(); ++c)
-    (so.defer_ranges && c < p.range_of_motion_rows() ? r.deferred : r.inequalities).push_back(c);
+    if (e != left_x && e != left_y) r.equalities.push_back(e);
+  // Linear inequality blocks (the ranges of motion, rad) may be deferred; the rest are carried from the start.
+  for (const auto& b : p.constraint_blocks())
+    if (!b.equality)
+      for (int c = b.first; c < b.first + b.rows; ++c) (so.defer_ranges && b.linear ? r.deferred : r.inequalities).push_back(c);
   return r;
 }
 

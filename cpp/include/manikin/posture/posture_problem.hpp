@@ -162,7 +162,28 @@ struct PostureEvaluation {
   std::string worst_constraint;
 };
 
+/// One family of constraint rows of a PostureProblem (a block of its table): the rows' family name (their
+/// names start with it, or are it), whether they are equalities (= 0) or inequalities (≤ 0), where they sit
+/// among the rows of their kind, and how the family explains a violation.
+struct ConstraintBlock {
+  std::string name;
+  bool equality = false;
+  int first = 0, rows = 0;
+  /// Linear in x with rows in rad (the ranges of motion): the solver may defer them until they are near.
+  bool linear = false;
+  /// Where the family's sentence comes in an infeasibility's reason (the physical causes first).
+  int priority = 0;
+  /// The sentence for the family's worst row `row` violated by `violation` (its rows' units).
+  std::string (*explain)(const std::string& row, double violation) = nullptr;
+};
+
 /// The problem for one task: evaluates f(x), c(x) ≤ 0, h(x) = 0 and their gradients, caching the last x.
+///
+/// The objective and the constraints are tables of blocks: a criterion block (name, weight, the function
+/// that returns its value and gradient) per objective term, a constraint block (ConstraintBlock, with its
+/// fill function) per family of rows. evaluate(), the row and term names and the reason of an infeasible
+/// answer are all derived from the tables; a new criterion or constraint family is its own fill function
+/// and one registration in the constructor (posture_problem.cpp).
 class PostureProblem {
  public:
   PostureProblem(const WorkerModel& model, const PostureTask& task, const PostureOptions& options);
@@ -171,11 +192,12 @@ class PostureProblem {
   int equality_count() const { return static_cast<int>(eq_names_.size()); }
   const std::vector<std::string>& inequality_names() const { return ineq_names_; }
   const std::vector<std::string>& equality_names() const { return eq_names_; }
-  /// The first range_of_motion_rows() inequalities are the ranges of motion (two rows per range, lower
-  /// then upper), linear in x.
-  int range_of_motion_rows() const { return range_rows_; }
-  /// The index of the equality left_hand_x (left_hand_y follows it), −1 without the hands constraint.
-  int left_hand_row() const { return left_hand_row_; }
+  /// The constraint blocks, in evaluation order (within each kind, their rows follow one another).
+  const std::vector<ConstraintBlock>& constraint_blocks() const { return blocks_; }
+  /// The block named `name`, nullptr when the problem has none.
+  const ConstraintBlock* constraint_block(const std::string& name) const;
+  /// The index of the equality row named `name`, −1 when there is none.
+  int equality_row(const std::string& name) const;
   const Eigen::VectorXd& lower() const { return lower_; }
   const Eigen::VectorXd& upper() const { return upper_; }
   Eigen::VectorXd initial() const;
@@ -204,14 +226,31 @@ class PostureProblem {
   double max_violation() const;
   /// The name of the constraint with the largest violation ("" when none is violated).
   std::string worst_constraint() const;
+  /// Why the last point is infeasible: a sentence per block violated beyond `tol` (by priority, each with
+  /// its worst row), "" when none is.
+  std::string explain_violations(double tol) const;
   /// The right ankle's height above the floor, m.
   double ankle_height() const { return -model_.body().foot.sole_y; }
   const PostureTask& task() const { return task_; }
   const PostureOptions& options() const { return options_; }
   const WorkerModel& model() const { return model_; }
 
+  /// What the fill functions of the blocks see at one point (defined in posture_problem.cpp).
+  struct Frame;
+
  private:
-  void add_gradient(double weight, const Eigen::Ref<const WorkerRowJacobian>& g);
+  /// A constraint block's rows: values (≤ 0 or = 0) and their Jacobian (rows × size()).
+  using ConstraintFill = void (*)(const PostureProblem&, const Frame&, Eigen::Ref<Eigen::VectorXd> values,
+                                  Eigen::Ref<Eigen::MatrixXd> jacobian);
+  /// A criterion's value (unweighted) and its gradient in the statics' variables (the angles, the split).
+  using CriterionFill = double (*)(const PostureProblem&, const Frame&, WorkerRowJacobian& gradient);
+  struct Criterion {
+    double weight = 0.0;
+    CriterionFill fill = nullptr;  // nullptr: the custom term `custom`
+    int custom = -1;
+  };
+  void add_criterion(std::string name, double weight, CriterionFill fill, int custom = -1);
+  void add_constraint(ConstraintBlock block, std::vector<std::string> row_names, ConstraintFill fill, int custom = -1);
   double custom_term(std::size_t k, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad);
   void custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values,
                          Eigen::Ref<Eigen::MatrixXd> jacobian);
@@ -224,9 +263,13 @@ class PostureProblem {
   const WorkerModel& model_;
   PostureTask task_;
   PostureOptions options_;
-  int n_ = 10, split_index_ = -1, range_rows_ = 0, left_hand_row_ = -1;
-  Eigen::VectorXd lower_, upper_, moment_w_;
+  int n_ = 10, split_index_ = -1;
+  Eigen::VectorXd lower_, upper_;
   std::vector<std::string> ineq_names_, eq_names_, term_names_;
+  std::vector<Criterion> criteria_;
+  std::vector<ConstraintBlock> blocks_;
+  std::vector<ConstraintFill> fills_;  // fills_[b] fills blocks_[b] (nullptr: the custom constraint custom_[b])
+  std::vector<int> custom_;
   WorkerStatics statics_;
   WorkerDerivatives deriv_;
   // The scratch of central differences (custom terms or constraints without derivatives), made on
@@ -235,7 +278,7 @@ class PostureProblem {
   std::optional<WorkerDerivatives> deriv_fd_;
   Eigen::VectorXd x_last_;
   bool evaluated_ = false;
-  double f_ = 0.0, tan_up_ = 0.0, tan_down_ = 0.0;
+  double f_ = 0.0;
   Eigen::VectorXd grad_, c_, h_, terms_, scratch_grad_, xp_, empty_, fd_plus_, fd_minus_;
   Eigen::MatrixXd empty_matrix_;
   std::optional<PostureState> fd_state_;
