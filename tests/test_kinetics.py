@@ -130,7 +130,7 @@ def test_derivatives_match_numpy_gradient_and_polynomials():
         manikin.derivative(x, 0.05), np.gradient(x, 0.05, axis=0, edge_order=2), atol=1e-12
     )
     t = np.arange(10) * 0.1
-    np.testing.assert_allclose(manikin.derivative(t**3, 0.1, 2), 6 * t, atol=1e-9)
+    np.testing.assert_allclose(manikin.derivative(t**3, 0.1, order=2), 6 * t, atol=1e-9)
 
 
 @pytest.mark.parametrize(
@@ -142,8 +142,8 @@ def test_derivatives_match_numpy_gradient_and_polynomials():
         (lambda x: manikin.lowpass(x, 0.01, 6.0, order=0), "order is 0"),
         (lambda x: manikin.lowpass(x, -0.01, 6.0), "dt is -0.01"),
         (lambda x: manikin.lowpass(np.where(x > 0.5, np.nan, x), 0.01, 6.0), "is nan"),
-        (lambda x: manikin.derivative(x[:3], 0.01, 2), "needs at least 4"),
-        (lambda x: manikin.derivative(x, 0.01, 3), "derivative is 3"),
+        (lambda x: manikin.derivative(x[:3], 0.01, order=2), "needs at least 4"),
+        (lambda x: manikin.derivative(x, 0.01, order=3), "derivative is 3"),
         (
             lambda x: manikin.inverse_dynamics(tree4(), x[:, :4], x[:, :4], x[:, :4], method="fancy"),
             "method is 'fancy'",

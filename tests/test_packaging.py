@@ -44,7 +44,7 @@ SYSTEM_LIBRARIES = {
 SOLVE = """
 import json, sys
 import manikin, manikin.posture as mp
-r = mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
+r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
 print(json.dumps({"file": manikin.__file__, "success": r.success, "objective": r.objective}))
 """
 

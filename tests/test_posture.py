@@ -24,7 +24,7 @@ def test_thesis_body_and_names():
 
 def test_upright_without_loads_has_no_moments_and_stands_on_the_floor():
     # the spec's rigid-body check: the literal equations give 257 N·m at the right ankle here; physics gives 0
-    s = posture.statics(UPRIGHT)
+    s = posture.statics(posture.thesis_body(), UPRIGHT)
     assert max(abs(m) for m in s.joint_moments.values()) < 1e-12
     assert s.ankle_r[1] == pytest.approx(0.069432298) and s.cop[1] == pytest.approx(0.0, abs=1e-15)
     assert s.reaction_r[1] + s.reaction_l[1] == pytest.approx(
@@ -36,7 +36,7 @@ def test_holding_a_load_in_front_by_hand():
     # Arms straight forward (horizontal), 50 N down on each hand: the shoulder moment (on the upper arm) is the
     # moment of the arm's weight and the load about the shoulder, counter-clockwise, by hand.
     q = dict(UPRIGHT, upper_arm_r=0.0, upper_arm_l=0.0, forearm_r=0.0, forearm_l=0.0)
-    s = posture.statics(q, hand_loads=((0.0, -50.0), (0.0, -50.0)))
+    s = posture.statics(posture.thesis_body(), q, load=(0.0, -50.0))
     ua, fa, g = 0.32183033, 0.252619506, 9.81
     shoulder = 22.84862817 * 0.513 * ua + 14.06069426 * (ua + 0.39 * fa) + 50 * (ua + fa)
     assert s.joint_moments["shoulder_r"] == pytest.approx(shoulder, rel=1e-9)
@@ -51,7 +51,7 @@ def test_holding_a_load_in_front_by_hand():
 
 def test_split_moves_the_load_between_the_legs():
     q = dict(UPRIGHT, torso=math.radians(60))
-    even, right = posture.statics(q), posture.statics(q, split=1.0)
+    even, right = posture.statics(posture.thesis_body(), q), posture.statics(posture.thesis_body(), q, split=1.0)
     assert even.joint_moments["hip_r"] == pytest.approx(even.joint_moments["hip_l"])
     assert right.joint_moments["hip_l"] == 0.0
     assert right.joint_moments["hip_r"] == pytest.approx(2 * even.joint_moments["hip_r"])
@@ -64,16 +64,30 @@ def test_split_moves_the_load_between_the_legs():
         ({"theta": dict(UPRIGHT, torso=math.nan)}, ValueError, r"theta\[4\] is nan"),
         ({"theta": {"torso": 1.0}}, ValueError, "missing"),
         ({"split": 2.0}, ValueError, "split is 2; it must be in"),
-        ({"hand_loads": (1, 2, 3)}, ValueError, "hand_loads has shape"),
-        ({"hand_loads": ((0, math.inf), (0, 0))}, ValueError, r"hand_loads\[0, 1\] is inf"),
+        ({"load": (1, 2, 3)}, ValueError, "load has shape"),
+        ({"load": ((0, math.inf), (0, 0))}, ValueError, r"load\[0, 1\] is inf"),
+        ({"load": (0, 2e6)}, ValueError, "loads above"),
         ({"body": "thesis"}, TypeError, "body must be"),
+        ({"body": UPRIGHT}, TypeError, r"takes the body first.*Migration"),
     ],
 )
 def test_bad_input(kwargs, error, message):
-    args = {"theta": UPRIGHT, **kwargs}
-    theta = args.pop("theta")
+    args = {"theta": UPRIGHT, "body": posture.thesis_body(), **kwargs}
+    body, theta = args.pop("body"), args.pop("theta")
     with pytest.raises(error, match=message):
-        posture.statics(theta, **args)
+        posture.statics(body, theta, **args)
+
+
+def test_one_load_spelling_for_statics_and_tasks():
+    q = dict(UPRIGHT, upper_arm_r=0.0, upper_arm_l=0.0)  # arms forward: the loads have a lever
+    task = posture.Task(1.0, ((10.0, -40.0), (0.0, -20.0)))
+    a = posture.statics(posture.thesis_body(), q, load=((10.0, -40.0), (0.0, -20.0)))
+    b = posture.statics(posture.thesis_body(), q, load=(task.load_r, task.load_l))
+    assert a.joint_moments == b.joint_moments
+    one = posture.statics(posture.thesis_body(), q, load=(0.0, -30.0))
+    both = posture.statics(posture.thesis_body(), q, load=((0.0, -30.0), (0.0, -30.0)))
+    assert one.joint_moments == both.joint_moments
+    assert one.joint_moments["shoulder_r"] != 0.0
 
 
 def test_tables_without_foot_geometry_need_one():
@@ -89,5 +103,5 @@ def test_tables_without_foot_geometry_need_one():
     # de Leva measures the trunk from SUPR (top) and the head from VERT: the worker's run upwards
     assert body.torso.com == pytest.approx(1 - 0.4486) and body.neck_head.com == pytest.approx(1 - 0.5976)
     assert posture.WorkerBody.from_anthropometry().torso.com == pytest.approx(0.38, abs=1e-9)
-    assert max(abs(m) for m in posture.statics(UPRIGHT, body=body).joint_moments.values()) < 1e-10
-    assert isinstance(manikin.posture.statics(UPRIGHT, body=body), posture.WorkerStatics)
+    assert max(abs(m) for m in posture.statics(body, UPRIGHT).joint_moments.values()) < 1e-10
+    assert isinstance(manikin.posture.statics(body, UPRIGHT), posture.WorkerStatics)

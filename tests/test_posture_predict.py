@@ -16,7 +16,7 @@ def body():
 
 def test_thesis_task_is_feasible_and_self_consistent(body):
     task = mp.Task(1.0, (0.0, -50.0))
-    r = mp.predict(task, body=body, starts=10)
+    r = mp.predict(body, task, starts=10)
     assert r.success, r.reason
     assert r.max_violation < 1e-6
     assert r.hand_r[1] == pytest.approx(1.0, abs=1e-6)
@@ -30,7 +30,7 @@ def test_thesis_task_is_feasible_and_self_consistent(body):
     balance = sum(r.heel_moment) + sum(r.ball_moment)
     assert r.objective == pytest.approx(sum(m * m for m in ten) + balance**2, rel=1e-9)
     # Scoring the answer again gives the same numbers.
-    e = mp.evaluate(task, {s: math.radians(a) for s, a in r.angles_deg.items()}, body=body)  # rad
+    e = mp.evaluate(body, task, {s: math.radians(a) for s, a in r.angles_deg.items()})  # rad
     assert e.objective == pytest.approx(r.objective, rel=1e-9)
     assert e.max_violation < 1e-6
     # Within the ranges of motion.
@@ -44,27 +44,27 @@ def test_thesis_task_is_feasible_and_self_consistent(body):
 
 def test_multistart_is_deterministic_and_thread_independent(body):
     tasks = mp.thesis.appendix_d_tasks()[:6]
-    a = mp.predict(tasks, body=body, starts=8, seed=5, threads=1)
-    b = mp.predict(tasks, body=body, starts=8, seed=5, threads=2)
+    a = mp.predict(body, tasks, starts=8, seed=5, threads=1)
+    b = mp.predict(body, tasks, starts=8, seed=5, threads=2)
     for ra, rb in zip(a, b):
         assert np.array_equal(ra.x, rb.x)
         assert ra.objective == rb.objective
-    c = mp.predict(tasks[0], body=body, starts=8, seed=6)
+    c = mp.predict(body, tasks[0], starts=8, seed=6)
     # Another seed draws other starts: the same best objective, by other paths (a tautology stood here).
     assert c.evaluations != a[0].evaluations
     assert c.objective == pytest.approx(a[0].objective, rel=1e-3)
-    w1 = mp.predict(tasks, body=body, warm_start=True, threads=1)
-    w2 = mp.predict(tasks, body=body, warm_start=True, threads=2)
+    w1 = mp.predict(body, tasks, warm_start=True, threads=1)
+    w2 = mp.predict(body, tasks, warm_start=True, threads=2)
     assert all(np.array_equal(p.x, q.x) for p, q in zip(w1, w2))
 
 
 def test_python_threads_give_the_serial_answers(body):
     tasks = mp.thesis.appendix_d_tasks()[:4]
-    serial = [mp.predict(t, body=body, starts=3).x for t in tasks]
+    serial = [mp.predict(body, t, starts=3).x for t in tasks]
     out = [None] * len(tasks)
 
     def run(i):
-        out[i] = mp.predict(tasks[i], body=body, starts=3).x
+        out[i] = mp.predict(body, tasks[i], starts=3).x
 
     threads = [threading.Thread(target=run, args=(i,)) for i in range(len(tasks))]
     for t in threads:
@@ -75,13 +75,13 @@ def test_python_threads_give_the_serial_answers(body):
 
 
 def test_infeasible_tasks_are_answers_with_reasons(body):
-    high = mp.predict(mp.Task(2.5), body=body)
+    high = mp.predict(body, mp.Task(2.5))
     assert not high.success and "out of reach" in high.reason
-    lifted = mp.predict(mp.Task(1.0, (0.0, 600.0)), body=body)
+    lifted = mp.predict(body, mp.Task(1.0, (0.0, 600.0)))
     assert not lifted.success and "lift" in lifted.reason
-    push = mp.predict(mp.Task(1.0, (900.0, 0.0)), body=body, starts=5)
+    push = mp.predict(body, mp.Task(1.0, (900.0, 0.0)), starts=5)
     assert not push.success and "tips over" in push.reason
-    far = mp.predict(mp.Task(1.0, hand_distance=2.5), body=body, starts=5)
+    far = mp.predict(body, mp.Task(1.0, hand_distance=2.5), starts=5)
     assert not far.success and far.reason
     for r in (high, lifted, push, far):
         assert all(math.isfinite(v) for v in r.joint_moments.values())
@@ -89,16 +89,16 @@ def test_infeasible_tasks_are_answers_with_reasons(body):
 
 def test_criteria_combine_and_change_the_answer(body):
     task = mp.Task(1.2, (20.0, -40.0))
-    default = mp.predict(task, body=body, starts=5)
-    same = mp.predict(task, body=body, starts=5, criteria=mp.SquaredMoments() + mp.Balance())
+    default = mp.predict(body, task, starts=5)
+    same = mp.predict(body, task, starts=5, criteria=mp.SquaredMoments() + mp.Balance())
     assert np.array_equal(default.x, same.x)
     crit = mp.SquaredMoments() + 0.0 * mp.Balance() + 200.0 * mp.TotalTorque()
     assert [type(t).__name__ for t in crit] == ["SquaredMoments", "Balance", "TotalTorque"]
-    other = mp.predict(task, body=body, starts=5, criteria=crit)
+    other = mp.predict(body, task, starts=5, criteria=crit)
     assert other.success and other.terms["total_torque"] > 0
     strength = {j: (100.0, 80.0) for j in mp.JOINTS}
     ps = mp.predict(
-        task, body=body, starts=5, criteria=mp.PercentStrength(strength) + 1e-6 * mp.SquaredMoments()
+        body, task, starts=5, criteria=mp.PercentStrength(strength) + 1e-6 * mp.SquaredMoments()
     )
     assert ps.success
     ratio = max(max(m / 100.0, -m / 80.0) for m in ps.joint_moments.values())
@@ -118,9 +118,9 @@ def test_python_terms_match_native_ones(body):
     def sq_grad(state):
         return 2 * (w * state.moments) @ state.moments_dx
 
-    native = mp.predict(task, body=body, criteria=mp.SquaredMoments() + mp.Balance())
-    py = mp.predict(task, body=body, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance())
-    fd = mp.predict(task, body=body, criteria=mp.PythonTerm(sq) + mp.Balance())
+    native = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.Balance())
+    py = mp.predict(body, task, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance())
+    fd = mp.predict(body, task, criteria=mp.PythonTerm(sq) + mp.Balance())
     assert py.objective == pytest.approx(native.objective, rel=1e-9)
     assert np.abs(py.theta - native.theta).max() < 1e-4  # same optimum; iterates differ by rounding
     assert fd.objective == pytest.approx(native.objective, rel=1e-5)
@@ -128,32 +128,30 @@ def test_python_terms_match_native_ones(body):
 
 def test_python_constraints_and_extra_variables(body):
     task = mp.Task(0.8, (0.0, -30.0))
-    free = mp.predict(task, body=body, starts=5)
+    free = mp.predict(body, task, starts=5)
     limit = free.angles_deg["torso"] + 5.0  # more upright than the free answer: the constraint is active
     upright = mp.PythonConstraint(lambda s: [math.radians(limit) - s.theta[4]], name="torso_upright")
-    r = mp.predict(task, body=body, starts=5, constraints=mp.Constraints(extra=(upright,)))
+    r = mp.predict(body, task, starts=5, constraints=mp.Constraints(extra=(upright,)))
     assert r.success and r.angles_deg["torso"] >= limit - 1e-4
     # An extra variable pulled to 0.3 by a Python term, kept in [0, 1].
     extra = mp.ExtraVariable("z", 0.0, 1.0, 0.9)
     term = 1e4 * mp.PythonTerm(lambda s: (s.extra["z"] - 0.3) ** 2, name="pull")  # N²·m² scale
-    r2 = mp.predict(task, body=body, criteria=mp.thesis_criteria() + term, extra_variables=(extra,))
+    r2 = mp.predict(body, task, criteria=mp.thesis_criteria() + term, extra_variables=(extra,))
     assert r2.extra["z"] == pytest.approx(0.3, abs=1e-4)
 
 
 def test_optimised_split_is_no_worse(body):
     task = mp.Task(1.0, (30.0, -30.0))
-    fixed = mp.predict(task, body=body, starts=10)
+    fixed = mp.predict(body, task, starts=10)
     free = mp.predict(
-        task,
-        body=body,
+        body, task,
         starts=10,
         optimize_split=True,
         criteria=mp.SquaredMoments(weights={"hip_r": 1.0, "hip_l": 1.0, "lumbar": 0.0}) + mp.Balance(),
     )
     assert 0.0 <= free.split <= 1.0
     fixed_same = mp.predict(
-        task,
-        body=body,
+        body, task,
         starts=10,
         criteria=mp.SquaredMoments(weights={"hip_r": 1.0, "hip_l": 1.0, "lumbar": 0.0}) + mp.Balance(),
     )
@@ -180,23 +178,25 @@ def test_thesis_angle_conversion_round_trips():
         (lambda: mp.Task(1.0, (float("inf"), 0.0)), "load"),
         (lambda: mp.Task(1.0, (1e9, 0.0)), "load"),
         (lambda: mp.Task(1.0, left_hand=(0.0, -1.0)), "left_hand"),
-        (lambda: mp.predict([]), "empty"),
-        (lambda: mp.predict(mp.Task(1.0), starts=0), "starts"),
-        (lambda: mp.predict(mp.Task(1.0), algorithm="newton"), "algorithm"),
-        (lambda: mp.predict(mp.Task(1.0), criteria=mp.PercentStrength()), "strength"),
-        (lambda: mp.predict(mp.Task(1.0), criteria=mp.SquaredMoments(weights={"wrist": 1.0})), "wrist"),
-        (lambda: mp.predict(mp.Task(1.0), criteria=-1.0 * mp.Balance()), "weight"),
-        (lambda: mp.predict(mp.Task(1.0), split=1.5), "split"),
+        (lambda: mp.predict(mp.thesis_body(), []), "empty"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), starts=0), "starts"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), algorithm="newton"), "algorithm"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PercentStrength()), "strength"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.SquaredMoments(weights={"wrist": 1.0})), "wrist"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=-1.0 * mp.Balance()), "weight"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), split=1.5), "split"),
         (
-            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(stability_margin=-0.1)),
+            lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(stability_margin=-0.1)),
             "stability_margin",
         ),
         (
-            lambda: mp.predict(mp.Task(1.0), constraints=mp.Constraints(ranges_deg={"elbow_r": (10.0, 0.0)})),
+            lambda: mp.predict(
+                mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(ranges_deg={"elbow_r": (10.0, 0.0)})
+            ),
             "elbow_r",
         ),
-        (lambda: mp.predict(mp.Task(1.0), initial={"tail": 3.0}), "tail"),
-        (lambda: mp.predict(mp.Task(1.0), closure_steps=-1), "closure_steps"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), initial={"tail": 3.0}), "tail"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=-1), "closure_steps"),
     ],
 )
 def test_bad_input_raises_naming_the_argument(call, message):
@@ -205,14 +205,28 @@ def test_bad_input_raises_naming_the_argument(call, message):
 
 
 def test_wrong_types_raise_type_error():
+    with pytest.raises(TypeError, match="tasks\\[0\\] is str"):
+        mp.predict(mp.thesis_body(), "1.0 m")
+    with pytest.raises(TypeError, match="body must be a manikin.posture.WorkerBody, not str"):
+        mp.predict("thesis", mp.Task(1.0))
     with pytest.raises(TypeError):
-        mp.predict("1.0 m")
+        mp.predict(mp.thesis_body(), mp.Task(1.0), starts=2.5)
     with pytest.raises(TypeError):
-        mp.predict(mp.Task(1.0), body="thesis")
-    with pytest.raises(TypeError):
-        mp.predict(mp.Task(1.0), starts=2.5)
-    with pytest.raises(TypeError):
-        mp.predict(mp.Task(1.0), closure_steps=1.5)
+        mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=1.5)
+
+
+def test_the_body_comes_first_and_old_calls_say_how_to_migrate():
+    task = mp.Task(1.0, (0.0, -50.0))
+    for call in (lambda: mp.predict(task, [task]), lambda: mp.predict([task, task], task),
+                 lambda: mp.evaluate(task, task, np.zeros(10))):
+        with pytest.raises(TypeError, match=r"takes the body first.*thesis_body\(\)"):
+            call()
+    with pytest.raises(TypeError):  # the keyword is gone: Python names the clash
+        mp.predict(task, body=mp.thesis_body())
+    assert mp.thesis_body() is mp.thesis_body()  # built once: its native model is cached on it
+    a = mp.predict(mp.thesis_body(), task)
+    b = mp.predict(mp.WorkerBody.from_anthropometry(), task)
+    assert np.array_equal(a.x, b.x)
 
 
 def test_errors_in_python_terms_propagate():
@@ -220,15 +234,15 @@ def test_errors_in_python_terms_propagate():
         raise RuntimeError("boom")
 
     with pytest.raises(RuntimeError, match="boom"):
-        mp.predict(mp.Task(1.0), criteria=mp.PythonTerm(broken, gradient=lambda s: np.zeros(10)))
+        mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(broken, gradient=lambda s: np.zeros(10)))
     with pytest.raises(ValueError, match="returned"):
         mp.predict(
-            mp.Task(1.0), criteria=mp.PythonTerm(lambda s: float("nan"), gradient=lambda s: np.zeros(10))
+            mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(lambda s: float("nan"), gradient=lambda s: np.zeros(10))
         )
 
 
 def test_feet_and_scaled_foot(body):
-    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), body=body, starts=5)
+    r = mp.predict(body, mp.Task(1.0, (0.0, -50.0)), starts=5)
     f = body.foot
     right, left = r.feet["right"], r.feet["left"]
     assert right[1] == pytest.approx([0.0, -f["sole_y"]])  # the right ankle at x = 0
@@ -253,8 +267,8 @@ def test_postures_grid_plot(body):
     matplotlib.use("Agg")
     from manikin.plot import postures
 
-    rs = mp.predict([mp.Task(1.0, (0.0, -50.0)), mp.Task(0.5, (0.0, -50.0))], body=body, starts=3)
-    fig = postures(rs, reference=[None, mp.statics(rs[0].theta, body=body)], cols=2)
+    rs = mp.predict(body, [mp.Task(1.0, (0.0, -50.0)), mp.Task(0.5, (0.0, -50.0))], starts=3)
+    fig = postures(rs, reference=[None, mp.statics(body, rs[0].theta)], cols=2)
     assert len(fig.axes) == 2
     with pytest.raises(ValueError, match="reference"):
         postures(rs, reference=[None])
@@ -267,14 +281,14 @@ def test_solver_reductions_change_the_work_not_the_answer(body):
     # Gauss-Newton steps onto the closures; switched off, NLopt sees the whole problem (10 variables).
     # Both reach the same posture (within 1e-3 rad) and objective on these tasks.
     for task in (mp.Task(1.5, (-50.0, 0.0)), mp.Task(1.0, (-50.0, 0.0)), mp.Task(0.5, (0.0, -50.0))):
-        on = mp.predict(task, body=body, starts=20)
-        off = mp.predict(task, body=body, starts=20, tie_arms=False, defer_ranges=False, closure_steps=0)
+        on = mp.predict(body, task, starts=20)
+        off = mp.predict(body, task, starts=20, tie_arms=False, defer_ranges=False, closure_steps=0)
         assert on.success and off.success, (on.reason, off.reason)
         assert (on.solver_variables, off.solver_variables) == (8, 10)
         assert on.objective == pytest.approx(off.objective, rel=1e-6)
         assert np.max(np.abs(on.theta - off.theta)) < 1e-3
         assert on.angles_deg["upper_arm_l"] == on.angles_deg["upper_arm_r"]
-    apart = mp.predict(mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)), body=body)
+    apart = mp.predict(body, mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)))
     assert apart.success and apart.solver_variables == 10
     assert apart.hand_l - apart.hand_r == pytest.approx([0.0, 0.1], abs=1e-6)
 
@@ -289,7 +303,7 @@ def test_python_terms_on_native_threads_do_not_crash():
     extra = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="torso_cap")
     for threads in (2, 3, 4):
         for _ in range(4):
-            rs = mp.predict(tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
+            rs = mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
                             constraints=mp.Constraints(extra=(extra,)), max_evaluations=30)
             assert len(rs) == len(tasks)
             assert all(not r.success and "out of reach" in r.reason for r in rs[1::2])
@@ -300,7 +314,7 @@ def test_errors_raised_in_python_terms_on_threads_propagate():
         raise RuntimeError("term failed on purpose")
 
     with pytest.raises(RuntimeError, match="on purpose"):
-        mp.predict([mp.Task(1.0, (0.0, -50.0))] * 8, criteria=mp.criteria.thesis_criteria()
+        mp.predict(mp.thesis_body(), [mp.Task(1.0, (0.0, -50.0))] * 8, criteria=mp.criteria.thesis_criteria()
                    + mp.criteria.PythonTerm(fn=bad), threads=2)
 
 
@@ -316,24 +330,24 @@ def test_errors_raised_in_python_terms_on_threads_propagate():
 def test_python_term_gradients_are_checked(gradient, message):
     criteria = mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lambda s: 0.0, gradient=gradient)
     with pytest.raises(ValueError, match=message):
-        mp.predict(mp.Task(1.0, (0.0, -50.0)), criteria=criteria)
+        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), criteria=criteria)
 
 
 def test_python_constraint_jacobians_are_checked():
     c = mp.PythonConstraint(fn=lambda s: [0.0], jacobian=lambda s: np.zeros((2, 10)), name="c")
     with pytest.raises(ValueError, match=r"'c' jacobian has shape \(2, 10\); expected \(1, 10\)"):
-        mp.predict(mp.Task(1.0, (0.0, -50.0)), constraints=mp.Constraints(extra=(c,)))
+        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), constraints=mp.Constraints(extra=(c,)))
 
 
 def test_a_tiny_max_time_still_gives_an_answer_and_says_so():
     # It used to read solves[best] from an empty list (undefined behaviour). The first start always runs
     # (within a 1 ms grace); the others are skipped, and the result says so.
-    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=5)
+    r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=5)
     assert r.starts == 1 and r.time_limited
     assert "time limit" in r.reason and "1 of 5 starts" in r.reason and np.isfinite(r.x).all()
     assert r.to_dataframe()["time_limited"].iloc[0]
-    assert np.isfinite(mp.predict(mp.Task(1.0, (0.0, -50.0)), max_time=1e-300).x).all()
-    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
+    assert np.isfinite(mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), max_time=1e-300).x).all()
+    r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
     assert not r.time_limited and r.reason == ""
 
 
@@ -347,7 +361,7 @@ def test_max_time_holds_with_a_slow_python_term():
         return 0.0
 
     t0 = time.perf_counter()
-    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), criteria=mp.criteria.thesis_criteria()
+    r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), criteria=mp.criteria.thesis_criteria()
                    + mp.criteria.PythonTerm(fn=slow), max_time=1.0, starts=3)
     elapsed = time.perf_counter() - t0
     assert r.time_limited and "time limit" in r.reason
@@ -376,7 +390,7 @@ def test_max_time_holds_with_a_slow_python_term():
 )
 def test_counts_and_extremes_are_bounded(kwargs, error, message):
     with pytest.raises(error, match=message):
-        mp.predict(mp.Task(1.0, (0.0, -50.0)), **kwargs)
+        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), **kwargs)
 
 
 def test_foot_geometry_is_checked_when_the_body_is_made():
@@ -404,7 +418,7 @@ def test_ctrl_c_interrupts_a_long_native_call(tmp_path):
         "print('start', flush=True)\n"
         "t = time.perf_counter()\n"
         "try:\n"
-        "    mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=1000000, max_time=600)\n"
+        "    mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=1000000, max_time=600)\n"
         "except KeyboardInterrupt:\n"
         "    print('interrupted after', time.perf_counter() - t, flush=True)\n"
     )
@@ -422,20 +436,20 @@ def test_a_sum_of_terms_is_the_sum_of_their_values(body):
     """TotalTorque and PercentStrength each keep their own smoothing: in a sum, each term has the value it
     has alone (both wrote one native field, so the total torque was smoothed with the strength's δ)."""
     task = mp.Task(1.0, (0.0, -50.0))
-    x = mp.predict(task, body=body).angles_deg
+    x = mp.predict(body, task).angles_deg
     strength = {j: 100.0 for j in mp.JOINTS}
     torque = mp.criteria.TotalTorque(smoothing=5.0)
     percent = mp.criteria.PercentStrength(strength=strength, smoothing=0.1)
-    alone = {**mp.evaluate(task, x, body=body, criteria=torque).terms}
-    alone["strength"] = mp.evaluate(task, x, body=body, criteria=percent).terms["strength"]
-    both = mp.evaluate(task, x, body=body, criteria=torque + percent)
+    alone = {**mp.evaluate(body, task, x, criteria=torque).terms}
+    alone["strength"] = mp.evaluate(body, task, x, criteria=percent).terms["strength"]
+    both = mp.evaluate(body, task, x, criteria=torque + percent)
     assert both.terms["total_torque"] == pytest.approx(alone["total_torque"], rel=1e-12)
     assert both.terms["strength"] == pytest.approx(alone["strength"], rel=1e-12)
     assert both.objective == pytest.approx(alone["total_torque"] + alone["strength"], rel=1e-12)
 
 
 def test_results_table_lays_out_the_native_fields_by_group():
-    r = mp.predict(mp.Task(1.0, (0.0, -50.0)), starts=2, seed=1)
+    r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=2, seed=1)
     angles = mp.results_table([r], ("angles",))
     assert "torso_deg" in angles and "elbow_r_joint_deg" in angles and "ankle_r_moment" not in angles
     assert angles["torso_deg"][0] == pytest.approx(r.angles_deg["torso"], abs=1e-12)
@@ -450,3 +464,24 @@ def test_results_table_lays_out_the_native_fields_by_group():
     with pytest.raises(AttributeError, match="immutable"):
         r.objective = 0.0
     assert not r.theta.flags.writeable
+
+
+@pytest.mark.parametrize(
+    "call",
+    [
+        lambda b, t: mp.predict(b, t, warm_start="yes"),
+        lambda b, t: mp.predict(b, t, project_starts=1),
+        lambda b, t: mp.predict(b, t, optimize_split="no"),
+        lambda b, t: mp.predict(b, t, algorithm=1),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(stability="x")),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(ranges_deg="x")),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(extra=1)),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(extra=(mp.PythonConstraint(lambda s: [0], size="2"),))),
+        lambda b, t: mp.predict(b, t, extra_variables=(mp.ExtraVariable("z", lower="x"),)),
+        lambda b, t: mp.predict(b, t, criteria=mp.PercentStrength(strength="x")),
+    ],
+)
+def test_wrong_types_of_options_are_type_errors_naming_them(call):
+    with pytest.raises(TypeError, match=r"warm_start|project_starts|optimize_split|algorithm|stability|ranges_deg|"
+                                        r"extra|size|lower|strength"):
+        call(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)))

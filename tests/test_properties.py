@@ -236,7 +236,7 @@ def test_segment_contribution_family(chain, data):
 def test_filter_family(x, dt, cutoff, order):
     names = ["x", "dt", "cutoff_hz", "order", "signal", "computed", "sample rate", "derivative"]
     check(lambda: manikin.lowpass(x, dt, cutoff, order=order), names)
-    check(lambda: manikin.derivative(x, dt, order % 3), names)
+    check(lambda: manikin.derivative(x, dt, order=order % 3), names)
 
 
 # ---- physical invariants -------------------------------------------------------------------------------------
@@ -280,7 +280,7 @@ def test_posture_evaluate_family(height, load, hand_distance, left_hand, x):
 
     def call():
         task = manikin.posture.Task(height, load, hand_distance=hand_distance, left_hand=left_hand)
-        e = manikin.posture.evaluate(task, x, body=POSTURE_BODY)
+        e = manikin.posture.evaluate(POSTURE_BODY, task, x)
         return [e.objective, e.max_violation, list(e.terms.values()), list(e.equalities.values())]
 
     check(call, POSTURE_NAMES)
@@ -300,7 +300,7 @@ def test_posture_predict_family(height, load, hand_distance, starts, seed, split
 
     def call():
         task = manikin.posture.Task(height, load, hand_distance=hand_distance)
-        r = manikin.posture.predict(task, body=POSTURE_BODY, starts=starts, seed=seed, split=split,
+        r = manikin.posture.predict(POSTURE_BODY, task, starts=starts, seed=seed, split=split,
                                     max_evaluations=300)
         return r
 
@@ -419,7 +419,8 @@ def test_eight_threads_give_the_serial_results():
         c = manikin.segment_contribution(leg, q[:50], w[:50], a[:50])
         f = manikin.lowpass(q, 0.01, 6.0)
         s = manikin.anthropometry.segments("deleva_female", mass=60 + q[0, 0], stature=1.7)
-        p = manikin.posture.predict(manikin.posture.Task(0.8 + 0.1 * abs(q[0, 1]), (0.0, -40.0)), starts=3, seed=5)
+        task = manikin.posture.Task(0.8 + 0.1 * abs(q[0, 1]), (0.0, -40.0))
+        p = manikin.posture.predict(manikin.posture.thesis_body(), task, starts=3, seed=5)
         h = manikin.reach.predict(REACH_BODY, (0.3, 0.5 + 0.05 * abs(q[0, 2]), 0.3))
         return (r.force, r.moment, r.terms["coriolis"], k.com_acceleration, c.moment, f, s["thigh"].length, p.theta,
                 h.theta)
@@ -449,7 +450,8 @@ def test_results_are_bit_for_bit_reproducible_across_processes(tmp_path):
         "pop = ms.Population(n=4, distributions={'male': {'stature': (1.75, 0.07), 'mass': (78.0, 11.0),\n"
         "    'correlation': 0.5}, 'female': {'stature': (1.63, 0.06), 'mass': (64.0, 10.0)}})\n"
         "print([(s.stature.hex(), s.mass.hex()) for s in pop.draw(2026)])\n"
-        "p = manikin.posture.predict(manikin.posture.Task(1.1, (20.0, -40.0)), starts=30, seed=9)\n"
+        "mp = manikin.posture\n"
+        "p = mp.predict(mp.thesis_body(), mp.Task(1.1, (20.0, -40.0)), starts=30, seed=9)\n"
         "print(p.theta.tobytes().hex(), p.n_local_optima, p.n_starts_at_best)\n"
     )
     outs = {
@@ -487,7 +489,7 @@ def test_posture_counts_and_extremes_family(name, value, real, real_value):
     kwargs = {name: value, real: real_value}
     kwargs.setdefault("max_time", 0.05)
     t0 = time.perf_counter()
-    r = check(lambda: manikin.posture.predict(manikin.posture.Task(1.0, (0.0, -40.0)), body=POSTURE_BODY,
+    r = check(lambda: manikin.posture.predict(POSTURE_BODY, manikin.posture.Task(1.0, (0.0, -40.0)),
                                               **kwargs),
               [name, real, "max_time", "objective"])
     if r is not None:
@@ -565,7 +567,7 @@ def test_posture_python_terms_on_threads_family(threads, heights, term, gradient
     # copied and destroyed by the workers at a high rate, which is what used to break reference counts.
     tasks = [manikin.posture.Task(h, (0.0, -40.0)) for h in heights] * 150
     try:
-        rs = check(lambda: manikin.posture.predict(tasks, body=POSTURE_BODY, criteria=criteria, threads=threads,
+        rs = check(lambda: manikin.posture.predict(POSTURE_BODY, tasks, criteria=criteria, threads=threads,
                                                    max_evaluations=budget),
                    ["PythonTerm 'term'", "PythonTerm 'term' gradient", "PythonTerm 'term' value", "objective"])
     except RuntimeError as exc:
@@ -590,7 +592,7 @@ def test_max_time_with_slow_terms_family(max_time, sleep, gradient, starts):
 
     term = manikin.posture.criteria.PythonTerm(fn=slow, gradient=(lambda s: np.zeros(s.x.size)) if gradient else None)
     t0 = time.perf_counter()
-    r = manikin.posture.predict(manikin.posture.Task(1.0, (0.0, -40.0)), body=POSTURE_BODY, starts=starts,
+    r = manikin.posture.predict(POSTURE_BODY, manikin.posture.Task(1.0, (0.0, -40.0)), starts=starts,
                                 criteria=manikin.posture.criteria.thesis_criteria() + term, max_time=max_time)
     elapsed = time.perf_counter() - t0
     assert elapsed <= max_time + 4 * sleep + 0.3, (elapsed, max_time, sleep)

@@ -270,6 +270,6 @@ def test_trunk_comparison_refuses_empty_and_bad_bodies(body):
     import dataclasses
 
     with pytest.raises(ValueError, match="empty"):
-        reach.trunk_comparison(body, [])
+        reach.trunk_comparison(body, flexion_deg=[])
     with pytest.raises(ValueError, match="pelvis is nan"):
-        reach.trunk_comparison(dataclasses.replace(body, pelvis=float("nan")), 10.0)
+        reach.trunk_comparison(dataclasses.replace(body, pelvis=float("nan")), flexion_deg=10.0)

@@ -105,7 +105,7 @@ def test_local_run_rows_and_determinism(posture_study):
     body = mp.WorkerBody.from_anthropometry(row["table"], mass=row["mass"], stature=row["stature"], foot="scaled")
     task = mp.Task(row["hand_height"], (row["load"] * np.cos(np.radians(row["load_direction_deg"])),
                                         row["load"] * np.sin(np.radians(row["load_direction_deg"]))))
-    single = mp.predict(task, body=body, starts=2, seed=posture_study.seed).to_dataframe().iloc[0]
+    single = mp.predict(body, task, starts=2, seed=posture_study.seed).to_dataframe().iloc[0]
     axes = {"subject", "sex", "stature", "mass", "table", "task", "hand_height", "load", "load_direction_deg"}
     result_columns = [c for c in df.columns if c not in axes]
     assert set(result_columns) <= set(single.index), set(result_columns) - set(single.index)
@@ -204,6 +204,41 @@ def test_reach_study(tmp_path):
     assert (df["hand_tip_x"] < 0).all()  # the left hand, mirrored
     np.testing.assert_allclose(df[["hand_tip_x", "hand_tip_y", "hand_tip_z"]].to_numpy(),
                                df[["target_x", "target_y", "target_z"]].to_numpy(), atol=1e-3)
+    # One name per quantity: every per-step result column is a column of ReachResult.to_dataframe(), with
+    # the last step's value; the per-reach columns are the result's attributes.
+    import manikin.reach as mr
+
+    row = df.iloc[-1]
+    body = mr.ReachBody.from_anthropometry(row["table"], stature=row["stature"])
+    single = mr.predict(body, (row["target_x"], row["target_y"], row["target_z"]), hand="left")
+    last = single.to_dataframe().iloc[-1]
+    axes = {"subject", "sex", "stature", "mass", "table", "task", "distance_arm", "height", "azimuth_deg"}
+    per_reach = {"success", "reason", "final_error", "target_x", "target_y", "target_z", "iterations"}
+    result_columns = [c for c in df.columns if c not in axes]
+    assert set(result_columns) - per_reach <= set(last.index), set(result_columns) - per_reach - set(last.index)
+    for c in set(result_columns) - per_reach:
+        assert row[c] == pytest.approx(last[c], abs=1e-9), c
+    assert "trunk_share" in df and "residual_eq7_deg" in df and "hand_error" not in df  # "path" is not a default
+
+
+def test_reach_tables_come_from_the_native_field_list():
+    import manikin._core as core
+    import manikin.reach as mr
+
+    r = mr.predict(mr.ReachBody.from_anthropometry(), (0.25, 0.6, 0.3))
+    df = r.to_dataframe()
+    per_step = {"per_dof", "per_point", "per_step", "step_angle", "per_trunk_equation"}
+    for name, layout, group, _doc in core.ReachResult.fields:
+        assert group in mr.GROUPS
+        if layout not in per_step:
+            assert not any(c.startswith(name) for c in df.columns), name  # per reach: not a per-step column
+        elif layout == "per_step":
+            np.testing.assert_array_equal(df[name].to_numpy(), getattr(r, name))
+        elif layout == "step_angle":
+            np.testing.assert_allclose(df[f"{name}_deg"].to_numpy(), np.degrees(getattr(r._native, name)))
+    assert len(df.columns) == 1 + 10 + 3 * len(mr.POINTS) + 2 + 1 + 4 + 2  # step, dofs, points, trunk, path
+    row = mr._columns(r, mr.GROUPS, last=True)
+    assert row["solve_time_s"] == r.solve_time_s and row["target_y"] == pytest.approx(0.6)
 
 
 @pytest.mark.parametrize(
@@ -480,3 +515,16 @@ def test_a_manifest_without_results_does_not_hold_the_directory(tmp_path):
     with pytest.raises(ms.OutputError, match="another study"):
         ms.run(other, output=out, progress=False)
     pd.testing.assert_frame_equal(ms.run(study, output=out, progress=False), full, check_exact=True)
+
+
+def test_wrong_types_in_a_study_are_type_errors_and_config_errors():
+    pop = ms.Population(subjects=(ms.Subject("a", "male", 1.8, 80.0, "deleva_male"),))
+    for make in (lambda: ms.Study(1, {"hand_height": [1.0]}, pop),
+                 lambda: ms.Study("posture", "hand_height", pop),
+                 lambda: ms.Study("posture", {"hand_height": [1.0]}, pop, options="fast"),
+                 lambda: ms.Study("posture", {"hand_height": [1.0]}, pop, chunk_size="64")):
+        with pytest.raises(ms.ConfigTypeError) as info:
+            make()
+        assert isinstance(info.value, TypeError) and isinstance(info.value, ms.ConfigError)
+    with pytest.raises(TypeError, match="threads"):
+        ms.run(ms.Study("posture", {"hand_height": [1.0]}, pop), threads="2")

@@ -291,7 +291,7 @@ def published_x(case, task, program):
 
 def violation(x, case, task, program):
     """Max violation of the literal program at x (m, rad; N·m for tipping)."""
-    return mp.evaluate(task, x, **program.options()).max_violation
+    return mp.evaluate(mp.thesis_body(), task, x, **program.options()).max_violation
 
 
 def main(argv=None):
@@ -320,11 +320,10 @@ def main(argv=None):
         f_pub = float(literal(x_pub, case)[0])
         v_pub = violation(x_pub, case, tasks[n], program)
         init = mp.predict(
-            tasks[n], body=body, starts=1, max_evaluations=args.max_evaluations, **program.options()
+            body, tasks[n], starts=1, max_evaluations=args.max_evaluations, **program.options()
         )
         best = mp.predict(
-            tasks[n],
-            body=body,
+            body, tasks[n],
             starts=args.starts,
             seed=args.seed,
             max_evaluations=args.max_evaluations,
@@ -347,8 +346,8 @@ def main(argv=None):
             )
         )
         # The corrected model: the engine's own statics and constraints, the same task.
-        corr = mp.predict(tasks[n], body=body, starts=args.starts, seed=args.seed)
-        s_pub = mp.evaluate(tasks[n], x_pub[:10], body=body)
+        corr = mp.predict(body, tasks[n], starts=args.starts, seed=args.seed)
+        s_pub = mp.evaluate(body, tasks[n], x_pub[:10])
         angles = mp.thesis.to_thesis_angles(corr.theta)
         rows.append(
             dict(
@@ -365,7 +364,7 @@ def main(argv=None):
             )
         )
         corrected.append(corr)
-        published.append(mp.statics(x_pub[:10], body=body))
+        published.append(mp.statics(body, x_pub[:10]))
         print(
             f"case {n:2d}: literal published {f_pub:10.2f} (viol {v_pub:.1e})  best {pick.objective:10.2f}   "
             f"corrected published {s_pub.objective:10.1f}  best {corr.objective:8.1f} "

@@ -7,6 +7,21 @@ namespace manikin::python {
 
 using namespace manikin::reach;
 
+namespace {
+const char* reach_layout_name(ReachFieldLayout layout) {
+  switch (layout) {
+    case ReachFieldLayout::value: return "value";
+    case ReachFieldLayout::vector3: return "vector3";
+    case ReachFieldLayout::per_dof: return "per_dof";
+    case ReachFieldLayout::per_point: return "per_point";
+    case ReachFieldLayout::per_step: return "per_step";
+    case ReachFieldLayout::step_angle: return "step_angle";
+    case ReachFieldLayout::per_trunk_equation: return "per_trunk_equation";
+  }
+  return "value";
+}
+}  // namespace
+
 void bind_reach(py::module_& m) {
   m.attr("reach_joint_names") = std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
   m.attr("reach_point_names") = std::vector<std::string>(reach_point_names().begin(), reach_point_names().end());
@@ -76,14 +91,14 @@ void bind_reach(py::module_& m) {
   // list (arrays as read-only views that keep the result alive).
   py::class_<ReachResult> result(m, "ReachResult", "The native answer for one reach (manikin.reach.ReachResult wraps it).");
   py::list fields;
-  for_each_reach_result_field([&](const char* name, auto member, const char* doc) {
+  for_each_reach_result_field([&](const char* name, auto member, ReachFieldLayout layout, const char* group, const char* doc) {
     using T = std::decay_t<decltype(std::declval<ReachResult>().*member)>;
     if constexpr (is_eigen<T>)
       result.def_property_readonly(
           name, [member](py::object self) { return readonly_view(self.cast<const ReachResult&>().*member, self); }, doc);
     else
       result.def_readonly(name, member, doc);
-    fields.append(py::make_tuple(name, doc));
+    fields.append(py::make_tuple(name, reach_layout_name(layout), group, doc));
   });
   result.attr("fields") = py::tuple(fields);
   m.def(

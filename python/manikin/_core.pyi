@@ -928,7 +928,7 @@ class ReachResult:
     """
     The native answer for one reach (manikin.reach.ReachResult wraps it).
     """
-    fields: typing.ClassVar[tuple] = (('success', 'the hand tip reached the target (within reach_tolerance)'), ('reason', 'why not (out of reach: the distance left); empty on success'), ('target', '(3,) the target, m, hip frame (X right, Y forward, Z up)'), ('theta', '(steps + 1, 10) joint angles, rad, the start posture first'), ('points', '(steps + 1, 21) x, y, z of each point (reach_point_names), m'), ('hand_error', "(steps + 1,) the hand tip's distance from its path point, m"), ('trunk_residuals', '(steps + 1, 4) residuals of eqs (7)-(10), rad'), ('cost', '(steps + 1,) the joint-range cost'), ('trunk_flexion', "(steps + 1,) the hip-sternum line's flexion, rad"), ('trunk_bending', "(steps + 1,) the hip-sternum line's lateral bending, rad"), ('final_error', "the hand tip's distance from the target, m"), ('iterations', 'inner corrections over all steps'), ('solve_time_s', 'wall time of the native reach, s'))
+    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'the hand tip reached the target (within reach_tolerance)'), ('reason', 'value', 'result', 'why not (out of reach: the distance left); empty on success'), ('final_error', 'value', 'result', "the hand tip's distance from the target, m"), ('target', 'vector3', 'result', '(3,) the target, m, hip frame (X right, Y forward, Z up)'), ('theta', 'per_dof', 'angles', '(steps + 1, 10) joint angles, rad, the start posture first'), ('points', 'per_point', 'points', '(steps + 1, 21) x, y, z of each point (reach_point_names), m'), ('trunk_flexion', 'step_angle', 'trunk', "(steps + 1,) the hip-sternum line's flexion, rad"), ('trunk_bending', 'step_angle', 'trunk', "(steps + 1,) the hip-sternum line's lateral bending, rad"), ('trunk_residuals', 'per_trunk_equation', 'trunk', '(steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad'), ('hand_error', 'per_step', 'path', "(steps + 1,) the hand tip's distance from its path point, m"), ('cost', 'per_step', 'path', '(steps + 1,) the joint-range cost'), ('iterations', 'value', 'solver', 'inner corrections over all steps'), ('solve_time_s', 'value', 'timing', 'wall time of the native reach, s'))
     @property
     def cost(self) -> numpy.ndarray:
         """
@@ -992,7 +992,7 @@ class ReachResult:
     @property
     def trunk_residuals(self) -> numpy.ndarray:
         """
-        (steps + 1, 4) residuals of eqs (7)-(10), rad
+        (steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad
         """
 def butterworth_lowpass(order: typing.SupportsInt | typing.SupportsIndex, cutoff_hz: typing.SupportsFloat | typing.SupportsIndex, sample_rate_hz: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     ...

@@ -86,3 +86,28 @@ def frames_like(value, name: str, reference: np.ndarray, batched: bool, referenc
             f"{name} has shape {np.shape(value)}; expected the shape of theta, {np.shape(reference_input)}"
         )
     return array
+
+
+def flag(value, name: str) -> bool:
+    """``value`` as a bool; TypeError unless it is one (``"no"`` or 2 is not a switch)."""
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    raise TypeError(f"{name} must be True or False, not {type(value).__name__} ({value!r})")
+
+
+def choice(value, name: str, options) -> str:
+    """``value`` as one of the strings ``options``: TypeError unless a string, ValueError naming the options."""
+    if not isinstance(value, str):
+        raise TypeError(f"{name} must be a string, one of {list(options)}, not {type(value).__name__} ({value!r})")
+    if value not in options:
+        raise ValueError(f"{name} is {value!r}; expected one of {list(options)}")
+    return value
+
+
+def mapping(value, name: str, what: str = "name to value"):
+    """``value`` when it is a mapping (or None), else a TypeError naming the argument."""
+    from collections.abc import Mapping
+
+    if value is None or isinstance(value, Mapping):
+        return value
+    raise TypeError(f"{name} must be a mapping of {what}, not {type(value).__name__}")

@@ -94,7 +94,7 @@ def _demo(args) -> int:
         f"directions), table {table}, {body.total_mass:.1f} kg, {args.starts} starts per task"
     )
     results = [
-        mp.predict(t, body=body, starts=args.starts, seed=args.seed)
+        mp.predict(body, t, starts=args.starts, seed=args.seed)
         for t in tqdm(tasks, desc="predicting", unit="task")
     ]
     header = (

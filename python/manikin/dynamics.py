@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 
 from . import _core
-from ._validation import check_finite, float_array, frames, frames_like, real_number
+from ._validation import check_finite, choice, float_array, frames, frames_like, real_number
 from .kinematics import PlanarChain, PlanarTree
 from .signal import derivative, lowpass  # the markers' smoothing and differentiation
 
@@ -160,8 +160,7 @@ def inverse_dynamics(
         method: ``"absolute"`` (Park's absolute-motion method) or ``"relative"`` (the same totals, with the
             force of each joint split into Park's named terms in ``result.terms``).
     """
-    if method not in ("absolute", "relative"):
-        raise ValueError(f"method is {method!r}; it must be 'absolute' or 'relative'")
+    choice(method, "method", ("absolute", "relative"))
     if not isinstance(tree, PlanarTree):
         raise TypeError(f"tree must be a manikin.PlanarTree, not {type(tree).__name__}")
     n = len(tree)
@@ -345,8 +344,8 @@ def inverse_dynamics_from_markers(
     if cutoff_hz is not None:
         p = lowpass(p, dt, cutoff_hz, order=order)
     theta, lengths = _core.chain_from_joints(np.ascontiguousarray(p.reshape(t, -1)))
-    omega, alpha = derivative(theta, dt, 1), derivative(theta, dt, 2)
-    base_acc = derivative(p[:, 0, :], dt, 2)
+    omega, alpha = derivative(theta, dt, order=1), derivative(theta, dt, order=2)
+    base_acc = derivative(p[:, 0, :], dt, order=2)
 
     def per_segment(value, name):
         arr = float_array(value, name)

@@ -21,10 +21,11 @@ from typing import Optional
 import numpy as np
 
 from . import _core, anthropometry
-from ._validation import check_finite, float_array, integer, real_number
+from ._validation import check_finite, choice, flag, float_array, integer, mapping, real_number
 
 __all__ = [
     "DOFS",
+    "GROUPS",
     "POINTS",
     "ReachBody",
     "ReachResult",
@@ -119,8 +120,7 @@ class ReachBody:
 
     def _native(self, trunk="two-segment"):
         """The native model for ``trunk``, built once per trunk (the body is frozen; the reaches only read it)."""
-        if not isinstance(trunk, str) or trunk not in _TRUNK:
-            raise ValueError(f"trunk is {trunk!r}; expected one of {list(_TRUNK)}")
+        choice(trunk, "trunk", _TRUNK)
         cache = self.__dict__.get("_native_models")
         if cache is None:
             cache = {}
@@ -156,7 +156,46 @@ def trunk_relations(trunk_flexion_deg, trunk_bending_deg=0.0) -> dict:
 
 
 # The native result's fields (declared once, in C++: for_each_reach_result_field in predict_reach.hpp).
-_NATIVE_FIELDS = {name: doc for name, doc in _core.ReachResult.fields}
+_NATIVE_FIELDS = {name: doc for name, _layout, _group, doc in _core.ReachResult.fields}
+#: The column groups of a reach's tables (a study's ``outputs`` picks among them), from the field list.
+GROUPS = tuple(dict.fromkeys(group for _name, _layout, group, _doc in _core.ReachResult.fields))
+_EQUATIONS = ("eq7", "eq9", "eq8", "eq10")  # the order of trunk_residuals' columns
+
+
+def _columns(result, groups, *, last: bool) -> dict:
+    """Column → values of ``result``, each native field laid out as the field list says (one place for
+    :meth:`ReachResult.to_dataframe` and study tables): per step (``last=False``; the per-reach values are
+    left out), or at the last step with the per-reach values (``last=True``, one value per column). The
+    trunk group adds ``trunk_share`` (computed from the points)."""
+    pick = (lambda a: a[-1]) if last else (lambda a: a)
+    out = {}
+    for name, layout, group, _doc in _core.ReachResult.fields:
+        if group not in groups:
+            continue
+        if layout == "value":
+            if last:
+                out[name] = getattr(result, name)
+        elif layout == "vector3":
+            if last:
+                out.update({f"{name}_{c}": v for c, v in zip("xyz", getattr(result, name).tolist())})
+        elif layout == "per_dof":
+            deg = np.degrees(getattr(result, name))
+            out.update({f"{j}_deg": pick(deg[:, i]) for i, j in enumerate(DOFS)})
+        elif layout == "per_point":
+            for p, xyz in getattr(result, name).items():
+                out.update({f"{p}_{c}": pick(xyz[:, i]) for i, c in enumerate("xyz")})
+        elif layout == "per_step":
+            out[name] = pick(np.asarray(getattr(result, name)))
+        elif layout == "step_angle":
+            out[f"{name}_deg"] = pick(getattr(result, f"{name}_deg"))
+        elif layout == "per_trunk_equation":
+            deg = getattr(result, f"{name}_deg")
+            out.update({f"residual_{eq}_deg": pick(deg[:, k]) for k, eq in enumerate(_EQUATIONS)})
+        else:  # a layout added in C++ must be laid out here
+            raise NotImplementedError(f"ReachResult field {name!r} has the layout {layout!r}, unknown to manikin.reach")
+        if name == "trunk_bending":
+            out["trunk_share"] = pick(result.trunk_share)
+    return out
 # Native fields presented otherwise here: in degrees, by point name, or mirrored for the left hand.
 _PRESENTED = {"points", "target", "trunk_residuals", "trunk_flexion", "trunk_bending"}
 
@@ -243,24 +282,12 @@ class ReachResult:
             return np.where(a + b > 0, a / (a + b), 0.0)
 
     def to_dataframe(self):
-        """One row per step: the step, every joint angle (deg), every point's x, y, z (m), the hand error,
-        the trunk angles and residuals (deg) and the cost."""
+        """One row per step: the step, then every per-step field of the native result as the field list lays
+        it out (``_core.ReachResult.fields``): the joint angles (``<dof>_deg``), the points (``<point>_x``,
+        ``_y``, ``_z``, m), the trunk angles, their share and residuals (deg), the hand error (m), the cost."""
         import pandas as pd
 
-        theta, points = self.theta, self.points
-        data = {"step": np.arange(theta.shape[0])}
-        for i, j in enumerate(DOFS):
-            data[f"{j}_deg"] = np.degrees(theta[:, i])
-        for p in POINTS:
-            for k, axis in enumerate("xyz"):
-                data[f"{p}_{axis}"] = points[p][:, k]
-        data["hand_error"] = self.hand_error
-        data["trunk_flexion_deg"] = self.trunk_flexion_deg
-        data["trunk_bending_deg"] = self.trunk_bending_deg
-        for k, eq in enumerate(("eq7", "eq9", "eq8", "eq10")):
-            data[f"residual_{eq}_deg"] = self.trunk_residuals_deg[:, k]
-        data["cost"] = self.cost
-        return pd.DataFrame(data)
+        return pd.DataFrame({"step": np.arange(self._native.theta.shape[0]), **_columns(self, GROUPS, last=False)})
 
     def plot(self, ax=None, *, steps=None, **line):
         """3-D stick figures of the reach (every step by default; ``steps`` picks some) and the target.
@@ -273,14 +300,14 @@ class ReachResult:
 def _ranges(ranges_deg, weights, centres_deg=None):
     r = _core.default_joint_ranges()
     lower, upper, weight = np.array(r.lower), np.array(r.upper), np.array(r.weight)
-    for name, value in dict(ranges_deg or {}).items():
+    for name, value in dict(mapping(ranges_deg, "ranges_deg", "degree of freedom to (lower, upper) degrees") or {}).items():
         if name not in DOFS:
             raise ValueError(f"ranges_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         lo, hi = (real_number(v, f"ranges_deg[{name!r}]") for v in value)
         if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
             raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected finite lower <= upper")
         lower[DOFS.index(name)], upper[DOFS.index(name)] = math.radians(lo), math.radians(hi)
-    for name, value in dict(weights or {}).items():
+    for name, value in dict(mapping(weights, "weights", "degree of freedom to weight") or {}).items():
         if name not in DOFS:
             raise ValueError(f"weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         w = real_number(value, f"weights[{name!r}]")
@@ -291,7 +318,7 @@ def _ranges(ranges_deg, weights, centres_deg=None):
     # Centres (mid-range unless given) and half-ranges follow the limits (a locked joint keeps a nominal
     # half-range for the cost).
     centre = (lower + upper) / 2
-    for name, value in dict(centres_deg or {}).items():
+    for name, value in dict(mapping(centres_deg, "centres_deg", "degree of freedom to degrees") or {}).items():
         if name not in DOFS:
             raise ValueError(f"centres_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         c = real_number(value, f"centres_deg[{name!r}]")
@@ -313,10 +340,10 @@ def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, 
     o.reach_tolerance = real_number(reach_tolerance, "reach_tolerance")
     o.nullspace_gain = real_number(nullspace_gain, "nullspace_gain")
     o.max_step = real_number(max_step, "max_step")
-    o.trunk_relations = bool(trunk_relations)
+    o.trunk_relations = flag(trunk_relations, "trunk_relations")
     o.ranges = _ranges(ranges_deg, weights, centres_deg)
     m = np.ones(len(DOFS))
-    for name, value in dict(motion_weights or {}).items():
+    for name, value in dict(mapping(motion_weights, "motion_weights", "degree of freedom to weight") or {}).items():
         if name not in DOFS:
             raise ValueError(f"motion_weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         w = real_number(value, f"motion_weights[{name!r}]")
@@ -337,8 +364,7 @@ def _targets(target, hand):
         raise ValueError(f"target has shape {np.shape(target)}; expected (3,) or (N, 3), m")
     if not np.isfinite(t).all():
         check_finite(np.atleast_2d(t), "target")  # names the first bad entry
-    if not isinstance(hand, str) or hand not in _HANDS:
-        raise ValueError(f"hand is {hand!r}; expected 'right' or 'left'")
+    choice(hand, "hand", _HANDS)
     mirror = _MIRRORS[hand]
     return (t * mirror if hand == "left" else t), single, mirror
 
@@ -433,9 +459,9 @@ def envelope(
     if np.any(np.linalg.norm(d, axis=1) == 0):
         raise ValueError("directions holds a zero row; each row must be a direction")
     model = body._native(trunk)
-    ranges_deg = dict(ranges_deg or {})
+    ranges_deg = dict(mapping(ranges_deg, "ranges_deg", "degree of freedom to (lower, upper) degrees") or {})
     relations = True
-    if not trunk_motion:
+    if not flag(trunk_motion, "trunk_motion"):
         start = np.degrees(_core.reach_start_posture(model))
         for j in DOFS[:5]:
             ranges_deg[j] = (start[DOFS.index(j)], start[DOFS.index(j)])
@@ -446,7 +472,7 @@ def envelope(
     return np.asarray(_core.reach_envelope(model, d, options, threads, real_number(resolution, "resolution")))
 
 
-def trunk_comparison(body: ReachBody, flexion_deg=0.0, bending_deg=0.0):
+def trunk_comparison(body: ReachBody, *, flexion_deg=0.0, bending_deg=0.0):
     """The one- and two-segment trunks for trunk (hip → sternum line) flexion and lateral bending angles from
     the vertical (degrees; arrays broadcast): a DataFrame with, per posture, the two-segment trunk's pelvis
     link angles (eqs 7 and 9), its lumbar-thoracic link angles from the triangle hip–L5/S1–sternum (the

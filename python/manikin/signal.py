@@ -39,7 +39,7 @@ def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
     return _core.filtfilt(b, a, flat).reshape(arr.shape)
 
 
-def derivative(x, dt: float, order: int = 1) -> np.ndarray:
+def derivative(x, dt: float, *, order: int = 1) -> np.ndarray:
     """First (``order=1``) or second (2) time derivative along axis 0 of ``x`` (T,) or (T, ...), sampled
     every ``dt`` s: central differences inside, second-order one-sided ones at the ends (for order 1, equal
     to ``numpy.gradient(x, dt, axis=0, edge_order=2)``)."""

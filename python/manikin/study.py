@@ -48,16 +48,18 @@ from typing import Optional
 
 import numpy as np
 
+from ._validation import choice, integer
+
 __all__ = [
-    "ConfigError", "OutputError", "Population", "Study", "Subject", "distribution", "heatmap", "load", "postures",
-    "run",
+    "ConfigError", "ConfigTypeError", "OutputError", "Population", "Study", "Subject", "distribution", "heatmap",
+    "load", "postures", "run",
 ]
 
 _POSTURE_AXES = {"hand_height", "load", "load_direction_deg", "hand_distance"}
 _REACH_AXES = {"distance", "distance_arm", "height", "azimuth_deg"}
 _OUTPUTS = {"posture": ("angles", "moments", "balance", "points", "solver"),
-            "reach": ("angles", "points", "trunk", "solver")}
-_DEFAULT_OUTPUTS = {"posture": ("angles", "moments", "balance", "solver"), "reach": _OUTPUTS["reach"]}
+            "reach": ("angles", "points", "trunk", "path", "solver")}
+_DEFAULT_OUTPUTS = {"posture": ("angles", "moments", "balance", "solver"), "reach": ("angles", "points", "trunk", "solver")}
 _STUDY_KEYS = {"kind", "seed", "starts", "outputs", "chunk_size", "name", "hand", "trunk", "steps", "max_rows"}
 # Options a study sets itself, with the reason.
 _STUDY_OWNS = {"seed": "use the study's seed", "threads": "pass threads to run()", "body": "bodies come from "
@@ -80,6 +82,10 @@ _CONFIG = contextvars.ContextVar("manikin_study_config", default=None)
 
 class ConfigError(ValueError):
     """A malformed study: the message names the key and, for a file, its line."""
+
+
+class ConfigTypeError(ConfigError, TypeError):
+    """A study key of the wrong type (a ConfigError, and a TypeError as for every wrong type in manikin)."""
 
 
 @dataclass(frozen=True)
@@ -180,15 +186,16 @@ def _line(text: Optional[str], key: str, section: Optional[str] = None) -> str:
     return ""
 
 
-def _fail(msg, text, key, section=None, path=None):
+def _fail(msg, text, key, section=None, path=None, error=ConfigError):
     where = f"{path}{_line(text, key, section)}: " if path else ""
-    raise ConfigError(f"{where}{msg}")
+    raise error(f"{where}{msg}")
 
 
 def _real(value, label, text, section, path, positive=False, line_key=None):
     key = line_key or label.split(".")[-1]  # the key as written on its line
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(f"{label} must be a number, not {type(value).__name__} ({value!r})", text, key, section, path)
+        _fail(f"{label} must be a number, not {type(value).__name__} ({value!r})", text, key, section, path,
+              ConfigTypeError)
     try:
         v = float(value)
     except OverflowError:
@@ -200,7 +207,9 @@ def _real(value, label, text, section, path, positive=False, line_key=None):
 
 def _int(value, label, lo, hi, text, section, path, line_key=None):
     key = line_key or label.split(".")[-1]
-    if isinstance(value, bool) or not isinstance(value, int) or not lo <= value <= hi:
+    if isinstance(value, bool) or not isinstance(value, int):
+        _fail(f"{label} is {value!r}; expected an integer in [{lo}, {hi}]", text, key, section, path, ConfigTypeError)
+    if not lo <= value <= hi:
         shown = repr(value) if not isinstance(value, int) or abs(value) < 10**30 else "a huge integer"
         _fail(f"{label} is {shown}; expected an integer in [{lo}, {hi}]", text, key, section, path)
     return value
@@ -209,7 +218,7 @@ def _int(value, label, lo, hi, text, section, path, line_key=None):
 def _text(value, label, text, section, path, line_key=None):
     if not isinstance(value, str):
         _fail(f"{label} must be a string, not {type(value).__name__} ({value!r})", text,
-              line_key or label.split(".")[-1], section, path)
+              line_key or label.split(".")[-1], section, path, ConfigTypeError)
     return value
 
 
@@ -227,7 +236,10 @@ def _validate(study: Study, ctx):
     _text(study.name, "name", text, "study", path)
     max_rows = _int(study.max_rows, "max_rows", 1, 2**40, text, "study", path)
     allowed = _POSTURE_AXES if kind == "posture" else _REACH_AXES
-    if not isinstance(study.tasks, Mapping) or not study.tasks:
+    if not isinstance(study.tasks, Mapping):
+        _fail(f"tasks must be a mapping of axis to values, not {type(study.tasks).__name__}", text, "tasks", None,
+              path, ConfigTypeError)
+    if not study.tasks:
         _fail("tasks is empty; give at least one axis with values", text, "tasks", None, path)
     size = 1
     for axis, values in study.tasks.items():
@@ -255,14 +267,14 @@ def _validate(study: Study, ctx):
     if study.outputs is not None:
         if not isinstance(study.outputs, (list, tuple)):
             _fail(f"outputs must be a list of names, not {type(study.outputs).__name__}", text, "outputs", "study",
-                  path)
+                  path, ConfigTypeError)
         for o in study.outputs:
             if not isinstance(o, str) or o not in _OUTPUTS[kind]:
                 _fail(f"outputs has {o!r}; a {kind} study offers {list(_OUTPUTS[kind])}", text, "outputs", "study",
                       path)
     pop = study.population
     if not isinstance(pop, Population):
-        raise ConfigError(f"population must be a manikin.study.Population, not {type(pop).__name__}")
+        raise ConfigTypeError(f"population must be a manikin.study.Population, not {type(pop).__name__}")
     _text(pop.table, "population.table", text, "population", path, line_key="table")
     if pop.table != "deleva":
         from . import anthropometry
@@ -272,14 +284,14 @@ def _validate(study: Study, ctx):
                   "table", "population", path)
     _int(pop.n, "population.n", 0, max_rows, text, "population", path, line_key="n")
     if not isinstance(pop.subjects, (list, tuple)) or not isinstance(pop.distributions, Mapping):
-        raise ConfigError("population.subjects must be a sequence and population.distributions a mapping")
+        raise ConfigTypeError("population.subjects must be a sequence and population.distributions a mapping")
     if not pop.subjects and (pop.n < 1 or not pop.distributions):
         _fail("the population is empty: give subjects, or n >= 1 and a distribution per sex", text, "population",
               None, path)
     ids = set()
     for s in pop.subjects:
         if not isinstance(s, Subject):
-            raise ConfigError(f"population.subjects holds {type(s).__name__}; expected manikin.study.Subject")
+            raise ConfigTypeError(f"population.subjects holds {type(s).__name__}; expected manikin.study.Subject")
         if not isinstance(s.id, str) or not s.id or s.id in ids:
             _fail(f"subject id {s.id!r} must be a non-empty string, unique in the study", text, "id", None, path)
         ids.add(s.id)
@@ -331,7 +343,8 @@ def _check_options(study, text, path):
     import inspect
 
     if not isinstance(study.options, Mapping):
-        _fail(f"options must be a mapping, not {type(study.options).__name__}", text, "options", None, path)
+        _fail(f"options must be a mapping, not {type(study.options).__name__}", text, "options", None, path,
+              ConfigTypeError)
     for key in study.options:
         if key in _STUDY_OWNS:
             _fail(f"options.{key} is set by the study itself ({_STUDY_OWNS[key]})", text, str(key), None, path)
@@ -549,7 +562,7 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
     import manikin.posture as mp
 
     body = _worker_body(subject.table, subject.mass, subject.stature)
-    results = mp.predict([_posture_task(t) for t in tasks.itertuples()], body=body, threads=int(threads),
+    results = mp.predict(body, [_posture_task(t) for t in tasks.itertuples()], threads=int(threads),
                          **_posture_options(study))
     # without the task's columns: the grid's own axes describe the task
     return mp.results_table(results, ("result", *(study.outputs or _DEFAULT_OUTPUTS["posture"])), task=False)
@@ -568,23 +581,9 @@ def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
         a = math.radians(float(getattr(t, "azimuth_deg", 0.0)))
         targets.append((shoulder_x + side * d * math.sin(a), d * math.cos(a), float(t.height)))
     results = mr.predict(body, np.array(targets), threads=threads, **study.options)
-    groups = study.outputs or _DEFAULT_OUTPUTS["reach"]
-    rows = []
-    for r in results:
-        row = {"success": r.success, "reason": r.reason, "final_error": r.final_error,
-               "target_x": r.target[0], "target_y": r.target[1], "target_z": r.target[2]}
-        if "angles" in groups:
-            row.update({f"{k}_deg": v for k, v in r.angles_deg.items()})
-        if "points" in groups:
-            for p, xyz in r.points.items():
-                row.update({f"{p}_{c}": xyz[-1][i] for i, c in enumerate("xyz")})
-        if "trunk" in groups:
-            row.update(trunk_flexion_deg=r.trunk_flexion_deg[-1], trunk_bending_deg=r.trunk_bending_deg[-1],
-                       trunk_share=r.trunk_share[-1])
-        if "solver" in groups:
-            row.update(iterations=r.iterations)
-        rows.append(row)
-    return rows
+    # the columns of the last step, laid out by the native field list (as ReachResult.to_dataframe)
+    groups = ("result", *(study.outputs or _DEFAULT_OUTPUTS["reach"]))
+    return [mr._columns(r, groups, last=True) for r in results]
 
 
 def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
@@ -834,10 +833,8 @@ def run(
         study = load(study)
     from . import _core
 
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= _core.max_threads:
-        raise ValueError(f"threads is {threads!r}; expected an integer in [1, {_core.max_threads}]")
-    if scheduler not in ("local", "dask"):
-        raise ValueError(f"scheduler is {scheduler!r}; expected 'local' or 'dask'")
+    integer(threads, "threads", 1, _core.max_threads)
+    choice(scheduler, "scheduler", ("local", "dask"))
     subjects = study.population.draw(study.seed)
     grid = study.task_table()
     n_tasks = len(grid)
@@ -1000,7 +997,7 @@ def postures(df, rows: Sequence[int], *, cols: int = 4):
             ax = fig.add_subplot(n_rows, cols, k + 1)
             body = mp.WorkerBody.from_anthropometry(r["table"], mass=float(r["mass"]),
                                                     stature=float(r["stature"]), foot="scaled")
-            draw(mp.statics(np.radians([float(r[c]) for c in posture_cols]), body=body), ax=ax)
+            draw(mp.statics(body, np.radians([float(r[c]) for c in posture_cols])), ax=ax)
         else:
             ax = fig.add_subplot(n_rows, cols, k + 1, projection="3d")
             pts = np.array([[float(r[f"{p}_{a}"]) for a in "xyz"] for p in reach_points])

@@ -12,7 +12,7 @@ so). Joint loads act on the anatomically distal segment, counter-clockwise posit
 """
 
 from . import criteria, thesis
-from ._worker import JOINTS, SEGMENTS, WorkerBody, WorkerStatics, statics
+from ._worker import JOINTS, SEGMENTS, WorkerBody, WorkerStatics, statics, thesis_body
 from .criteria import (
     Balance,
     Criteria,
@@ -65,5 +65,6 @@ __all__ = [
     "results_table",
     "statics",
     "thesis",
+    "thesis_body",
     "thesis_criteria",
 ]

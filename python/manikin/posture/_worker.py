@@ -10,9 +10,11 @@ neck), counter-clockwise positive.
 
 from __future__ import annotations
 
+import functools
+import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field, fields
-from typing import Optional, Union
+from typing import Union
 
 import numpy as np
 
@@ -199,28 +201,70 @@ def _vector(value, name, n):
     return a
 
 
+#: N: a hand load above this is malformed input, not a task.
+MAX_HAND_LOAD = 1e6
+
+
+def hand_loads(load, name: str = "load") -> tuple[tuple[float, float], tuple[float, float]]:
+    """A load on the hands, spelled one way everywhere (:class:`Task`, :func:`statics`): the force on each
+    hand (Fx, Fy), N, x forward, y up, or ((Fx, Fy) right, (Fx, Fy) left). Returns (right, left)."""
+    f = float_array(load, name)
+    if f.shape != (2,) and f.shape != (2, 2):
+        raise ValueError(f"{name} has shape {f.shape}; expected (Fx, Fy) or ((Fx, Fy), (Fx, Fy))")
+    values = f.ravel().tolist()
+    if not all(map(math.isfinite, values)):
+        check_finite(f, name)  # names the first bad entry
+    if max(map(abs, values)) > MAX_HAND_LOAD:
+        raise ValueError(f"{name} has {max(map(abs, values)):.3g} N; loads above {MAX_HAND_LOAD:.0e} N are not a task")
+    right = (values[0], values[1])
+    return right, ((values[2], values[3]) if len(values) == 4 else right)
+
+
+@functools.cache
+def thesis_body() -> WorkerBody:
+    """The thesis's worker (:meth:`WorkerBody.from_anthropometry` with its defaults), built once: the body
+    argument of :func:`statics`, :func:`~manikin.posture.predict` and :func:`~manikin.posture.evaluate`
+    when the study is the thesis's."""
+    return WorkerBody.from_anthropometry()
+
+
+def check_body(body, function: str) -> WorkerBody:
+    """The body argument (first, positional, as the model of every algorithm), or a TypeError that says how
+    to migrate a call written for the keyword ``body=``."""
+    if isinstance(body, WorkerBody):
+        return body
+    from .predict import Task  # only on the error path (predict imports this module)
+
+    first = body[0] if isinstance(body, (list, tuple)) and body else body
+    if isinstance(first, Task) or isinstance(body, (Mapping, np.ndarray)):
+        raise TypeError(
+            f"{function}() takes the body first: {function}(body, ...), got {type(body).__name__}. Migration: "
+            f"{function}(task, ..., body=b) is now {function}(b, task, ...); the thesis's worker is "
+            "manikin.posture.thesis_body()"
+        )
+    raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
+
+
 def statics(
+    body: WorkerBody,
     theta: Union[Mapping[str, float], np.ndarray],
     *,
-    body: Optional[WorkerBody] = None,
     right_ankle=None,
-    hand_loads=((0.0, 0.0), (0.0, 0.0)),
+    load=(0.0, 0.0),
     split: float = 0.5,
     gravity: float = 9.81,
 ) -> WorkerStatics:
     """Statics of the worker in one posture.
 
     Args:
+        body: the worker (:class:`WorkerBody`; the thesis's: :func:`thesis_body`).
         theta: the ten absolute segment angles, rad: a mapping by name (:data:`SEGMENTS`) or a (10,) array in
             that order.
-        body: the worker (default: the thesis's, :meth:`WorkerBody.from_anthropometry`).
         right_ankle: where the right ankle is, m (default: x = 0, on the floor at the foot's height).
-        hand_loads: ((Fx, Fy) on the right hand, (Fx, Fy) on the left), N.
+        load: force on each hand (Fx, Fy), N, or ((Fx, Fy) right, (Fx, Fy) left), as in :class:`Task`.
         split: share of the upper body's load carried by the right leg (the thesis: 0.5).
     """
-    body = WorkerBody.from_anthropometry() if body is None else body
-    if not isinstance(body, WorkerBody):
-        raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
+    body = check_body(body, "statics")
     if isinstance(theta, Mapping):
         missing = [s for s in SEGMENTS if s not in theta]
         unknown = [k for k in theta if k not in SEGMENTS]
@@ -230,17 +274,12 @@ def statics(
             )
         theta = [theta[s] for s in SEGMENTS]
     q = _vector(theta, "theta", 10)
-    loads = float_array(hand_loads, "hand_loads")
-    if loads.shape != (2, 2):
-        raise ValueError(
-            f"hand_loads has shape {loads.shape}; expected ((Fx, Fy), (Fx, Fy)) for the right and left hand"
-        )
-    check_finite(loads, "hand_loads")
+    load_r, load_l = hand_loads(load)
     model = body._native()
     ankle = (0.0, -float(body.foot.get("sole_y", -0.0694))) if right_ankle is None else right_ankle
     ankle = _vector(ankle, "right_ankle", 2)
     raw = _core.worker_statics(
-        model, q, ankle, loads[0], loads[1], real_number(split, "split"), real_number(gravity, "gravity")
+        model, q, ankle, np.array(load_r), np.array(load_l), real_number(split, "split"), real_number(gravity, "gravity")
     )
     return WorkerStatics(
         joint_moments=dict(zip(JOINTS, raw["moment"].tolist())),

@@ -250,7 +250,10 @@ def _apply(criteria, native, split_index, extra_names):
             c.total_torque = w
             c.torque_smoothing = real_number(t.smoothing, "TotalTorque.smoothing")
         elif isinstance(t, PercentStrength):
-            if not isinstance(t.strength, Mapping) or not t.strength:
+            if t.strength is not None and not isinstance(t.strength, Mapping):
+                raise TypeError(f"PercentStrength.strength must be a mapping of joint to N·m or (ccw, cw), not "
+                                f"{type(t.strength).__name__}")
+            if not t.strength:
                 raise ValueError(
                     "PercentStrength needs strength={joint: N·m or (ccw, cw)}; no default is shipped"
                 )

@@ -15,8 +15,8 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._validation import check_finite, float_array, integer, real_number
-from ._worker import JOINTS, SEGMENTS, WorkerBody
+from .._validation import check_finite, choice, flag, float_array, integer, mapping, real_number
+from ._worker import JOINTS, SEGMENTS, WorkerBody, check_body, hand_loads
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 
 __all__ = [
@@ -32,7 +32,6 @@ __all__ = [
 
 #: Names of the relative joint angles (the ranges of motion of the thesis, Table 3.2).
 JOINT_ANGLES = tuple(r.name for r in _core.thesis_joint_ranges())
-_MAX_LOAD = 1e6  # N: a load above this is treated as malformed input, not as a task
 
 
 class Task:
@@ -55,16 +54,7 @@ class Task:
         h = real_number(hand_height, "hand_height")
         if not math.isfinite(h) or h < 0:
             raise ValueError(f"hand_height is {h} m; it must be >= 0 (above the floor)")
-        f = float_array(load, "load")
-        if f.shape != (2,) and f.shape != (2, 2):
-            raise ValueError(f"load has shape {f.shape}; expected (Fx, Fy) or ((Fx, Fy), (Fx, Fy))")
-        values = f.ravel().tolist()
-        if not all(map(math.isfinite, values)):
-            check_finite(f, "load")  # names the first bad entry
-        if max(map(abs, values)) > _MAX_LOAD:
-            raise ValueError(f"load has {max(map(abs, values)):.3g} N; loads above {_MAX_LOAD:.0e} N are not a task")
-        load_r = tuple(values[:2])
-        load_l = tuple(values[2:]) if len(values) == 4 else load_r
+        load_r, load_l = hand_loads(load)
         d = None if hand_distance is None else real_number(hand_distance, "hand_distance")
         if d is not None and not math.isfinite(d):
             raise ValueError(f"hand_distance is {d}; it must be finite (or None: the feet are free)")
@@ -170,14 +160,15 @@ class Constraints:
 
     def _apply(self, native, split_index, extra_names):
         k = native.constraints
-        k.feet_on_floor = bool(self.feet_on_floor)
-        k.hands = bool(self.hands)
-        k.range_of_motion = bool(self.range_of_motion)
-        k.stability = bool(self.stability)
-        k.line_of_sight = bool(self.line_of_sight)
+        k.feet_on_floor = flag(self.feet_on_floor, "Constraints.feet_on_floor")
+        k.hands = flag(self.hands, "Constraints.hands")
+        k.range_of_motion = flag(self.range_of_motion, "Constraints.range_of_motion")
+        k.stability = flag(self.stability, "Constraints.stability")
+        k.line_of_sight = flag(self.line_of_sight, "Constraints.line_of_sight")
         if self.ranges_deg is not None:
             ranges = {r.name: r for r in _core.thesis_joint_ranges()}
-            for name, lim in dict(self.ranges_deg).items():
+            given = mapping(self.ranges_deg, "Constraints.ranges_deg", "joint angle to (lower, upper) degrees")
+            for name, lim in dict(given).items():
                 if name not in ranges:
                     raise ValueError(
                         f"ranges_deg names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
@@ -190,7 +181,8 @@ class Constraints:
             k.ranges = list(ranges.values())
         if self.bounds_deg is not None:
             lo, hi = (np.array(v) for v in _core.thesis_segment_bounds())
-            for name, lim in dict(self.bounds_deg).items():
+            given = mapping(self.bounds_deg, "Constraints.bounds_deg", "segment to (lower, upper) degrees")
+            for name, lim in dict(given).items():
                 if name not in SEGMENTS:
                     raise ValueError(f"bounds_deg names an unknown segment {name!r}; they are {list(SEGMENTS)}")
                 a, b = _pair(lim, f"bounds_deg[{name!r}]")
@@ -200,13 +192,13 @@ class Constraints:
         up, down = _pair(self.sight_cone_deg, "sight_cone_deg")
         k.sight_up, k.sight_down = math.radians(up), math.radians(down)
         k.eye_fraction = real_number(self.eye_fraction, "eye_fraction")
+        if not isinstance(self.extra, (list, tuple)):
+            raise TypeError(f"Constraints.extra must be a sequence of PythonConstraint, not {type(self.extra).__name__}")
         for c in self.extra:
             if not isinstance(c, PythonConstraint):
                 raise TypeError(f"Constraints.extra holds {type(c).__name__}; expected PythonConstraint")
-            if c.kind not in ("ineq", "eq"):
-                raise ValueError(f"PythonConstraint.kind is {c.kind!r}; expected 'ineq' or 'eq'")
-            if not isinstance(c.size, (int, np.integer)) or c.size < 1:
-                raise ValueError(f"PythonConstraint.size is {c.size!r}; it must be an int >= 1")
+            choice(c.kind, "PythonConstraint.kind", ("ineq", "eq"))
+            integer(c.size, "PythonConstraint.size", 1, 1_000_000)
             name = c.name or getattr(c.fn, "__name__", "python_constraint")
 
             def call(raw, need, c=c, name=name):
@@ -422,13 +414,16 @@ def _options(criteria, constraints, split, optimize_split, extra_variables, grav
     criteria = thesis_criteria() if criteria is None else criteria
     options = _core.PostureOptions()
     options.split = real_number(split, "split")
-    options.optimize_split = bool(optimize_split)
+    options.optimize_split = flag(optimize_split, "optimize_split")
     options.gravity = real_number(gravity, "gravity")
     extra_names = []
     for e in extra_variables:
         if not isinstance(e, ExtraVariable):
             raise TypeError(f"extra_variables holds {type(e).__name__}; expected ExtraVariable")
-        options.add_extra_variable(e.name, float(e.lower), float(e.upper), float(e.initial))
+        if not isinstance(e.name, str):
+            raise TypeError(f"ExtraVariable.name must be a string, not {type(e.name).__name__}")
+        options.add_extra_variable(e.name, *(real_number(getattr(e, f), f"ExtraVariable({e.name!r}).{f}")
+                                             for f in ("lower", "upper", "initial")))
         extra_names.append(e.name)
     split_index = 10 if optimize_split else None
     _apply(criteria, options, split_index, extra_names)
@@ -441,9 +436,9 @@ _ALGORITHMS = {"slsqp": _core.PostureAlgorithm.slsqp, "auglag_lbfgs": _core.Post
 
 
 def predict(
+    body: WorkerBody,
     tasks: Union[Task, Sequence[Task]],
     *,
-    body: Optional[WorkerBody] = None,
     criteria: Union[Term, Criteria, None] = None,
     constraints: Optional[Constraints] = None,
     split: float = 0.5,
@@ -467,7 +462,9 @@ def predict(
     solved in C++ on ``threads`` threads with the GIL released).
 
     Args:
-        body: the worker (default: the thesis's, :meth:`WorkerBody.from_anthropometry`).
+        body: the worker (:class:`WorkerBody`; the thesis's: :func:`thesis_body`), first as the model of
+            every algorithm (``reach.predict(body, ...)``, ``dynamics.statics(tree, ...)``).
+        tasks: a :class:`Task` or a sequence of them.
         criteria: objective terms (default the thesis's: ``SquaredMoments() + Balance()``).
         constraints: :class:`Constraints` (default: the thesis's).
         split: the right leg's share of the upper-body load; ``optimize_split``: make it a variable.
@@ -491,6 +488,7 @@ def predict(
         closure_steps: minimum-norm Gauss–Newton steps toward the hand and feet closures before a local
             solve (not for random starts already put on them), each kept only if it brings them closer.
     """
+    body = check_body(body, "predict")
     single = isinstance(tasks, Task)
     task_list = [tasks] if single else list(tasks)
     if not task_list:
@@ -499,9 +497,6 @@ def predict(
         if not isinstance(t, Task):
             raise TypeError(f"tasks[{i}] is {type(t).__name__}; expected manikin.posture.Task")
     threads = integer(threads, "threads", 1, _core.max_threads)
-    body = WorkerBody.from_anthropometry() if body is None else body
-    if not isinstance(body, WorkerBody):
-        raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
     options, solver, extra_names = _prepared(
         criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
         extra_variables=extra_variables, starts=starts, seed=seed, initial=initial, algorithm=algorithm,
@@ -513,7 +508,7 @@ def predict(
         native = _core.predict_posture(model, task_list[0]._native(), options, solver)
         return PostureResult(native, task_list[0], extra_names, foot)
     natives = _core.predict_postures(
-        model, [t._native() for t in task_list], options, solver, threads, bool(warm_start), _WARM_BLOCK
+        model, [t._native() for t in task_list], options, solver, threads, flag(warm_start, "warm_start"), _WARM_BLOCK
     )
     return [PostureResult(r, t, extra_names, foot) for r, t in zip(natives, task_list)]
 
@@ -546,8 +541,7 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
              project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2):
     """The native options and solver options of :func:`predict`'s keywords (validated), and the names of
     the extra variables; also the path of studies, which solve the same way."""
-    if not isinstance(algorithm, str) or algorithm not in _ALGORITHMS:
-        raise ValueError(f"algorithm is {algorithm!r}; expected one of {list(_ALGORITHMS)}")
+    choice(algorithm, "algorithm", _ALGORITHMS)
     # The native core's documented bounds (predict_posture.hpp, core/parallel.hpp), checked here so that
     # an integer too large for C++ is a ValueError naming it, not a conversion error.
     starts = integer(starts, "starts", 1, _core.posture_limits["starts"])
@@ -564,9 +558,9 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
     solver.seed = seed
     solver.max_evaluations = max_evaluations
     solver.max_time = max_time
-    solver.project_starts = bool(project_starts)
-    solver.tie_arms = bool(tie_arms)
-    solver.defer_ranges = bool(defer_ranges)
+    solver.project_starts = flag(project_starts, "project_starts")
+    solver.tie_arms = flag(tie_arms, "tie_arms")
+    solver.defer_ranges = flag(defer_ranges, "defer_ranges")
     solver.closure_steps = integer(closure_steps, "closure_steps", 0, 100)
     if initial is not None:
         n = 10 + bool(optimize_split) + len(extra_names)
@@ -612,10 +606,10 @@ class PostureEvaluation:
 
 
 def evaluate(
+    body: WorkerBody,
     task: Task,
     x,
     *,
-    body: Optional[WorkerBody] = None,
     criteria=None,
     constraints: Optional[Constraints] = None,
     split: float = 0.5,
@@ -624,10 +618,11 @@ def evaluate(
     gravity: float = 9.81,
 ) -> PostureEvaluation:
     """Scores a posture under the same options as :func:`predict`: ``x`` is a mapping segment → engine angle
-    (rad, every segment) or the variable vector (rad; the ten angles, the split if optimised, the extras)."""
+    (rad, every segment) or the variable vector (rad; the ten angles, the split if optimised, the extras);
+    ``body`` first, as in :func:`predict`."""
+    body = check_body(body, "evaluate")
     if not isinstance(task, Task):
         raise TypeError(f"task is {type(task).__name__}; expected manikin.posture.Task")
-    body = WorkerBody.from_anthropometry() if body is None else body
     options, extra_names = _options(criteria, constraints, split, optimize_split, extra_variables, gravity)
     n = 10 + bool(optimize_split) + len(extra_names)
     if isinstance(x, Mapping):

@@ -84,24 +84,41 @@ struct ReachResult {
   double solve_time_s = 0.0;         ///< wall time of the native reach, s
 };
 
-/// Every field of ReachResult, once, with its meaning (units): the Python binding (the result's attributes
-/// and their docs) reads this list, so a field added to the struct and here appears there.
+/// How a ReachResult field becomes table columns (the Python layer's to_dataframe(), one row per step, and
+/// study tables, one row per reach at its last step, are both derived from this).
+enum class ReachFieldLayout {
+  value,       ///< one value per reach: a column of its name (study tables)
+  vector3,     ///< (3,): columns <name>_x, _y, _z (study tables)
+  per_dof,     ///< (steps + 1) × 10 rad: columns <dof>_deg, degrees
+  per_point,   ///< (steps + 1) × 21 m: columns <point>_x, _y, _z
+  per_step,    ///< (steps + 1): a column of its name
+  step_angle,  ///< (steps + 1) rad: a column <name>_deg, degrees
+  per_trunk_equation  ///< (steps + 1) × 4 rad: columns residual_eq7_deg, _eq9_deg, _eq8_deg, _eq10_deg
+};
+
+/// Every field of ReachResult, once, with its table layout, its group (what a study's `outputs` picks:
+/// result, angles, points, trunk, path, solver, timing) and its meaning (units): the Python binding (the
+/// result's attributes and docs), ReachResult.to_dataframe() and study tables read this list, so a field
+/// added to the struct and here appears in all of them.
 template <class Visit>
 void for_each_reach_result_field(Visit&& visit) {
   using R = ReachResult;
-  visit("success", &R::success, "the hand tip reached the target (within reach_tolerance)");
-  visit("reason", &R::reason, "why not (out of reach: the distance left); empty on success");
-  visit("target", &R::target, "(3,) the target, m, hip frame (X right, Y forward, Z up)");
-  visit("theta", &R::theta, "(steps + 1, 10) joint angles, rad, the start posture first");
-  visit("points", &R::points, "(steps + 1, 21) x, y, z of each point (reach_point_names), m");
-  visit("hand_error", &R::hand_error, "(steps + 1,) the hand tip's distance from its path point, m");
-  visit("trunk_residuals", &R::trunk_residuals, "(steps + 1, 4) residuals of eqs (7)-(10), rad");
-  visit("cost", &R::cost, "(steps + 1,) the joint-range cost");
-  visit("trunk_flexion", &R::trunk_flexion, "(steps + 1,) the hip-sternum line's flexion, rad");
-  visit("trunk_bending", &R::trunk_bending, "(steps + 1,) the hip-sternum line's lateral bending, rad");
-  visit("final_error", &R::final_error, "the hand tip's distance from the target, m");
-  visit("iterations", &R::iterations, "inner corrections over all steps");
-  visit("solve_time_s", &R::solve_time_s, "wall time of the native reach, s");
+  using L = ReachFieldLayout;
+  visit("success", &R::success, L::value, "result", "the hand tip reached the target (within reach_tolerance)");
+  visit("reason", &R::reason, L::value, "result", "why not (out of reach: the distance left); empty on success");
+  visit("final_error", &R::final_error, L::value, "result", "the hand tip's distance from the target, m");
+  visit("target", &R::target, L::vector3, "result", "(3,) the target, m, hip frame (X right, Y forward, Z up)");
+  visit("theta", &R::theta, L::per_dof, "angles", "(steps + 1, 10) joint angles, rad, the start posture first");
+  visit("points", &R::points, L::per_point, "points", "(steps + 1, 21) x, y, z of each point (reach_point_names), m");
+  visit("trunk_flexion", &R::trunk_flexion, L::step_angle, "trunk", "(steps + 1,) the hip-sternum line's flexion, rad");
+  visit("trunk_bending", &R::trunk_bending, L::step_angle, "trunk",
+        "(steps + 1,) the hip-sternum line's lateral bending, rad");
+  visit("trunk_residuals", &R::trunk_residuals, L::per_trunk_equation, "trunk",
+        "(steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad");
+  visit("hand_error", &R::hand_error, L::per_step, "path", "(steps + 1,) the hand tip's distance from its path point, m");
+  visit("cost", &R::cost, L::per_step, "path", "(steps + 1,) the joint-range cost");
+  visit("iterations", &R::iterations, L::value, "solver", "inner corrections over all steps");
+  visit("solve_time_s", &R::solve_time_s, L::value, "timing", "wall time of the native reach, s");
 }
 
 /// One reach. Throws InvalidArgument for malformed input; a target out of reach is a result with
