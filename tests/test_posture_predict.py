@@ -414,7 +414,8 @@ def test_ctrl_c_interrupts_a_long_native_call(tmp_path):
     import time
 
     code = (
-        "import time, manikin.posture as mp\n"
+        "import signal, time, manikin.posture as mp\n"
+        "signal.signal(signal.SIGINT, signal.default_int_handler)  # a background parent may ignore SIGINT\n"
         "print('start', flush=True)\n"
         "t = time.perf_counter()\n"
         "try:\n"

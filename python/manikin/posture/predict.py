@@ -497,6 +497,7 @@ def predict(
         if not isinstance(t, Task):
             raise TypeError(f"tasks[{i}] is {type(t).__name__}; expected manikin.posture.Task")
     threads = integer(threads, "threads", 1, _core.max_threads)
+    warm_start = flag(warm_start, "warm_start")
     options, solver, extra_names = _prepared(
         criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
         extra_variables=extra_variables, starts=starts, seed=seed, initial=initial, algorithm=algorithm,
@@ -508,7 +509,7 @@ def predict(
         native = _core.predict_posture(model, task_list[0]._native(), options, solver)
         return PostureResult(native, task_list[0], extra_names, foot)
     natives = _core.predict_postures(
-        model, [t._native() for t in task_list], options, solver, threads, flag(warm_start, "warm_start"), _WARM_BLOCK
+        model, [t._native() for t in task_list], options, solver, threads, warm_start, _WARM_BLOCK
     )
     return [PostureResult(r, t, extra_names, foot) for r, t in zip(natives, task_list)]
 
