@@ -105,3 +105,30 @@ def test_tables_without_foot_geometry_need_one():
     assert posture.WorkerBody.from_anthropometry().torso.com == pytest.approx(0.38, abs=1e-9)
     assert max(abs(m) for m in posture.statics(body, UPRIGHT).joint_moments.values()) < 1e-10
     assert isinstance(manikin.posture.statics(body, UPRIGHT), posture.WorkerStatics)
+
+
+def test_statics_wraps_the_native_struct_and_tabulates_from_its_field_list():
+    import manikin._core as core
+
+    body = posture.thesis_body()
+    r = posture.predict(body, posture.Task(1.0, (0.0, -50.0)))
+    s = posture.statics(body, r.theta, load=(0.0, -50.0))
+    with pytest.raises(AttributeError, match="immutable"):
+        s.hip = np.zeros(2)
+    assert not s.hip.flags.writeable and s.proximal["torso"].shape == (2,)
+    assert s.heel_moment == r.heel_moment and s.ball_moment == r.ball_moment
+    df = s.to_dataframe()
+    named = {"per_joint": lambda n: [f"{j}_{n}" for j in posture.JOINTS], "point": lambda n: [f"{n}_x", f"{n}_y"],
+             "value": lambda n: [n], "array": lambda n: []}
+    expected = [c for name, layout, _g, _d in core.WorkerStatics.fields for c in named[layout](name)]
+    assert list(df.columns) == expected
+    # one name per quantity: the columns it shares with the predicted posture's table hold the same values
+    rd = r.to_dataframe()
+    common = [c for c in df.columns if c in rd.columns]
+    assert {"ankle_r_moment", "lumbar_moment", "hip_x", "cop_x", "com_y", "reaction_l_y"} <= set(common)
+    np.testing.assert_allclose(df[common].to_numpy(float), rd[common].to_numpy(float), rtol=1e-9, atol=1e-9)
+    pytest.importorskip("matplotlib")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    assert s.plot() is not None

@@ -53,7 +53,10 @@ const char* layout_name(FieldLayout layout) {
 /// fields): values by name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as
 /// term_<name>, segment angles as <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
 /// empty). Runs with the GIL (it builds Python objects); the results are not copied.
-py::dict result_table(const std::vector<const PostureResult*>& rs, const std::vector<std::string>& groups) {
+/// The columns of a table with one row per result, laid out by the result's field list (for_each_field: the
+/// list of for_each_posture_result_field or for_each_worker_statics_field).
+template <class Result, class ForEach>
+py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std::string>& groups, ForEach for_each) {
   const auto n = static_cast<py::ssize_t>(rs.size());
   py::dict cols;
   auto column = [&](const std::string& name, auto value) {  // value(r) → double, int or bool
@@ -64,43 +67,45 @@ py::dict result_table(const std::vector<const PostureResult*>& rs, const std::ve
     cols[py::str(name)] = a;
   };
   if (rs.empty()) return cols;
-  for_each_posture_result_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char*) {
+  for_each([&](const char* name, auto member, FieldLayout layout, const char* group, const char*) {
     if (!groups.empty() && std::find(groups.begin(), groups.end(), group) == groups.end()) return;
-    using T = std::decay_t<decltype(std::declval<PostureResult>().*member)>;
+    using T = std::decay_t<decltype(std::declval<Result>().*member)>;
     if constexpr (std::is_same_v<T, std::string>) {
       py::list l;
       for (const auto* r : rs) l.append(r->*member);
       cols[name] = l;
     } else if constexpr (std::is_arithmetic_v<T>) {
-      column(name, [member](const PostureResult& r) { return r.*member; });
+      column(name, [member](const Result& r) { return r.*member; });
     } else if constexpr (is_eigen<T>) {
       // NaN where a result lacks the entry (no solve): a column is never silently shifted
-      auto entry = [member](const PostureResult& r, Eigen::Index i) {
+      auto entry = [member](const Result& r, Eigen::Index i) {
         const auto& v = r.*member;
         return i < v.size() ? static_cast<double>(v.data()[i]) : std::numeric_limits<double>::quiet_NaN();
       };
       const std::string base = name;
       if (layout == FieldLayout::point) {
-        column(base + "_x", [&](const PostureResult& r) { return entry(r, 0); });
-        column(base + "_y", [&](const PostureResult& r) { return entry(r, 1); });
+        column(base + "_x", [&](const Result& r) { return entry(r, 0); });
+        column(base + "_y", [&](const Result& r) { return entry(r, 1); });
       } else if (layout == FieldLayout::per_joint) {
         for (Eigen::Index j = 0; j < worker_joint_count; ++j)
-          column(std::string(worker_joint_names()[j]) + "_" + base, [&](const PostureResult& r) { return entry(r, j); });
-      } else if (layout == FieldLayout::per_term) {
-        std::vector<std::string> names;  // every result's term names, in order of first appearance
-        for (const auto* r : rs)
-          for (const auto& t : r->term_names)
-            if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
-        for (const auto& t : names)
-          column("term_" + t, [&](const PostureResult& r) {
-            const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
-            return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
-                                            : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
-          });
+          column(std::string(worker_joint_names()[j]) + "_" + base, [&](const Result& r) { return entry(r, j); });
       } else if (layout == FieldLayout::segment_angle) {
         for (Eigen::Index k = 0; k < worker_segment_count; ++k)
           column(std::string(worker_segment_names()[k]) + "_deg",
-                 [&](const PostureResult& r) { return entry(r, k) / deg; });
+                 [&](const Result& r) { return entry(r, k) / deg; });
+      } else if (layout == FieldLayout::per_term) {
+        if constexpr (std::is_same_v<Result, PostureResult>) {  // only a posture result has terms
+          std::vector<std::string> names;  // every result's term names, in order of first appearance
+          for (const auto* r : rs)
+            for (const auto& t : r->term_names)
+              if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
+          for (const auto& t : names)
+            column("term_" + t, [&](const Result& r) {
+              const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
+              return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
+                                              : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
+            });
+        }
       }
     }
   });
@@ -134,29 +139,49 @@ void bind_posture(py::module_& m) {
       py::cast(std::vector<std::string>(worker_segment_names().begin(), worker_segment_names().end()));
   m.attr("worker_joint_names") =
       py::cast(std::vector<std::string>(worker_joint_names().begin(), worker_joint_names().end()));
+  // The statics: the native struct itself, its result fields declared once (for_each_worker_statics_field)
+  // and bound from that list (arrays as read-only views that keep it alive; the 2 × n points and forces as n
+  // rows of (x, y), the joint points without their unused eleventh column).
+  py::class_<WorkerStatics> statics(m, "WorkerStatics", "The native statics of one posture (manikin.posture.WorkerStatics wraps it).");
+  py::list statics_fields;
+  for_each_worker_statics_field([&](const char* name, auto member, FieldLayout layout, const char* group, const char* doc) {
+    using T = std::decay_t<decltype(std::declval<WorkerStatics>().*member)>;
+    if constexpr (is_eigen<T>) {
+      statics.def_property_readonly(
+          name,
+          [member](py::object self) {
+            const T& v = self.cast<const WorkerStatics&>().*member;
+            if constexpr (T::RowsAtCompileTime == 2 && T::ColsAtCompileTime == worker_segment_count + 1)
+              return readonly_view(Eigen::Map<const Eigen::Matrix<double, 2, worker_segment_count>>(v.data()), self, true);
+            else
+              return readonly_view(v, self, T::RowsAtCompileTime == 2 && T::ColsAtCompileTime != 1);
+          },
+          doc);
+    } else {
+      statics.def_readonly(name, member, doc);
+    }
+    statics_fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+  });
+  statics.attr("fields") = py::tuple(statics_fields);
   m.def(
       "worker_statics",
       [](const WorkerModel& model, const Eigen::VectorXd& theta, const Eigen::Vector2d& right_ankle,
          const Eigen::Vector2d& hand_r, const Eigen::Vector2d& hand_l, double split, double gravity) {
         WorkerStatics s(model);
         worker_statics(model, s, theta, right_ankle, WorkerLoads{hand_r, hand_l, split, gravity});
-        py::dict d;
-        d["force"] = Eigen::MatrixXd(s.force.transpose());
-        d["moment"] = Eigen::VectorXd(s.moment);
-        d["proximal"] = Eigen::MatrixXd(s.proximal.leftCols(worker_segment_count).transpose());
-        d["distal"] = Eigen::MatrixXd(s.distal.leftCols(worker_segment_count).transpose());
-        for (const auto& [name, v] : {std::pair{"hip", &s.hip}, std::pair{"hand_r", &s.hand_r},
-                                      std::pair{"hand_l", &s.hand_l}, std::pair{"ankle_r", &s.ankle_r},
-                                      std::pair{"ankle_l", &s.ankle_l}, std::pair{"reaction_r", &s.reaction_r},
-                                      std::pair{"reaction_l", &s.reaction_l}, std::pair{"cop_r", &s.cop_r},
-                                      std::pair{"cop_l", &s.cop_l}, std::pair{"cop", &s.cop}, std::pair{"com", &s.com}})
-          d[name] = Eigen::Vector2d(*v);
-        d["heel_moment"] = py::make_tuple(s.heel_moment_r, s.heel_moment_l);
-        d["ball_moment"] = py::make_tuple(s.ball_moment_r, s.ball_moment_l);
-        return d;
+        return s;
       },
       py::arg("model"), py::arg("theta"), py::arg("right_ankle"), py::arg("hand_r"), py::arg("hand_l"),
       py::arg("split"), py::arg("gravity"));
+  m.def(
+      "worker_statics_table",
+      [](const py::sequence& statics, const std::vector<std::string>& groups) {
+        std::vector<const WorkerStatics*> ss;
+        ss.reserve(py::len(statics));
+        for (const auto& h : statics) ss.push_back(&h.cast<const WorkerStatics&>());
+        return field_table(ss, groups, [](auto&& visit) { for_each_worker_statics_field(visit); });
+      },
+      py::arg("statics"), py::arg("groups") = std::vector<std::string>{});
   // the problem, its options and the solves (posture_problem.hpp, predict_posture.hpp)
   py::class_<PostureTask>(m, "PostureTask")
       .def(py::init<>())
@@ -355,7 +380,7 @@ void bind_posture(py::module_& m) {
         std::vector<const PostureResult*> rs;
         rs.reserve(py::len(results));
         for (const auto& h : results) rs.push_back(&h.cast<const PostureResult&>());
-        return result_table(rs, groups);
+        return field_table(rs, groups, [](auto&& visit) { for_each_posture_result_field(visit); });
       },
       py::arg("results"), py::arg("groups") = std::vector<std::string>{});
   m.def(

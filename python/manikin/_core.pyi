@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'ConstraintBlock', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics']
+__all__: list[str] = ['AnthropometricTable', 'ConstraintBlock', 'Foot', 'InvalidArgumentError', 'JointRange', 'JointRanges', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'butterworth_lowpass', 'chain_from_joints', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'load_table_csv', 'max_threads', 'parse_table_csv', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -166,6 +166,116 @@ class WorkerModel:
     @property
     def total_mass(self) -> float:
         ...
+class WorkerStatics:
+    """
+    The native statics of one posture (manikin.posture.WorkerStatics wraps it).
+    """
+    fields: typing.ClassVar[tuple] = (('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('hip', 'point', 'points', '(2,) hip joint, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_r', 'point', 'points', '(2,) right ankle, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m'), ('com', 'point', 'balance', '(2,) whole-body centre of mass (feet included), m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet (on the floor), m'), ('cop_r', 'point', 'balance', '(2,) centre of pressure of the right foot, m'), ('cop_l', 'point', 'balance', '(2,) centre of pressure of the left foot, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('heel_moment_r', 'value', 'balance', "Kerk's moment about the right heel, N·m"), ('ball_moment_r', 'value', 'balance', "Kerk's moment about the right ball, N·m"), ('heel_moment_l', 'value', 'balance', "Kerk's moment about the left heel, N·m"), ('ball_moment_l', 'value', 'balance', "Kerk's moment about the left ball, N·m"), ('split', 'value', 'loads', "the right leg's share of the upper-body load"), ('gravity', 'value', 'loads', 'gravitational acceleration, m/s²'))
+    @property
+    def ankle_l(self) -> numpy.ndarray:
+        """
+        (2,) left ankle, m
+        """
+    @property
+    def ankle_r(self) -> numpy.ndarray:
+        """
+        (2,) right ankle, m
+        """
+    @property
+    def ball_moment_l(self) -> float:
+        """
+        Kerk's moment about the left ball, N·m
+        """
+    @property
+    def ball_moment_r(self) -> float:
+        """
+        Kerk's moment about the right ball, N·m
+        """
+    @property
+    def com(self) -> numpy.ndarray:
+        """
+        (2,) whole-body centre of mass (feet included), m
+        """
+    @property
+    def cop(self) -> numpy.ndarray:
+        """
+        (2,) centre of pressure of both feet (on the floor), m
+        """
+    @property
+    def cop_l(self) -> numpy.ndarray:
+        """
+        (2,) centre of pressure of the left foot, m
+        """
+    @property
+    def cop_r(self) -> numpy.ndarray:
+        """
+        (2,) centre of pressure of the right foot, m
+        """
+    @property
+    def distal(self) -> numpy.ndarray:
+        """
+        (10, 2) each segment's distal joint, m
+        """
+    @property
+    def force(self) -> numpy.ndarray:
+        """
+        (12, 2) joint forces on the distal segment, N
+        """
+    @property
+    def gravity(self) -> float:
+        """
+        gravitational acceleration, m/s²
+        """
+    @property
+    def hand_l(self) -> numpy.ndarray:
+        """
+        (2,) left hand, m
+        """
+    @property
+    def hand_r(self) -> numpy.ndarray:
+        """
+        (2,) right hand, m
+        """
+    @property
+    def heel_moment_l(self) -> float:
+        """
+        Kerk's moment about the left heel, N·m
+        """
+    @property
+    def heel_moment_r(self) -> float:
+        """
+        Kerk's moment about the right heel, N·m
+        """
+    @property
+    def hip(self) -> numpy.ndarray:
+        """
+        (2,) hip joint, m
+        """
+    @property
+    def moment(self) -> numpy.ndarray:
+        """
+        (12,) joint moments on the distal segment, N·m
+        """
+    @property
+    def proximal(self) -> numpy.ndarray:
+        """
+        (10, 2) each segment's proximal joint, m
+        """
+    @property
+    def reaction_l(self) -> numpy.ndarray:
+        """
+        (2,) ground reaction on the left foot, N
+        """
+    @property
+    def reaction_r(self) -> numpy.ndarray:
+        """
+        (2,) ground reaction on the right foot, N
+        """
+    @property
+    def split(self) -> float:
+        """
+        the right leg's share of the upper-body load
+        """
 class PostureTask:
     def __init__(self) -> None:
         ...
@@ -1046,7 +1156,9 @@ def trunk_angles(sternum: typing.Annotated[numpy.typing.ArrayLike, numpy.float64
     ...
 def trunk_relations(trunk_flexion: typing.SupportsFloat | typing.SupportsIndex, trunk_bending: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     ...
-def worker_statics(model: WorkerModel, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], right_ankle: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_l: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], split: typing.SupportsFloat | typing.SupportsIndex, gravity: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+def worker_statics(model: WorkerModel, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], right_ankle: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_l: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], split: typing.SupportsFloat | typing.SupportsIndex, gravity: typing.SupportsFloat | typing.SupportsIndex) -> WorkerStatics:
+    ...
+def worker_statics_table(statics: collections.abc.Sequence, groups: collections.abc.Sequence[str] = []) -> dict:
     ...
 __version__: str = '0.1.0'
 force_term_names: list = ['gravity', 'own_tangential', 'own_normal', 'other_tangential', 'other_normal', 'coriolis', 'base', 'external', 'distal']

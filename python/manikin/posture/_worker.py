@@ -161,36 +161,92 @@ class WorkerBody:
         return self._native().total_mass
 
 
-@dataclass(frozen=True)
-class WorkerStatics:
-    """Statics of one posture. Dicts by joint (:data:`JOINTS`) and segment (:data:`SEGMENTS`) name.
+# The native statics' result fields (declared once, in C++: for_each_worker_statics_field in worker.hpp).
+_STATICS_FIELDS = {name: (layout, group, doc) for name, layout, group, doc in _core.WorkerStatics.fields}
+# Native fields that the Python statics presents by name instead (dicts by joint or segment, or pairs).
+_STATICS_PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proximal": "proximal",
+                      "distal": "distal"}
 
-    Attributes:
-        joint_moments: N·m on the distal segment of each joint; joint_forces: (2,) N likewise.
-        proximal, distal: (2,) joint points of each segment, m.
-        hip, ankle_r, ankle_l, hand_r, hand_l, com: (2,) points, m.
-        reaction_r, reaction_l: ground reaction on each foot, N; cop_r, cop_l, cop: centres of pressure
-            of each foot and of both, m (on the floor).
-        heel_moment, ball_moment: (right, left) Kerk's moments about the heel and ball of each foot, N·m.
+
+class WorkerStatics:
+    """Statics of one posture: a view of the native statics (nothing is copied until asked for), immutable.
+
+    Every result field of the native statics is an attribute (``manikin._core.WorkerStatics.fields`` lists
+    them with their meaning and units): ``hip``, ``ankle_r``, ``ankle_l``, ``hand_r``, ``hand_l``, ``com``
+    ((2,) points, m), ``reaction_r``, ``reaction_l`` (ground reaction on each foot, N), ``cop_r``, ``cop_l``,
+    ``cop`` (centres of pressure of each foot and of both, m, on the floor), ``heel_moment_r``,
+    ``ball_moment_r``, ``heel_moment_l``, ``ball_moment_l`` (Kerk's moments about each heel and ball, N·m),
+    ``split``, ``gravity``; arrays are read-only views. By name: ``joint_moments`` (N·m on the distal
+    segment by joint, :data:`JOINTS`), ``joint_forces`` ((2,) N), ``proximal`` / ``distal`` ((2,) joint
+    points by segment, :data:`SEGMENTS`), ``heel_moment`` / ``ball_moment`` ((right, left), N·m).
     """
 
-    joint_moments: dict
-    joint_forces: dict
-    proximal: dict
-    distal: dict
-    hip: np.ndarray
-    ankle_r: np.ndarray
-    ankle_l: np.ndarray
-    hand_r: np.ndarray
-    hand_l: np.ndarray
-    com: np.ndarray
-    reaction_r: np.ndarray
-    reaction_l: np.ndarray
-    cop_r: np.ndarray
-    cop_l: np.ndarray
-    cop: np.ndarray
-    heel_moment: tuple
-    ball_moment: tuple
+    __slots__ = ("_native",)
+
+    def __init__(self, native):
+        object.__setattr__(self, "_native", native)
+
+    def __getattr__(self, name):
+        if name in _STATICS_FIELDS and name not in _STATICS_PRESENTED:
+            return getattr(self._native, name)
+        raise AttributeError(f"WorkerStatics has no attribute {name!r}")
+
+    def __setattr__(self, name, value):
+        raise AttributeError("WorkerStatics is immutable")
+
+    def __dir__(self):
+        return sorted(set(super().__dir__()) | (set(_STATICS_FIELDS) - set(_STATICS_PRESENTED)))
+
+    def __repr__(self):
+        peak = max(self.joint_moments.items(), key=lambda kv: abs(kv[1]))
+        return f"WorkerStatics(peak moment {peak[1]:.1f} N·m at {peak[0]}, cop_x={self.cop[0]:.3f} m)"
+
+    @property
+    def joint_moments(self) -> dict:
+        """N·m on the distal segment, by joint."""
+        return dict(zip(JOINTS, self._native.moment.tolist()))
+
+    @property
+    def joint_forces(self) -> dict:
+        """(2,) N on the distal segment, by joint."""
+        f = self._native.force
+        return {j: f[i] for i, j in enumerate(JOINTS)}
+
+    @property
+    def proximal(self) -> dict:
+        """(2,) each segment's proximal joint, m."""
+        p = self._native.proximal
+        return {s: p[i] for i, s in enumerate(SEGMENTS)}
+
+    @property
+    def distal(self) -> dict:
+        """(2,) each segment's distal joint, m."""
+        d = self._native.distal
+        return {s: d[i] for i, s in enumerate(SEGMENTS)}
+
+    @property
+    def heel_moment(self) -> tuple:
+        """(right, left) Kerk's moments about the heels, N·m."""
+        return (self._native.heel_moment_r, self._native.heel_moment_l)
+
+    @property
+    def ball_moment(self) -> tuple:
+        """(right, left) Kerk's moments about the balls, N·m."""
+        return (self._native.ball_moment_r, self._native.ball_moment_l)
+
+    def to_dataframe(self):
+        """One row: every tabulated field of the statics, laid out by the native field list (``<joint>_moment``,
+        ``<point>_x`` / ``_y``, the heel and ball moments, the split and gravity), the names of
+        :meth:`manikin.posture.PostureResult.to_dataframe` for the same quantities."""
+        import pandas as pd
+
+        return pd.DataFrame(_core.worker_statics_table([self._native]))
+
+    def plot(self, ax=None, **line):
+        """Stick figure of the posture (both sides, COM and COP). Returns the axes."""
+        from ..plot import posture as plot_posture
+
+        return plot_posture(self, ax=ax, **line)
 
 
 def _vector(value, name, n):
@@ -278,30 +334,7 @@ def statics(
     model = body._native()
     ankle = (0.0, -float(body.foot.get("sole_y", -0.0694))) if right_ankle is None else right_ankle
     ankle = _vector(ankle, "right_ankle", 2)
-    raw = _core.worker_statics(
+    native = _core.worker_statics(
         model, q, ankle, np.array(load_r), np.array(load_l), real_number(split, "split"), real_number(gravity, "gravity")
     )
-    return WorkerStatics(
-        joint_moments=dict(zip(JOINTS, raw["moment"].tolist())),
-        joint_forces={j: raw["force"][i] for i, j in enumerate(JOINTS)},
-        proximal={s: raw["proximal"][i] for i, s in enumerate(SEGMENTS)},
-        distal={s: raw["distal"][i] for i, s in enumerate(SEGMENTS)},
-        **{
-            k: raw[k]
-            for k in (
-                "hip",
-                "ankle_r",
-                "ankle_l",
-                "hand_r",
-                "hand_l",
-                "com",
-                "reaction_r",
-                "reaction_l",
-                "cop_r",
-                "cop_l",
-                "cop",
-            )
-        },
-        heel_moment=tuple(raw["heel_moment"]),
-        ball_moment=tuple(raw["ball_moment"]),
-    )
+    return WorkerStatics(native)

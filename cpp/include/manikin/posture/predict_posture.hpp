@@ -91,17 +91,7 @@ struct PostureResult {
   double solve_time_s = 0.0;
 };
 
-/// How a PostureResult field is tabulated (one row per result; see for_each_posture_result_field).
-enum class FieldLayout {
-  value,         ///< bool, int, double or string: one column, the field's name
-  point,         ///< (2,) position or force: columns <name>_x, <name>_y
-  per_joint,     ///< (12,) by joint (worker_joint_names): columns <joint>_<name>
-  segment_angle, ///< (10,) absolute segment angles, rad: columns <segment>_deg, in degrees
-  per_term,      ///< the objective terms' values: columns term_<name> (names from term_names)
-  array          ///< other arrays (x, term_names, force, proximal, distal, heel_ball): not tabulated
-};
-
-/// Every field of PostureResult, once, with its layout, its group (which outputs of a study hold it:
+/// Every field of PostureResult, once, with its layout (FieldLayout, posture/worker.hpp), its group (which outputs of a study hold it:
 /// "result", "angles", "moments", "balance", "points", "solver"; "timing", the one field that differs from
 /// run to run, is in no study) and its meaning (units). The Python
 /// binding (the result's attributes and their docs), the result tables of Python and of studies all read

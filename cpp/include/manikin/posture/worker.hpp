@@ -77,6 +77,17 @@ struct WorkerLoads {
   double gravity = 9.81;
 };
 
+/// How a result field of the posture room is tabulated (one row per result; see
+/// for_each_worker_statics_field and for_each_posture_result_field).
+enum class FieldLayout {
+  value,         ///< bool, int, double or string: one column, the field's name
+  point,         ///< (2,) position or force: columns <name>_x, <name>_y
+  per_joint,     ///< (12,) by joint (worker_joint_names): columns <joint>_<name>
+  segment_angle, ///< (10,) absolute segment angles, rad: columns <segment>_deg, in degrees
+  per_term,      ///< the objective terms' values: columns term_<name> (names from term_names)
+  array          ///< other arrays (x, term_names, force, proximal, distal, heel_ball): not tabulated
+};
+
 /// Results (N, N·m, m); also the scratch space of the evaluation (allocated once per model).
 struct WorkerStatics {
   explicit WorkerStatics(const WorkerModel& model);
@@ -98,6 +109,37 @@ struct WorkerStatics {
   std::array<std::vector<dynamics::ExternalLoad>, 2> leg_loads;
   double gravity = 9.81, split = 0.5;
 };
+
+/// Every result field of WorkerStatics, once, with its layout, group ("moments", "balance", "points",
+/// "loads") and meaning (units): the Python binding (manikin.posture.WorkerStatics's attributes) and its
+/// table (to_dataframe()) read this list. The proximal and distal points hold an eleventh, unused column
+/// that the binding leaves out.
+template <class Visit>
+void for_each_worker_statics_field(Visit&& visit) {
+  using S = WorkerStatics;
+  using L = FieldLayout;
+  visit("moment", &S::moment, L::per_joint, "moments", "(12,) joint moments on the distal segment, N·m");
+  visit("force", &S::force, L::array, "moments", "(12, 2) joint forces on the distal segment, N");
+  visit("proximal", &S::proximal, L::array, "points", "(10, 2) each segment's proximal joint, m");
+  visit("distal", &S::distal, L::array, "points", "(10, 2) each segment's distal joint, m");
+  visit("hip", &S::hip, L::point, "points", "(2,) hip joint, m");
+  visit("hand_r", &S::hand_r, L::point, "points", "(2,) right hand, m");
+  visit("hand_l", &S::hand_l, L::point, "points", "(2,) left hand, m");
+  visit("ankle_r", &S::ankle_r, L::point, "points", "(2,) right ankle, m");
+  visit("ankle_l", &S::ankle_l, L::point, "points", "(2,) left ankle, m");
+  visit("com", &S::com, L::point, "balance", "(2,) whole-body centre of mass (feet included), m");
+  visit("cop", &S::cop, L::point, "balance", "(2,) centre of pressure of both feet (on the floor), m");
+  visit("cop_r", &S::cop_r, L::point, "balance", "(2,) centre of pressure of the right foot, m");
+  visit("cop_l", &S::cop_l, L::point, "balance", "(2,) centre of pressure of the left foot, m");
+  visit("reaction_r", &S::reaction_r, L::point, "balance", "(2,) ground reaction on the right foot, N");
+  visit("reaction_l", &S::reaction_l, L::point, "balance", "(2,) ground reaction on the left foot, N");
+  visit("heel_moment_r", &S::heel_moment_r, L::value, "balance", "Kerk's moment about the right heel, N·m");
+  visit("ball_moment_r", &S::ball_moment_r, L::value, "balance", "Kerk's moment about the right ball, N·m");
+  visit("heel_moment_l", &S::heel_moment_l, L::value, "balance", "Kerk's moment about the left heel, N·m");
+  visit("ball_moment_l", &S::ball_moment_l, L::value, "balance", "Kerk's moment about the left ball, N·m");
+  visit("split", &S::split, L::value, "loads", "the right leg's share of the upper-body load");
+  visit("gravity", &S::gravity, L::value, "loads", "gravitational acceleration, m/s²");
+}
 
 /// Statics of a posture: theta (10 absolute angles, rad, order of WorkerSegment), the right ankle's
 /// position (m). Throws InvalidArgument for bad sizes or values (split outside [0, 1]).
