@@ -207,6 +207,22 @@ def test_inverse_dynamics_family(chain, data):
 
 @SETTINGS
 @given(chain=chains(), data=st.data())
+def test_relative_motion_terms_family(chain, data):
+    """The relative-motion method on valid input: its force terms sum to the absolute method's joint forces
+    (every example checks it; the inverse-dynamics family above reaches it only on its valid draws)."""
+    n = len(chain)
+    shape = data.draw(st.sampled_from([(n,), (3, n)]))
+    theta, omega, alpha = (data.draw(hnp.arrays(np.float64, shape, elements=st.floats(-6, 6))) for _ in range(3))
+    gravity = data.draw(st.floats(0.0, 20.0))
+    rel = manikin.inverse_dynamics(chain, theta, omega, alpha, gravity=gravity, method="relative")
+    ab = manikin.inverse_dynamics(chain, theta, omega, alpha, gravity=gravity, method="absolute")
+    scale = max(1.0, np.abs(ab.force).max(initial=0.0))
+    np.testing.assert_allclose(sum(rel.terms.values()), ab.force, rtol=1e-9, atol=1e-9 * scale)
+    np.testing.assert_allclose(rel.force, ab.force, rtol=1e-9, atol=1e-9 * scale)
+
+
+@SETTINGS
+@given(chain=chains(), data=st.data())
 def test_segment_contribution_family(chain, data):
     n = len(chain)
     ok = hnp.arrays(np.float64, (2, n), elements=st.floats(-10, 10))
@@ -367,6 +383,26 @@ def test_reach_family(body, target, steps, hand, trunk, tolerance, weights, moti
 
 
 @SETTINGS
+@given(
+    target=hnp.arrays(np.float64, 3, elements=st.floats(-0.8, 0.8)),
+    ranges=st.dictionaries(st.sampled_from(["EF", "SA", "XX"]), st.one_of(st.tuples(WILD, WILD), WILD), max_size=2),
+    weights=st.dictionaries(st.sampled_from(["SF", "EF", "XX"]), st.one_of(WILD, st.text(max_size=2)), max_size=2),
+    centres=st.dictionaries(st.sampled_from(["PF", "WF", "XX"]), WILD, max_size=2),
+    motion=st.dictionaries(st.sampled_from(["LF", "WF", "ZZ"]), WILD, max_size=2),
+)
+def test_reach_options_family(target, ranges, weights, centres, motion):
+    """reach.predict's joint-range options on a valid body and target: a reach, or a named error (the reach
+    family above reaches these checks only when its body, target and counts are valid too)."""
+
+    def call():
+        r = manikin.reach.predict(REACH_BODY, target, ranges_deg=ranges, weights=weights, centres_deg=centres,
+                                  motion_weights=motion)
+        return [r.theta, r.hand_error, r.cost, r.final_error]
+
+    check(call, ["ranges_deg", "weights", "centres_deg", "motion_weights"])
+
+
+@SETTINGS
 @given(chain=chains(), data=st.data())
 def test_physical_invariants(chain, data):
     n = len(chain)
@@ -481,10 +517,15 @@ SLOW_SETTINGS = settings(SETTINGS, max_examples=max(10, EXAMPLES // 5))
 
 
 @SLOW_SETTINGS
-@given(name=st.sampled_from(["starts", "threads", "max_evaluations", "seed", "closure_steps"]), value=INTEGERS,
-       real=st.sampled_from(["max_time", "gravity", "split"]), real_value=EXTREMES)
+@given(name=st.sampled_from(["starts", "threads", "max_evaluations", "seed", "closure_steps"]),
+       value=st.one_of(st.integers(1, 4), INTEGERS), real=st.sampled_from(["max_time", "gravity", "split"]),
+       real_value=EXTREMES)
 # found by this family (session 6): the body's weight overflowed and the error named the loads, not gravity
 @example(name="starts", value=1, real="gravity", real_value=1.7976931348623157e308)
+# each real-valued argument's bounds at least once (the draws above rarely get there: planted-bug run, session 7)
+@example(name="starts", value=1, real="max_time", real_value=float("inf"))
+@example(name="seed", value=3, real="split", real_value=-0.0 - 1e-300)
+@example(name="threads", value=2, real="gravity", real_value=float("nan"))
 def test_posture_counts_and_extremes_family(name, value, real, real_value):
     kwargs = {name: value, real: real_value}
     kwargs.setdefault("max_time", 0.05)
@@ -505,8 +546,7 @@ def test_reach_counts_and_extremes_family(name, value, real, real_value, centre)
     kwargs = {name: value, real: real_value}
     if centre is not None:
         kwargs["centres_deg"] = {"SF": centre}
-    r = check(lambda: manikin.reach.predict(REACH_BODY, (0.2, 0.6, 0.3), **kwargs), [name, real, "centres_deg",
-                                                                                     "ranges.centre[SF]"])
+    r = check(lambda: manikin.reach.predict(REACH_BODY, (0.2, 0.6, 0.3), **kwargs), [name, real, "centres_deg"])
     if r is not None:
         assert r.success or r.reason
         assert np.isfinite(r.theta).all()

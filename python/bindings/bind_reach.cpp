@@ -32,6 +32,7 @@ void bind_reach(py::module_& m) {
   limits["min_envelope_resolution"] = min_envelope_resolution;
   limits["min_link_length"] = min_link_length;
   limits["max_link_length"] = max_link_length;
+  limits["max_joint_angle"] = max_reach_joint_angle;
   m.attr("reach_limits") = limits;
   py::enum_<TrunkModel>(m, "TrunkModel")
       .value("two_segment", TrunkModel::two_segment)

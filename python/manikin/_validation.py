@@ -111,3 +111,13 @@ def mapping(value, name: str, what: str = "name to value"):
     if value is None or isinstance(value, Mapping):
         return value
     raise TypeError(f"{name} must be a mapping of {what}, not {type(value).__name__}")
+
+
+def pair(value, name: str) -> tuple[float, float]:
+    """``value`` as a finite pair (lower, upper) of floats: TypeError for non-numbers, ValueError naming the
+    argument for another shape or a non-finite entry."""
+    a = float_array(value, name)
+    if a.shape != (2,):
+        raise ValueError(f"{name} must be a pair (lower, upper); got shape {a.shape}")
+    check_finite(a, name)
+    return float(a[0]), float(a[1])

@@ -21,7 +21,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core, anthropometry
-from ._validation import check_finite, choice, flag, float_array, integer, mapping, real_number
+from ._validation import check_finite, choice, flag, float_array, integer, mapping, pair, real_number
 
 __all__ = [
     "DOFS",
@@ -41,6 +41,7 @@ DOFS = tuple(_core.reach_joint_names)
 #: The chain's points, in order.
 POINTS = tuple(_core.reach_point_names)
 _LIMITS = _core.reach_limits
+_MAX_ANGLE_DEG = math.degrees(_LIMITS["max_joint_angle"])  # a range's limits and centre, degrees
 _TRUNK = {"two-segment": _core.TrunkModel.two_segment, "one-segment": _core.TrunkModel.one_segment}
 _HANDS = ("right", "left")
 # Half the biacromial breadth as a fraction of stature: Pheasant & Haslegrave (2006), Bodyspace, British
@@ -303,9 +304,10 @@ def _ranges(ranges_deg, weights, centres_deg=None):
     for name, value in dict(mapping(ranges_deg, "ranges_deg", "degree of freedom to (lower, upper) degrees") or {}).items():
         if name not in DOFS:
             raise ValueError(f"ranges_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
-        lo, hi = (real_number(v, f"ranges_deg[{name!r}]") for v in value)
-        if not (math.isfinite(lo) and math.isfinite(hi)) or lo > hi:
-            raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected finite lower <= upper")
+        lo, hi = pair(value, f"ranges_deg[{name!r}]")
+        if lo > hi or max(abs(lo), abs(hi)) > _MAX_ANGLE_DEG:
+            raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected lower <= upper, both within "
+                             f"±{_MAX_ANGLE_DEG:g}°")
         lower[DOFS.index(name)], upper[DOFS.index(name)] = math.radians(lo), math.radians(hi)
     for name, value in dict(mapping(weights, "weights", "degree of freedom to weight") or {}).items():
         if name not in DOFS:
@@ -322,8 +324,8 @@ def _ranges(ranges_deg, weights, centres_deg=None):
         if name not in DOFS:
             raise ValueError(f"centres_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
         c = real_number(value, f"centres_deg[{name!r}]")
-        if not math.isfinite(c):
-            raise ValueError(f"centres_deg[{name!r}] is {c}; it must be finite (degrees)")
+        if not abs(c) <= _MAX_ANGLE_DEG:
+            raise ValueError(f"centres_deg[{name!r}] is {c} degrees; it must lie within ±{_MAX_ANGLE_DEG:g}°")
         centre[DOFS.index(name)] = math.radians(c)
     r.centre = centre
     r.half_range = np.where(upper > lower, (upper - lower) / 2, math.radians(1.0))

@@ -76,12 +76,11 @@ void check_options(const ReachOptions& o) {
     if (!(r.lower[i] <= r.upper[i]))
       throw InvalidArgument("ranges.lower[" + j + "] (" + format_number(r.lower[i]) + ") is above ranges.upper (" +
                             format_number(r.upper[i]) + ")");
-    // Angles beyond a few turns are unit mistakes, and they overflow the cost's gradient.
     for (const auto& [v, what] : {std::pair{r.lower[i], "lower"}, std::pair{r.upper[i], "upper"}, std::pair{r.centre[i], "centre"}})
-      if (std::abs(v) > 4 * pi)
+      if (std::abs(v) > max_reach_joint_angle)
         throw InvalidArgument(std::string("ranges.") + what + "[" + j + "] is " + format_number(v) +
                               " rad; joint angles must lie within ±4π (±720°)");
-    if (r.half_range[i] > 4 * pi)
+    if (r.half_range[i] > max_reach_joint_angle)
       throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) + " rad; it must be <= 4π");
   }
 }

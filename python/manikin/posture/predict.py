@@ -15,7 +15,7 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._validation import check_finite, choice, flag, float_array, integer, mapping, real_number
+from .._validation import check_finite, choice, flag, float_array, integer, mapping, pair, real_number
 from ._worker import JOINTS, SEGMENTS, WorkerBody, check_body, hand_loads
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 
@@ -173,7 +173,7 @@ class Constraints:
                     raise ValueError(
                         f"ranges_deg names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
                     )
-                lo, hi = _pair(lim, f"ranges_deg[{name!r}]")
+                lo, hi = pair(lim, f"ranges_deg[{name!r}]")
                 r = ranges[name]
                 ranges[name] = _core.JointRange(
                     name, r.segment, r.reference, r.offset, math.radians(lo), math.radians(hi)
@@ -185,11 +185,11 @@ class Constraints:
             for name, lim in dict(given).items():
                 if name not in SEGMENTS:
                     raise ValueError(f"bounds_deg names an unknown segment {name!r}; they are {list(SEGMENTS)}")
-                a, b = _pair(lim, f"bounds_deg[{name!r}]")
+                a, b = pair(lim, f"bounds_deg[{name!r}]")
                 lo[SEGMENTS.index(name)], hi[SEGMENTS.index(name)] = math.radians(a), math.radians(b)
             k.lower, k.upper = lo, hi
         k.stability_margin = real_number(self.stability_margin, "stability_margin")
-        up, down = _pair(self.sight_cone_deg, "sight_cone_deg")
+        up, down = pair(self.sight_cone_deg, "sight_cone_deg")
         k.sight_up, k.sight_down = math.radians(up), math.radians(down)
         k.eye_fraction = real_number(self.eye_fraction, "eye_fraction")
         if not isinstance(self.extra, (list, tuple)):
@@ -211,14 +211,6 @@ class Constraints:
                 return values
 
             native.add_custom_constraint(name, int(c.size), c.kind == "eq", call, c.jacobian is not None)
-
-
-def _pair(value, name):
-    a = float_array(value, name)
-    if a.shape != (2,):
-        raise ValueError(f"{name} must be a pair (lower, upper); got shape {a.shape}")
-    check_finite(a, name)
-    return float(a[0]), float(a[1])
 
 
 # The native result's fields (declared once, in C++: for_each_posture_result_field in predict_posture.hpp),

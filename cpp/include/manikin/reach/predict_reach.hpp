@@ -46,6 +46,9 @@ JointRanges default_joint_ranges();
 
 /// Upper bounds of the counts (larger values cannot finish, or overflow the result's arrays).
 constexpr int max_reach_steps = 100000;
+/// rad: the largest |joint angle| a range's limits or centre may have (beyond a few turns an angle is a
+/// unit mistake, and it overflows the cost's gradient).
+constexpr double max_reach_joint_angle = 4 * 3.14159265358979323846;
 constexpr int max_reach_iterations = 1000000;
 /// reach_envelope's outward scan takes at most this many steps; its resolution is at least this, m.
 constexpr double envelope_scan_steps = 1000.0;
