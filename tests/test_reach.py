@@ -230,7 +230,7 @@ def test_plot(body):
         ({"max_iterations": 2**29}, ValueError, "max_iterations is"),  # 4 × it overflowed: a false "out of reach"
         ({"threads": 1000}, ValueError, r"threads is 1000; it must be in \[1, 256\]"),
         ({"threads": 2**64}, ValueError, "threads is"),
-        ({"centres_deg": {"SF": 1e200}}, ValueError, r"ranges.centre\[SF\]"),
+        ({"centres_deg": {"SF": 1e200}}, ValueError, r"centres_deg\['SF'\] is 1e\+200 degrees"),
         ({"tolerance": 10**400}, ValueError, "tolerance is an integer of 401 digits"),
         ({"steps": 2.5}, TypeError, "steps must be an integer"),
     ],

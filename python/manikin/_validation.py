@@ -121,3 +121,23 @@ def pair(value, name: str) -> tuple[float, float]:
         raise ValueError(f"{name} must be a pair (lower, upper); got shape {a.shape}")
     check_finite(a, name)
     return float(a[0]), float(a[1])
+
+
+def by_name(value, names, argument: str, what: str) -> list:
+    """The entries of the mapping ``value`` keyed by ``names`` (``None``: none) as (index, name, entry), in the
+    mapping's order: a TypeError unless it is a mapping, a ValueError naming the first unknown key and the
+    known ones. The one name → index check of every by-name argument (joints, segments, degrees of freedom)."""
+    from collections.abc import Mapping
+
+    if value is None:
+        return []
+    if not isinstance(value, Mapping):
+        raise TypeError(f"{argument} must be a mapping of {what} name to value, not {type(value).__name__}")
+    index = {n: i for i, n in enumerate(names)}
+    out = []
+    for key, entry in value.items():
+        i = index.get(key)
+        if i is None:
+            raise ValueError(f"{argument} names an unknown {what} {key!r}; they are {list(names)}")
+        out.append((i, key, entry))
+    return out

@@ -21,7 +21,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core, anthropometry
-from ._validation import check_finite, choice, flag, float_array, integer, mapping, pair, real_number
+from ._validation import by_name, check_finite, choice, flag, float_array, integer, mapping, pair, real_number
 
 __all__ = [
     "DOFS",
@@ -301,32 +301,26 @@ class ReachResult:
 def _ranges(ranges_deg, weights, centres_deg=None):
     r = _core.default_joint_ranges()
     lower, upper, weight = np.array(r.lower), np.array(r.upper), np.array(r.weight)
-    for name, value in dict(mapping(ranges_deg, "ranges_deg", "degree of freedom to (lower, upper) degrees") or {}).items():
-        if name not in DOFS:
-            raise ValueError(f"ranges_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
+    for i, name, value in by_name(ranges_deg, DOFS, "ranges_deg", "degree of freedom"):
         lo, hi = pair(value, f"ranges_deg[{name!r}]")
         if lo > hi or max(abs(lo), abs(hi)) > _MAX_ANGLE_DEG:
             raise ValueError(f"ranges_deg[{name!r}] is ({lo}, {hi}) degrees; expected lower <= upper, both within "
                              f"±{_MAX_ANGLE_DEG:g}°")
-        lower[DOFS.index(name)], upper[DOFS.index(name)] = math.radians(lo), math.radians(hi)
-    for name, value in dict(mapping(weights, "weights", "degree of freedom to weight") or {}).items():
-        if name not in DOFS:
-            raise ValueError(f"weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
+        lower[i], upper[i] = math.radians(lo), math.radians(hi)
+    for i, name, value in by_name(weights, DOFS, "weights", "degree of freedom"):
         w = real_number(value, f"weights[{name!r}]")
         if not (math.isfinite(w) and w >= 0):
             raise ValueError(f"weights[{name!r}] is {w}; it must be finite and >= 0")
-        weight[DOFS.index(name)] = w
+        weight[i] = w
     r.lower, r.upper, r.weight = lower, upper, weight
     # Centres (mid-range unless given) and half-ranges follow the limits (a locked joint keeps a nominal
     # half-range for the cost).
     centre = (lower + upper) / 2
-    for name, value in dict(mapping(centres_deg, "centres_deg", "degree of freedom to degrees") or {}).items():
-        if name not in DOFS:
-            raise ValueError(f"centres_deg has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
+    for i, name, value in by_name(centres_deg, DOFS, "centres_deg", "degree of freedom"):
         c = real_number(value, f"centres_deg[{name!r}]")
         if not abs(c) <= _MAX_ANGLE_DEG:
             raise ValueError(f"centres_deg[{name!r}] is {c} degrees; it must lie within ±{_MAX_ANGLE_DEG:g}°")
-        centre[DOFS.index(name)] = math.radians(c)
+        centre[i] = math.radians(c)
     r.centre = centre
     r.half_range = np.where(upper > lower, (upper - lower) / 2, math.radians(1.0))
     return r
@@ -345,13 +339,11 @@ def _options(steps, tolerance, reach_tolerance, max_iterations, nullspace_gain, 
     o.trunk_relations = flag(trunk_relations, "trunk_relations")
     o.ranges = _ranges(ranges_deg, weights, centres_deg)
     m = np.ones(len(DOFS))
-    for name, value in dict(mapping(motion_weights, "motion_weights", "degree of freedom to weight") or {}).items():
-        if name not in DOFS:
-            raise ValueError(f"motion_weights has the unknown degree of freedom {name!r}; expected one of {list(DOFS)}")
+    for i, name, value in by_name(motion_weights, DOFS, "motion_weights", "degree of freedom"):
         w = real_number(value, f"motion_weights[{name!r}]")
         if not (math.isfinite(w) and w > 0):
             raise ValueError(f"motion_weights[{name!r}] is {w}; it must be finite and > 0")
-        m[DOFS.index(name)] = w
+        m[i] = w
     o.motion_weights = m
     return o
 

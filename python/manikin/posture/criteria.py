@@ -15,7 +15,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
-from .._validation import real_number
+from .._validation import by_name, real_number
 from ._worker import JOINTS
 
 __all__ = [
@@ -146,15 +146,11 @@ def _joint_weights(weights, name):
     w = np.array([1.0 if j in THESIS_MOMENT_JOINTS else 0.0 for j in JOINTS])
     if weights is None:
         return w
-    if not isinstance(weights, Mapping):
-        raise TypeError(f"{name} must be a mapping of joint name to weight, not {type(weights).__name__}")
-    for j, v in weights.items():
-        if j not in JOINTS:
-            raise ValueError(f"{name} names an unknown joint {j!r}; the joints are {list(JOINTS)}")
+    for i, j, v in by_name(weights, JOINTS, name, "joint"):
         v = real_number(v, f"{name}[{j!r}]")
         if v < 0:
             raise ValueError(f"{name}[{j!r}] is {v}; weights must be >= 0")
-        w[JOINTS.index(j)] = v
+        w[i] = v
     return w
 
 
@@ -258,9 +254,7 @@ def _apply(criteria, native, split_index, extra_names):
                     "PercentStrength needs strength={joint: N·m or (ccw, cw)}; no default is shipped"
                 )
             pos, neg = np.zeros(len(JOINTS)), np.zeros(len(JOINTS))
-            for j, s in t.strength.items():
-                if j not in JOINTS:
-                    raise ValueError(f"PercentStrength.strength names an unknown joint {j!r}")
+            for _i, j, s in by_name(t.strength, JOINTS, "PercentStrength.strength", "joint"):
                 pair = (s, s) if np.ndim(s) == 0 else tuple(s)
                 if len(pair) != 2:
                     raise ValueError(f"PercentStrength.strength[{j!r}] must be S or (S_ccw, S_cw)")

@@ -15,7 +15,7 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._validation import check_finite, choice, flag, float_array, integer, mapping, pair, real_number
+from .._validation import by_name, check_finite, choice, flag, float_array, integer, pair, real_number
 from ._worker import JOINTS, SEGMENTS, WorkerBody, check_body, hand_loads
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 
@@ -167,12 +167,7 @@ class Constraints:
         k.line_of_sight = flag(self.line_of_sight, "Constraints.line_of_sight")
         if self.ranges_deg is not None:
             ranges = {r.name: r for r in _core.thesis_joint_ranges()}
-            given = mapping(self.ranges_deg, "Constraints.ranges_deg", "joint angle to (lower, upper) degrees")
-            for name, lim in dict(given).items():
-                if name not in ranges:
-                    raise ValueError(
-                        f"ranges_deg names an unknown joint angle {name!r}; they are {list(JOINT_ANGLES)}"
-                    )
+            for _i, name, lim in by_name(self.ranges_deg, JOINT_ANGLES, "ranges_deg", "joint angle"):
                 lo, hi = pair(lim, f"ranges_deg[{name!r}]")
                 r = ranges[name]
                 ranges[name] = _core.JointRange(
@@ -181,12 +176,9 @@ class Constraints:
             k.ranges = list(ranges.values())
         if self.bounds_deg is not None:
             lo, hi = (np.array(v) for v in _core.thesis_segment_bounds())
-            given = mapping(self.bounds_deg, "Constraints.bounds_deg", "segment to (lower, upper) degrees")
-            for name, lim in dict(given).items():
-                if name not in SEGMENTS:
-                    raise ValueError(f"bounds_deg names an unknown segment {name!r}; they are {list(SEGMENTS)}")
+            for i, name, lim in by_name(self.bounds_deg, SEGMENTS, "bounds_deg", "segment"):
                 a, b = pair(lim, f"bounds_deg[{name!r}]")
-                lo[SEGMENTS.index(name)], hi[SEGMENTS.index(name)] = math.radians(a), math.radians(b)
+                lo[i], hi[i] = math.radians(a), math.radians(b)
             k.lower, k.upper = lo, hi
         k.stability_margin = real_number(self.stability_margin, "stability_margin")
         up, down = pair(self.sight_cone_deg, "sight_cone_deg")
@@ -560,10 +552,8 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
         if isinstance(initial, Mapping):
             x0 = np.zeros(n)
             x0[:10] = _core.thesis_initial_posture()
-            for name, v in initial.items():
-                if name not in SEGMENTS:
-                    raise ValueError(f"initial names an unknown segment {name!r}; they are {list(SEGMENTS)}")
-                x0[SEGMENTS.index(name)] = real_number(v, f"initial[{name!r}]")
+            for i, name, v in by_name(initial, SEGMENTS, "initial", "segment"):
+                x0[i] = real_number(v, f"initial[{name!r}]")
             if optimize_split:
                 x0[10] = options.split
             for i, e in enumerate(extra_variables):
