@@ -93,17 +93,18 @@ cons = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="cap")
 for threads in (1, 2, 4):
     for _ in range(3):
         rs = mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
-                        constraints=mp.Constraints(extra=(cons,)), max_evaluations=30)
+                        constraints=mp.Constraints(extra=(cons,)), max_evaluations=30, starts=1)
         assert len(rs) == 40
 def bad(s):
     raise RuntimeError("on purpose")
 try:
-    mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=bad), threads=2)
+    mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=bad),
+               threads=2, starts=1)
 except RuntimeError:
     pass
 try:
     mp.predict(mp.thesis_body(), tasks[0], criteria=mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lambda s: 0.0,
-               gradient=lambda s: np.zeros((2, 5))))
+               gradient=lambda s: np.zeros((2, 5))), starts=1)
 except ValueError:
     pass
 r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=4)

@@ -53,8 +53,8 @@ def test_multistart_is_deterministic_and_thread_independent(body):
     # Another seed draws other starts: the same best objective, by other paths (a tautology stood here).
     assert c.evaluations != a[0].evaluations
     assert c.objective == pytest.approx(a[0].objective, rel=1e-3)
-    w1 = mp.predict(body, tasks, warm_start=True, threads=1)
-    w2 = mp.predict(body, tasks, warm_start=True, threads=2)
+    w1 = mp.predict(body, tasks, warm_start=True, threads=1, starts=1)
+    w2 = mp.predict(body, tasks, warm_start=True, threads=2, starts=1)
     assert all(np.array_equal(p.x, q.x) for p, q in zip(w1, w2))
 
 
@@ -75,9 +75,9 @@ def test_python_threads_give_the_serial_answers(body):
 
 
 def test_infeasible_tasks_are_answers_with_reasons(body):
-    high = mp.predict(body, mp.Task(2.5))
+    high = mp.predict(body, mp.Task(2.5), starts=1)
     assert not high.success and "out of reach" in high.reason
-    lifted = mp.predict(body, mp.Task(1.0, (0.0, 600.0)))
+    lifted = mp.predict(body, mp.Task(1.0, (0.0, 600.0)), starts=1)
     assert not lifted.success and "lift" in lifted.reason
     push = mp.predict(body, mp.Task(1.0, (900.0, 0.0)), starts=5)
     assert not push.success and "tips over" in push.reason
@@ -118,9 +118,9 @@ def test_python_terms_match_native_ones(body):
     def sq_grad(state):
         return 2 * (w * state.moments) @ state.moments_dx
 
-    native = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.Balance())
-    py = mp.predict(body, task, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance())
-    fd = mp.predict(body, task, criteria=mp.PythonTerm(sq) + mp.Balance())
+    native = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.Balance(), starts=1)
+    py = mp.predict(body, task, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance(), starts=1)
+    fd = mp.predict(body, task, criteria=mp.PythonTerm(sq) + mp.Balance(), starts=1)
     assert py.objective == pytest.approx(native.objective, rel=1e-9)
     assert np.abs(py.theta - native.theta).max() < 1e-4  # same optimum; iterates differ by rounding
     assert fd.objective == pytest.approx(native.objective, rel=1e-5)
@@ -136,7 +136,7 @@ def test_python_constraints_and_extra_variables(body):
     # An extra variable pulled to 0.3 by a Python term, kept in [0, 1].
     extra = mp.ExtraVariable("z", 0.0, 1.0, 0.9)
     term = 1e4 * mp.PythonTerm(lambda s: (s.extra["z"] - 0.3) ** 2, name="pull")  # N²·m² scale
-    r2 = mp.predict(body, task, criteria=mp.thesis_criteria() + term, extra_variables=(extra,))
+    r2 = mp.predict(body, task, criteria=mp.thesis_criteria() + term, extra_variables=(extra,), starts=1)
     assert r2.extra["z"] == pytest.approx(0.3, abs=1e-4)
 
 
@@ -178,25 +178,26 @@ def test_thesis_angle_conversion_round_trips():
         (lambda: mp.Task(1.0, (float("inf"), 0.0)), "load"),
         (lambda: mp.Task(1.0, (1e9, 0.0)), "load"),
         (lambda: mp.Task(1.0, left_hand=(0.0, -1.0)), "left_hand"),
-        (lambda: mp.predict(mp.thesis_body(), []), "empty"),
+        (lambda: mp.predict(mp.thesis_body(), [], starts=1), "empty"),
         (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), starts=0), "starts"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), algorithm="newton"), "algorithm"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PercentStrength()), "strength"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.SquaredMoments(weights={"wrist": 1.0})), "wrist"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=-1.0 * mp.Balance()), "weight"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), split=1.5), "split"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), algorithm="newton", starts=1), "algorithm"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PercentStrength(), starts=1), "strength"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.SquaredMoments(weights={"wrist": 1.0})),
+         "wrist"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=-1.0 * mp.Balance(), starts=1), "weight"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), split=1.5, starts=1), "split"),
         (
-            lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(stability_margin=-0.1)),
+            lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(stability_margin=-0.1), starts=1),
             "stability_margin",
         ),
         (
             lambda: mp.predict(
-                mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(ranges_deg={"elbow_r": (10.0, 0.0)})
+                mp.thesis_body(), mp.Task(1.0), constraints=mp.Constraints(ranges_deg={"elbow_r": (10.0, 0.0)}), starts=1
             ),
             "elbow_r",
         ),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), initial={"tail": 3.0}), "tail"),
-        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=-1), "closure_steps"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), initial={"tail": 3.0}, starts=1), "tail"),
+        (lambda: mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=-1, starts=1), "closure_steps"),
     ],
 )
 def test_bad_input_raises_naming_the_argument(call, message):
@@ -206,13 +207,13 @@ def test_bad_input_raises_naming_the_argument(call, message):
 
 def test_wrong_types_raise_type_error():
     with pytest.raises(TypeError, match="tasks\\[0\\] is str"):
-        mp.predict(mp.thesis_body(), "1.0 m")
+        mp.predict(mp.thesis_body(), "1.0 m", starts=1)
     with pytest.raises(TypeError, match="body must be a manikin.posture.WorkerBody, not str"):
-        mp.predict("thesis", mp.Task(1.0))
+        mp.predict("thesis", mp.Task(1.0), starts=1)
     with pytest.raises(TypeError):
         mp.predict(mp.thesis_body(), mp.Task(1.0), starts=2.5)
     with pytest.raises(TypeError):
-        mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=1.5)
+        mp.predict(mp.thesis_body(), mp.Task(1.0), closure_steps=1.5, starts=1)
 
 
 def test_the_body_comes_first_and_old_calls_say_how_to_migrate():
@@ -234,10 +235,11 @@ def test_errors_in_python_terms_propagate():
         raise RuntimeError("boom")
 
     with pytest.raises(RuntimeError, match="boom"):
-        mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(broken, gradient=lambda s: np.zeros(10)))
+        mp.predict(mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(broken, gradient=lambda s: np.zeros(10)), starts=1)
     with pytest.raises(ValueError, match="returned"):
         mp.predict(
-            mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(lambda s: float("nan"), gradient=lambda s: np.zeros(10))
+            mp.thesis_body(), mp.Task(1.0), criteria=mp.PythonTerm(lambda s: float("nan"), gradient=lambda s: np.zeros(10)),
+            starts=1,
         )
 
 
@@ -288,7 +290,7 @@ def test_solver_reductions_change_the_work_not_the_answer(body):
         assert on.objective == pytest.approx(off.objective, rel=1e-6)
         assert np.max(np.abs(on.theta - off.theta)) < 1e-3
         assert on.angles_deg["upper_arm_l"] == on.angles_deg["upper_arm_r"]
-    apart = mp.predict(body, mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)))
+    apart = mp.predict(body, mp.Task(1.0, (0.0, -50.0), left_hand=(0.0, 1.1)), starts=1)
     assert apart.success and apart.solver_variables == 10
     assert apart.hand_l - apart.hand_r == pytest.approx([0.0, 0.1], abs=1e-6)
 
@@ -304,7 +306,7 @@ def test_python_terms_on_native_threads_do_not_crash():
     for threads in (2, 3, 4):
         for _ in range(4):
             rs = mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
-                            constraints=mp.Constraints(extra=(extra,)), max_evaluations=30)
+                            constraints=mp.Constraints(extra=(extra,)), max_evaluations=30, starts=1)
             assert len(rs) == len(tasks)
             assert all(not r.success and "out of reach" in r.reason for r in rs[1::2])
 
@@ -315,7 +317,7 @@ def test_errors_raised_in_python_terms_on_threads_propagate():
 
     with pytest.raises(RuntimeError, match="on purpose"):
         mp.predict(mp.thesis_body(), [mp.Task(1.0, (0.0, -50.0))] * 8, criteria=mp.criteria.thesis_criteria()
-                   + mp.criteria.PythonTerm(fn=bad), threads=2)
+                   + mp.criteria.PythonTerm(fn=bad), threads=2, starts=1)
 
 
 @pytest.mark.parametrize(
@@ -330,13 +332,13 @@ def test_errors_raised_in_python_terms_on_threads_propagate():
 def test_python_term_gradients_are_checked(gradient, message):
     criteria = mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lambda s: 0.0, gradient=gradient)
     with pytest.raises(ValueError, match=message):
-        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), criteria=criteria)
+        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), criteria=criteria, starts=1)
 
 
 def test_python_constraint_jacobians_are_checked():
     c = mp.PythonConstraint(fn=lambda s: [0.0], jacobian=lambda s: np.zeros((2, 10)), name="c")
     with pytest.raises(ValueError, match=r"'c' jacobian has shape \(2, 10\); expected \(1, 10\)"):
-        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), constraints=mp.Constraints(extra=(c,)))
+        mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), constraints=mp.Constraints(extra=(c,)), starts=1)
 
 
 def test_a_tiny_max_time_still_gives_an_answer_and_says_so():
@@ -346,7 +348,7 @@ def test_a_tiny_max_time_still_gives_an_answer_and_says_so():
     assert r.starts == 1 and r.time_limited
     assert "time limit" in r.reason and "1 of 5 starts" in r.reason and np.isfinite(r.x).all()
     assert r.to_dataframe()["time_limited"].iloc[0]
-    assert np.isfinite(mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), max_time=1e-300).x).all()
+    assert np.isfinite(mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), max_time=1e-300, starts=1).x).all()
     r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=5, seed=1)
     assert not r.time_limited and r.reason == ""
 
@@ -437,7 +439,7 @@ def test_a_sum_of_terms_is_the_sum_of_their_values(body):
     """TotalTorque and PercentStrength each keep their own smoothing: in a sum, each term has the value it
     has alone (both wrote one native field, so the total torque was smoothed with the strength's δ)."""
     task = mp.Task(1.0, (0.0, -50.0))
-    x = mp.predict(body, task).angles_deg
+    x = mp.predict(body, task, starts=1).angles_deg
     strength = {j: 100.0 for j in mp.JOINTS}
     torque = mp.criteria.TotalTorque(smoothing=5.0)
     percent = mp.criteria.PercentStrength(strength=strength, smoothing=0.1)
@@ -470,19 +472,65 @@ def test_results_table_lays_out_the_native_fields_by_group():
 @pytest.mark.parametrize(
     "call",
     [
-        lambda b, t: mp.predict(b, t, warm_start="yes"),
+        lambda b, t: mp.predict(b, t, warm_start="yes", starts=1),
         lambda b, t: mp.predict(b, t, project_starts=1),
-        lambda b, t: mp.predict(b, t, optimize_split="no"),
-        lambda b, t: mp.predict(b, t, algorithm=1),
-        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(stability="x")),
-        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(ranges_deg="x")),
-        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(extra=1)),
+        lambda b, t: mp.predict(b, t, optimize_split="no", starts=1),
+        lambda b, t: mp.predict(b, t, algorithm=1, starts=1),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(stability="x"), starts=1),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(ranges_deg="x"), starts=1),
+        lambda b, t: mp.predict(b, t, constraints=mp.Constraints(extra=1), starts=1),
         lambda b, t: mp.predict(b, t, constraints=mp.Constraints(extra=(mp.PythonConstraint(lambda s: [0], size="2"),))),
-        lambda b, t: mp.predict(b, t, extra_variables=(mp.ExtraVariable("z", lower="x"),)),
-        lambda b, t: mp.predict(b, t, criteria=mp.PercentStrength(strength="x")),
+        lambda b, t: mp.predict(b, t, extra_variables=(mp.ExtraVariable("z", lower="x"),), starts=1),
+        lambda b, t: mp.predict(b, t, criteria=mp.PercentStrength(strength="x"), starts=1),
     ],
 )
 def test_wrong_types_of_options_are_type_errors_naming_them(call):
     with pytest.raises(TypeError, match=r"warm_start|project_starts|optimize_split|algorithm|stability|ranges_deg|"
                                         r"extra|size|lower|strength"):
         call(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)))
+
+
+def test_the_default_call_returns_the_global_answer_and_says_how_global(body):
+    """predict()'s default (adaptive: at least 20, at most 200 starts, stop once 5 reach the best) gives the
+    200-start optimum within 0.1 % in 24/24 thesis tasks; starts=1 does not (9 tasks are 12-398 % high)."""
+    tasks = mp.thesis.appendix_d_tasks()
+    default = mp.predict(body, tasks, threads=2)
+    many = mp.predict(body, tasks, starts=200, threads=2)
+    one = mp.predict(body, tasks, starts=1, threads=2)
+    gap = [(d.objective - m.objective) / abs(m.objective) for d, m in zip(default, many)]
+    assert max(gap) <= 1e-3, gap
+    assert sum((o.objective - m.objective) / abs(m.objective) > 1e-3 for o, m in zip(one, many)) >= 5
+    for r in default:
+        assert 20 <= r.starts <= 200 and r.n_starts_at_best >= 5 and r.n_local_optima >= 1
+    assert all(r.starts == 200 for r in many) and all(r.starts == 1 for r in one)
+
+
+def test_stop_at_best_bounds_and_meaning(body):
+    task = mp.Task(1.0, (20.0, -50.0))
+    r = mp.predict(body, task, starts=60, stop_at_best=3)
+    assert min(20, 60) <= r.starts <= 60 and (r.starts == 60 or r.n_starts_at_best >= 3)
+    assert mp.predict(body, task, starts=7).starts == 7  # an explicit count runs every start
+    with pytest.raises(ValueError, match="stop_at_best"):
+        mp.predict(body, task, starts=5, stop_at_best=6)
+    with pytest.raises(TypeError, match="stop_at_best"):
+        mp.predict(body, task, stop_at_best="all", starts=1)
+
+
+def test_results_flag_the_limits_they_reach(body):
+    """at_range_limit names every relative range within 1 degree of its limit (checked here from the joint
+    angles against the thesis's ranges, independently of the solver), and nothing else of them."""
+    import manikin._core as core
+
+    ranges = {r.name: (math.degrees(r.lower), math.degrees(r.upper)) for r in core.thesis_joint_ranges()}
+    for task in (mp.Task(0.5, (0.0, -50.0)), mp.Task(1.0, (0.0, -50.0)), mp.Task(1.5, (20.0, -30.0))):
+        r = mp.predict(body, task)
+        named = set(r.at_range_limit.split(", ")) - {""}
+        for joint, angle in r.joint_angles_deg.items():
+            lo, hi = ranges[joint]
+            for end, near in (("lower", angle - lo <= 1.0 + 1e-9), ("upper", hi - angle <= 1.0 + 1e-9)):
+                assert (f"range_of_motion.{joint}.{end}" in named) == near, (task, joint, end, angle, named)
+        assert set(r.active_constraints.split(", ")) - {""} <= {"stability.backward", "stability.forward",
+                                                             "line_of_sight.above", "line_of_sight.below"}
+    low = mp.predict(body, mp.Task(0.5, (0.0, -50.0)))
+    assert "range_of_motion.knee_r.upper" in low.at_range_limit  # the thesis's model folds the knee fully
+    assert "at_range_limit" in low.to_dataframe() and "active_constraints" in low.to_dataframe()

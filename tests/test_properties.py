@@ -608,7 +608,7 @@ def test_posture_python_terms_on_threads_family(threads, heights, term, gradient
     tasks = [manikin.posture.Task(h, (0.0, -40.0)) for h in heights] * 150
     try:
         rs = check(lambda: manikin.posture.predict(POSTURE_BODY, tasks, criteria=criteria, threads=threads,
-                                                   max_evaluations=budget),
+                                                   max_evaluations=budget, starts=1),
                    ["PythonTerm 'term'", "PythonTerm 'term' gradient", "PythonTerm 'term' value", "objective"])
     except RuntimeError as exc:
         assert "raised" in str(exc)

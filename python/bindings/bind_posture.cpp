@@ -308,6 +308,8 @@ void bind_posture(py::module_& m) {
       .def_readwrite("feasibility_tolerance", &SolverOptions::feasibility_tolerance)
       .def_readwrite("same_optimum", &SolverOptions::same_optimum)
       .def_readwrite("best_tolerance", &SolverOptions::best_tolerance)
+      .def_readwrite("stop_at_best", &SolverOptions::stop_at_best)
+      .def_readwrite("min_starts", &SolverOptions::min_starts)
       .def_readwrite("project_starts", &SolverOptions::project_starts)
       .def_readwrite("tie_arms", &SolverOptions::tie_arms)
       .def_readwrite("defer_ranges", &SolverOptions::defer_ranges)

@@ -568,6 +568,12 @@ class SolverOptions:
     def max_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def min_starts(self) -> int:
+        ...
+    @min_starts.setter
+    def min_starts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
     def objective_scale(self) -> float:
         ...
     @objective_scale.setter
@@ -590,6 +596,12 @@ class SolverOptions:
         ...
     @starts.setter
     def starts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stop_at_best(self) -> int:
+        ...
+    @stop_at_best.setter
+    def stop_at_best(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def xtol_rel(self) -> float:
@@ -689,11 +701,21 @@ class PostureResult:
     """
     The native answer for one task (manikin.posture.PostureResult wraps it).
     """
-    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'))
+    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('at_range_limit', 'value', 'result', 'the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated'), ('active_constraints', 'value', 'result', 'the active stability, line-of-sight and custom inequalities (within 1e-4 of their limit), comma-separated'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'))
+    @property
+    def active_constraints(self) -> str:
+        """
+        the active stability, line-of-sight and custom inequalities (within 1e-4 of their limit), comma-separated
+        """
     @property
     def ankle_l(self) -> numpy.ndarray:
         """
         (2,) left ankle, m (the right one is at x = 0)
+        """
+    @property
+    def at_range_limit(self) -> str:
+        """
+        the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated
         """
     @property
     def balance_margin(self) -> float:
@@ -1165,7 +1187,7 @@ force_term_names: list = ['gravity', 'own_tangential', 'own_normal', 'other_tang
 max_threads: int = 256
 posture_limits: dict = {'starts': 1000000, 'max_evaluations': 100000000, 'max_time': 10000000.0}
 reach_joint_names: list = ['PF', 'PB', 'LF', 'LB', 'LR', 'SF', 'SA', 'SR', 'EF', 'WF']
-reach_limits: dict = {'steps': 100000, 'max_iterations': 1000000, 'min_envelope_resolution': 1e-09, 'min_link_length': 0.001, 'max_link_length': 10.0}
+reach_limits: dict = {'steps': 100000, 'max_iterations': 1000000, 'min_envelope_resolution': 1e-09, 'min_link_length': 0.001, 'max_link_length': 10.0, 'max_joint_angle': 12.566370614359172}
 reach_point_names: list = ['hip', 'l5s1', 'sternum', 'shoulder', 'elbow', 'wrist', 'hand_tip']
 worker_joint_names: list = ['ankle_r', 'ankle_l', 'knee_r', 'knee_l', 'hip_r', 'hip_l', 'lumbar', 'shoulder_r', 'shoulder_l', 'elbow_r', 'elbow_l', 'neck']
 worker_segment_names: list = ['shank_r', 'shank_l', 'thigh_r', 'thigh_l', 'torso', 'upper_arm_r', 'upper_arm_l', 'forearm_r', 'forearm_l', 'neck_head']

@@ -91,7 +91,8 @@ def _demo(args) -> int:
     tasks = [mp.Task(h, (args.load * c, args.load * s)) for h in heights for c, s in directions]
     print(
         f"manikin {__version__}: {len(tasks)} tasks (hand heights {heights} m, {args.load:g} N per hand in 8 "
-        f"directions), table {table}, {body.total_mass:.1f} kg, {args.starts} starts per task"
+        f"directions), table {table}, {body.total_mass:.1f} kg, "
+        + (f"{args.starts} starts per task" if args.starts else "adaptive multistart (the global answer)")
     )
     results = [
         mp.predict(body, t, starts=args.starts, seed=args.seed)
@@ -99,7 +100,8 @@ def _demo(args) -> int:
     ]
     header = (
         f"{'task':>4} {'height':>6} {'Fx':>7} {'Fy':>7}  {'torso':>6} {'thigh_r':>7} {'shank_r':>7} "
-        f"{'upper_arm':>9} {'forearm':>7}  {'peak joint':>10} {'N·m':>7} {'margin m':>8}  ok"
+        f"{'upper_arm':>9} {'forearm':>7}  {'peak joint':>10} {'N·m':>7} {'margin m':>8} {'starts':>6} "
+        f"{'at best':>7}  ok  at a limit / active"
     )
     print(header)
     print("-" * len(header))
@@ -109,12 +111,15 @@ def _demo(args) -> int:
         print(
             f"{i:>4} {r.task.hand_height:>6.2f} {r.task.load_r[0]:>7.1f} {r.task.load_r[1]:>7.1f}  "
             f"{a['torso']:>6.1f} {a['thigh_r']:>7.1f} {a['shank_r']:>7.1f} {a['upper_arm_r']:>9.1f} "
-            f"{a['forearm_r']:>7.1f}  {joint:>10} {m:>7.1f} {r.balance_margin:>8.3f}  "
-            f"{'yes' if r.success else 'no: ' + r.reason}"
+            f"{a['forearm_r']:>7.1f}  {joint:>10} {m:>7.1f} {r.balance_margin:>8.3f} {r.starts:>6} "
+            f"{r.n_starts_at_best:>7}  {'yes' if r.success else 'no: ' + r.reason}  "
+            f"{_short(r.at_range_limit) or '-'} / {_short(r.active_constraints) or '-'}"
         )
     print(
         "angles: degrees, counter-clockwise from forward; loads: N on each hand (x forward, y up); margin: "
-        "centre of pressure to the nearer edge of the feet"
+        "centre of pressure to the nearer edge of the feet; starts: local solves run, at best: those that "
+        "reached the answer; at a limit: ranges of motion and angle bounds within 1 degree; active: the "
+        "balance and sight constraints at their limit"
     )
     try:
         import matplotlib
@@ -130,6 +135,12 @@ def _demo(args) -> int:
         fig.savefig(png, dpi=90)
         print(f"postures written to {png}")
     return 0 if all(r.success for r in results) else 1
+
+
+def _short(names: str) -> str:
+    """A result's comma-separated constraint names without their family prefixes (knee_r.upper)."""
+    return ", ".join(n.split(".", 1)[-1] if n.startswith(("range_of_motion.", "bounds.")) else n
+                     for n in names.split(", ") if n)
 
 
 def _study(args) -> int:
@@ -172,7 +183,8 @@ def main(argv=None) -> int:
     demo.add_argument("--mass", type=float, help="body mass, kg (default: the table's reference)")
     demo.add_argument("--load", type=float, default=50.0, help="force per hand, N (default 50)")
     demo.add_argument("--heights", default="1.5,1.0,0.5", help="hand heights, m (default 1.5,1.0,0.5)")
-    demo.add_argument("--starts", type=int, default=20, help="multistart starts per task (default 20)")
+    demo.add_argument("--starts", type=int, default=None,
+                      help="multistart starts per task (default: adaptive, at least 20 and at most 200)")
     demo.add_argument("--seed", type=int, default=0)
     demo.add_argument(
         "--png", default="manikin-demo.png", help="figure of the postures, in --output-dir ('' for none)"

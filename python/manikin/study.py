@@ -6,7 +6,7 @@ A study is declared in Python (:class:`Study`) or in a TOML file (:func:`load`):
     [study]
     kind = "posture"            # or "reach"
     seed = 0                    # the population's draws and the posture multistart
-    starts = 10                 # posture: multistart starts per task
+    starts = 20                 # posture: multistart starts per task (default: adaptive, the global answer)
     outputs = ["angles", "moments"]   # optional column groups (default: all)
 
     [tasks]                     # every combination of the axes' values
@@ -380,7 +380,7 @@ def _check_options(study, text, path):
 
 
 def _posture_options(study):
-    return {"starts": 10, **study.options, "seed": study.seed}
+    return {**study.options, "seed": study.seed}
 
 
 def _posture_task(row):

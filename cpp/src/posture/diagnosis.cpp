@@ -9,6 +9,11 @@
 #include "manikin/core/math.hpp"
 
 namespace manikin::posture::detail {
+namespace {
+constexpr double limit_tolerance = 1.0 * deg;  // rad: a joint this close to a limit is "at" it
+constexpr double active_tolerance = 1e-4;      // m: an inequality this close to its limit is active
+}  // namespace
+
 /// Why the best posture found is infeasible: the sentence of every constraint block it violates beyond
 /// `tol`, the physical causes first (PostureProblem::explain_violations), or the bounds.
 std::string describe(const PostureProblem& p, double tol) {
@@ -24,6 +29,8 @@ void fill(PostureResult& r, const PostureProblem& p) {
   r.term_names = p.term_names();
   r.max_violation = p.max_violation();
   r.worst_constraint = p.worst_constraint();
+  r.at_range_limit = p.limits_reached(limit_tolerance);
+  r.active_constraints = p.active_constraints(active_tolerance);
   r.moment = s.moment;
   r.force = s.force;
   r.proximal = s.proximal.leftCols(worker_segment_count);
@@ -94,6 +101,12 @@ void check_solver(const SolverOptions& so, const PostureProblem& p) {
   check_positive(so.feasibility_tolerance, "feasibility_tolerance");
   check_positive(so.same_optimum, "same_optimum");
   check_positive(so.best_tolerance, "best_tolerance");
+  if (so.min_starts < 1 || so.min_starts > so.starts)
+    throw InvalidArgument("min_starts is " + std::to_string(so.min_starts) + "; it must be in [1, starts = " +
+                          std::to_string(so.starts) + "]");
+  if (so.stop_at_best < 0 || so.stop_at_best > so.starts)
+    throw InvalidArgument("stop_at_best is " + std::to_string(so.stop_at_best) + "; it must be in [0, starts = " +
+                          std::to_string(so.starts) + "]");
   check_finite(so.objective_scale, "objective_scale");
   if (so.objective_scale < 0) throw InvalidArgument("objective_scale is " + format_number(so.objective_scale) + "; it must be >= 0 (0: automatic)");
   if (so.initial.size() != 0) {

@@ -333,6 +333,10 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   upper_.resize(n_);
   lower_.head(worker_segment_count) = k.lower;
   upper_.head(worker_segment_count) = k.upper;
+  for (int i = 0; i < worker_segment_count; ++i) {
+    lower_names_.push_back(std::string("bounds.") + worker_segment_names()[i] + ".lower");
+    upper_names_.push_back(std::string("bounds.") + worker_segment_names()[i] + ".upper");
+  }
   if (split_index_ >= 0) {
     lower_[split_index_] = 0.0;
     upper_[split_index_] = 1.0;
@@ -352,6 +356,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
         relative.push_back(r);
         continue;
       }
+      if (r.lower - r.offset >= lower_[r.segment]) lower_names_[r.segment] = "range_of_motion." + r.name + ".lower";
+      if (r.upper - r.offset <= upper_[r.segment]) upper_names_[r.segment] = "range_of_motion." + r.name + ".upper";
       lower_[r.segment] = std::max(lower_[r.segment], r.lower - r.offset);
       upper_[r.segment] = std::min(upper_[r.segment], r.upper - r.offset);
       if (lower_[r.segment] > upper_[r.segment])
@@ -595,6 +601,30 @@ std::string PostureProblem::worst_constraint() const {
   for (Index r = 0; r < h_.size(); ++r)
     if (std::abs(h_[r]) > worst) worst = std::abs(h_[r]), name = eq_names_[static_cast<std::size_t>(r)];
   return name;
+}
+
+std::string PostureProblem::limits_reached(double angle_tolerance) const {
+  std::string out;
+  auto add = [&](const std::string& name) { out += out.empty() ? name : ", " + name; };
+  if (!evaluated_) return out;
+  for (int i = 0; i < worker_segment_count; ++i) {
+    if (x_last_[i] - lower_[i] <= angle_tolerance) add(lower_names_[static_cast<std::size_t>(i)]);
+    if (upper_[i] - x_last_[i] <= angle_tolerance) add(upper_names_[static_cast<std::size_t>(i)]);
+  }
+  for (const auto& b : blocks_)
+    if (b.linear && !b.equality)
+      for (int r = b.first; r < b.first + b.rows; ++r)
+        if (c_[r] >= -angle_tolerance) add(ineq_names_[static_cast<std::size_t>(r)]);
+  return out;
+}
+
+std::string PostureProblem::active_constraints(double tolerance) const {
+  std::string out;
+  for (const auto& b : blocks_)
+    if (!b.linear && !b.equality)
+      for (int r = b.first; r < b.first + b.rows; ++r)
+        if (c_[r] >= -tolerance) out += (out.empty() ? "" : ", ") + ineq_names_[static_cast<std::size_t>(r)];
+  return out;
 }
 
 std::string PostureProblem::explain_violations(double tol) const {

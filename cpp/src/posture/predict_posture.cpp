@@ -42,6 +42,9 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(so.max_time));
   bool timed_out = false;
   const bool project = so.project_starts && options.constraints.hands && options.constraints.feet_on_floor;
+  // The adaptive stop: the best feasible objective so far and how many starts reached it.
+  double best_objective = HUGE_VAL;
+  int at_best = 0;
   for (int start = 0; start < so.starts; ++start) {
     if (start == 0) {
       x0 = so.initial.size() ? so.initial : problem.initial();
@@ -76,6 +79,18 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
           last = again;
         }
       }
+    }
+    if (so.stop_at_best > 0 && last.violation <= so.feasibility_tolerance) {
+      const auto near = [&](double f, double best) { return f <= best + so.best_tolerance * std::abs(best) + 1e-12; };
+      if (!near(best_objective, last.objective)) {  // a new best: recount the starts that reach it
+        best_objective = last.objective;
+        at_best = 0;
+        for (const auto& s : solves)
+          if (s.violation <= so.feasibility_tolerance && near(s.objective, best_objective)) ++at_best;
+      } else if (near(last.objective, best_objective)) {
+        ++at_best;
+      }
+      if (at_best >= so.stop_at_best && start + 1 >= so.min_starts) break;
     }
   }
   r.starts = static_cast<int>(solves.size());

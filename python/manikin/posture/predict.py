@@ -428,7 +428,8 @@ def predict(
     split: float = 0.5,
     optimize_split: bool = False,
     extra_variables: Sequence[ExtraVariable] = (),
-    starts: int = 1,
+    starts: Optional[int] = None,
+    stop_at_best: Optional[int] = None,
     seed: int = 0,
     threads: int = 1,
     warm_start: bool = False,
@@ -453,8 +454,15 @@ def predict(
         constraints: :class:`Constraints` (default: the thesis's).
         split: the right leg's share of the upper-body load; ``optimize_split``: make it a variable.
         extra_variables: :class:`ExtraVariable` s for Python terms and constraints.
-        starts: local solves per task: the initial posture, then ``starts − 1`` seeded uniform draws in the
-            bounds; ``seed``: the same seed gives the same answer, bit for bit.
+        starts: local solves per task: the initial posture, then seeded uniform draws in the bounds. None
+            (the default): adaptive, the global answer: at least 20 and at most 200 starts, stopping once 5
+            starts have reached the best objective (within 0.1 %) — measured to return the 200-start optimum
+            in all 720 runs of the thesis's 24 tasks under 30 seeds, at 20.5 starts and 3.5 ms per task
+            on average (docs/benchmarks.md). An int: exactly that many starts (``starts=1``: the initial
+            posture alone, a local answer). ``seed``: the same seed gives the same answer, bit for bit.
+        stop_at_best: with ``starts`` as the most that run, stop once this many starts reached the best
+            (after at least min(20, starts)); default 5 when ``starts`` is None, else 0 (run them all).
+            The result says how global its answer is: ``starts``, ``n_starts_at_best``, ``n_local_optima``.
         warm_start: for a sequence, start each task from the previous task's answer (in blocks of 16, so
             the answers do not depend on ``threads``).
         initial: the first start: a mapping segment → engine angle (rad; the others keep the thesis's INIT
@@ -484,7 +492,8 @@ def predict(
     warm_start = flag(warm_start, "warm_start")
     options, solver, extra_names = _prepared(
         criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
-        extra_variables=extra_variables, starts=starts, seed=seed, initial=initial, algorithm=algorithm,
+        extra_variables=extra_variables, starts=starts, stop_at_best=stop_at_best, seed=seed, initial=initial,
+        algorithm=algorithm,
         max_evaluations=max_evaluations, max_time=max_time, gravity=gravity, project_starts=project_starts,
         tie_arms=tie_arms, defer_ranges=defer_ranges, closure_steps=closure_steps,
     )
@@ -521,15 +530,23 @@ def _prepared(**kw):
     return hit
 
 
-def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=1,
-             seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0, gravity=9.81,
+#: The adaptive multistart of predict(starts=None): (most starts, fewest starts, starts at the best to stop).
+ADAPTIVE_STARTS = (200, 20, 5)
+
+
+def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=None,
+             stop_at_best=None, seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0, gravity=9.81,
              project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2):
     """The native options and solver options of :func:`predict`'s keywords (validated), and the names of
     the extra variables; also the path of studies, which solve the same way."""
     choice(algorithm, "algorithm", _ALGORITHMS)
     # The native core's documented bounds (predict_posture.hpp, core/parallel.hpp), checked here so that
     # an integer too large for C++ is a ValueError naming it, not a conversion error.
+    most, fewest, enough = ADAPTIVE_STARTS
+    if starts is None:
+        starts, stop_at_best = most, enough if stop_at_best is None else stop_at_best
     starts = integer(starts, "starts", 1, _core.posture_limits["starts"])
+    stop_at_best = 0 if stop_at_best is None else integer(stop_at_best, "stop_at_best", 0, starts)
     max_evaluations = integer(max_evaluations, "max_evaluations", 1, _core.posture_limits["max_evaluations"])
     seed = integer(seed, "seed", 0, 2**64 - 1)
     max_time = real_number(max_time, "max_time")
@@ -540,6 +557,8 @@ def _prepare(*, criteria=None, constraints=None, split=0.5, optimize_split=False
     solver = _core.SolverOptions()
     solver.algorithm = _ALGORITHMS[algorithm]
     solver.starts = starts
+    solver.stop_at_best = stop_at_best
+    solver.min_starts = min(fewest, starts) if stop_at_best else 1
     solver.seed = seed
     solver.max_evaluations = max_evaluations
     solver.max_time = max_time

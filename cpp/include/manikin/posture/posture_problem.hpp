@@ -229,6 +229,13 @@ class PostureProblem {
   /// Why the last point is infeasible: a sentence per block violated beyond `tol` (by priority, each with
   /// its worst row), "" when none is.
   std::string explain_violations(double tol) const;
+  /// The range-of-motion limits and segment-angle bounds the last point is at or within `angle_tolerance`
+  /// (rad) of, comma-separated ("range_of_motion.knee_r.upper, bounds.torso.lower"; a range against the
+  /// floor is a bound and named as its range), "" when none is.
+  std::string limits_reached(double angle_tolerance) const;
+  /// The inequality rows other than the ranges of motion (stability, line of sight, custom) that are
+  /// active at the last point (value ≥ −tolerance, their units), comma-separated; "" when none is.
+  std::string active_constraints(double tolerance) const;
   /// The right ankle's height above the floor, m.
   double ankle_height() const { return -model_.body().foot.sole_y; }
   const PostureTask& task() const { return task_; }
@@ -265,6 +272,7 @@ class PostureProblem {
   PostureOptions options_;
   int n_ = 10, split_index_ = -1;
   Eigen::VectorXd lower_, upper_;
+  std::vector<std::string> lower_names_, upper_names_;  // what sets each segment angle's bound
   std::vector<std::string> ineq_names_, eq_names_, term_names_;
   std::vector<Criterion> criteria_;
   std::vector<ConstraintBlock> blocks_;

@@ -42,6 +42,13 @@ struct SolverOptions {
   double feasibility_tolerance = 1e-6;  ///< max constraint violation (m, rad) of a feasible posture
   double same_optimum = 0.5 * deg;  ///< rad: two optima closer than this in every angle are one
   double best_tolerance = 1e-3;  ///< relative: starts within 0.1 % of the best objective "reach the best"
+  /// Adaptive multistart: once min_starts starts have run, stop as soon as stop_at_best feasible starts
+  /// have reached the best objective found so far (within best_tolerance); `starts` is then the most that
+  /// run. stop_at_best 0: run all `starts` (the C++ default). manikin.posture.predict's default is adaptive
+  /// (200 at most, 20 at least, 5 at the best: measured to find the 200-start optimum in 720 of 720 runs of
+  /// the thesis's tasks, docs/benchmarks.md).
+  int stop_at_best = 0;
+  int min_starts = 1;
   /// Put each random start on the hand and feet closures (arms and left leg by two-link inverse
   /// kinematics, the anatomical bend) before its solve; only with the hands and feet constraints on.
   bool project_starts = true;
@@ -74,6 +81,12 @@ struct PostureResult {
   Eigen::VectorXd x, theta;
   double split = 0.5, objective = 0.0, max_violation = 0.0;
   std::string worst_constraint;  ///< the most violated constraint of the returned posture ("" if none)
+  /// The range-of-motion limits and segment bounds the posture is at or within 1° of, comma-separated
+  /// (PostureProblem::limits_reached); "" when none is.
+  std::string at_range_limit;
+  /// The active stability, line-of-sight and custom inequalities (within 1e-4 of their limit, m for the
+  /// built-in ones), comma-separated; "" when none is.
+  std::string active_constraints;
   Eigen::VectorXd terms;
   std::vector<std::string> term_names;
   Eigen::Matrix<double, worker_joint_count, 1> moment = Eigen::Matrix<double, worker_joint_count, 1>::Zero();
@@ -112,6 +125,10 @@ void for_each_posture_result_field(Visit&& visit) {
   visit("max_violation", &R::max_violation, FieldLayout::value, "solver",
         "the largest constraint violation of the posture (m, rad or a custom constraint's units)");
   visit("worst_constraint", &R::worst_constraint, FieldLayout::value, "solver", "the most violated constraint (empty if none)");
+  visit("at_range_limit", &R::at_range_limit, FieldLayout::value, "result",
+        "the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated");
+  visit("active_constraints", &R::active_constraints, FieldLayout::value, "result",
+        "the active stability, line-of-sight and custom inequalities (within 1e-4 of their limit), comma-separated");
   visit("terms", &R::terms, FieldLayout::per_term, "result", "each objective term's value (unweighted), in term_names order");
   visit("term_names", &R::term_names, FieldLayout::array, "result", "the objective terms' names");
   visit("moment", &R::moment, FieldLayout::per_joint, "moments", "(12,) joint moments on the distal segment, N·m");
