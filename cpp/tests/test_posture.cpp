@@ -102,6 +102,27 @@ TEST(PostureProblem, RowsAndNamesComeFromTheBlockTable) {
   EXPECT_EQ(p.explain_violations(1e6), "");
 }
 
+TEST(PredictPosture, AdaptiveMultistartStopsOnceEnoughStartsReachTheBest) {
+  const WorkerModel model(thesis_worker_body());
+  SolverOptions so;
+  so.starts = 200;
+  so.min_starts = 20;
+  so.stop_at_best = 5;
+  const PostureResult r = predict_posture(model, task(1.0, 0.0, -50.0), {}, so);
+  ASSERT_TRUE(r.success) << r.reason;
+  EXPECT_GE(r.starts, 20);
+  EXPECT_LT(r.starts, 200);
+  EXPECT_GE(r.n_starts_at_best, 5);
+  so.stop_at_best = 0;  // every start runs
+  so.starts = 30;
+  EXPECT_EQ(predict_posture(model, task(1.0, 0.0, -50.0), {}, so).starts, 30);
+  so.stop_at_best = 31;
+  EXPECT_THROW(predict_posture(model, task(1.0, 0.0, -50.0), {}, so), manikin::InvalidArgument);
+  so.stop_at_best = 2;
+  so.min_starts = 0;
+  EXPECT_THROW(predict_posture(model, task(1.0, 0.0, -50.0), {}, so), manikin::InvalidArgument);
+}
+
 TEST(PredictPosture, ThesisTaskIsSolvedFeasiblyAndDeterministically) {
   const WorkerModel model(thesis_worker_body());
   SolverOptions so;
