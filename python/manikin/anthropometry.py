@@ -24,10 +24,10 @@ import numpy as np
 import pandas as pd
 
 from . import _core
-from ._validation import real_number
+from ._validation import choice, real_number
 from .body import Segment
 
-__all__ = ["foot_geometry", "load_table", "names", "segments", "table"]
+__all__ = ["foot_geometry", "load_table", "names", "segments", "table", "thickness_ratios", "thicknesses"]
 
 COLUMNS = [
     "segment",
@@ -266,3 +266,33 @@ def foot_geometry(name: str = "dendamrongvit2002") -> dict[str, float]:
         key, value = line.split(",")
         out[key] = float(value)
     return out
+
+
+#: The sagittal thicknesses of :func:`thicknesses` (ANSUR II, Gordon et al. 2014).
+THICKNESSES = ("thigh", "lower_thigh", "calf", "upper_arm", "forearm", "chest", "abdomen", "buttock", "head")
+_STATISTICS = ("mean", "p5", "p50", "p95")
+
+
+def thickness_ratios() -> pd.DataFrame:
+    """Segment thicknesses as ratios to stature, per sex, from the ANSUR II public release (Gordon et al.
+    2014, *2012 Anthropometric Survey of U.S. Army Personnel*, NATICK/TR-15/007; 4082 men, 1986 women; public
+    domain): a depth where the survey measures one (chest, abdomen, buttock, head length), else the
+    diameter of a circle of the measured circumference (thigh, lower thigh, calf, flexed biceps, flexed
+    forearm). Columns: ``thickness``, ``sex``, ``source_column``, ``basis``, ``mean``, ``sd``, ``p5``,
+    ``p50``, ``p95``, ``n``. Derived by ``scripts/derive_ansur2_thickness.py`` (docs/anthropometry.md)."""
+    with (resources.files("manikin") / "data" / "thickness" / "ansur2.csv").open("r", encoding="utf-8") as f:
+        return pd.read_csv(f)
+
+
+def thicknesses(sex: str, stature: float, *, statistic: str = "p50") -> dict[str, float]:
+    """Sagittal segment thicknesses (m) of a subject of ``stature`` (m): the ANSUR II ratio to stature of
+    ``sex`` (``"male"`` / ``"female"``) at ``statistic`` (``"mean"``, ``"p5"``, ``"p50"``, ``"p95"``: of the
+    ratio, so p95 is a thick subject for their stature) times the stature (:func:`thickness_ratios`)."""
+    choice(sex, "sex", ("male", "female"))
+    choice(statistic, "statistic", _STATISTICS)
+    h = real_number(stature, "stature")
+    if not (math.isfinite(h) and 0.5 <= h <= 2.5):
+        raise ValueError(f"stature is {h} m; expected a person's, in [0.5, 2.5] m")
+    t = thickness_ratios()
+    rows = t[t["sex"] == sex]
+    return {r.thickness: float(getattr(r, statistic)) * h for r in rows.itertuples()}

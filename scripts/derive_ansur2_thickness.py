@@ -1,0 +1,103 @@
+"""Segment thicknesses from the ANSUR II survey (Gordon et al. 2014), as ratios to stature.
+
+The sagittal thickness of a segment is taken as its depth where the survey measures a depth (chest,
+abdomen, buttock, head length), else as the diameter of a circle of its circumference (thigh, lower
+thigh, calf, biceps, forearm): circumference / π. Each is divided by the subject's stature, and the
+ratios' mean, standard deviation and 5th, 50th and 95th percentiles are written per sex, with n.
+
+    python scripts/derive_ansur2_thickness.py            # from the subset in tests/data (the shipped table)
+    python scripts/derive_ansur2_thickness.py --raw DIR  # first re-extract that subset from the public files
+
+The subset (tests/data/anthropometry/ansur2_thickness_subset.csv) holds, for every subject of the public
+release, the columns used here, copied unchanged (millimetres); the public files are
+ansur2_male_public.csv and ansur2_female_public.csv (read as Latin-1; the dimensions are ASCII).
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import hashlib
+import math
+import statistics
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SUBSET = ROOT / "tests" / "data" / "anthropometry" / "ansur2_thickness_subset.csv"
+TABLE = ROOT / "python" / "manikin" / "data" / "thickness" / "ansur2.csv"
+#: thickness name → (ANSUR II column, how it becomes a sagittal thickness)
+DIMENSIONS = {
+    "thigh": ("thighcircumference", "circumference"),
+    "lower_thigh": ("lowerthighcircumference", "circumference"),
+    "calf": ("calfcircumference", "circumference"),
+    "upper_arm": ("bicepscircumferenceflexed", "circumference"),
+    "forearm": ("forearmcircumferenceflexed", "circumference"),
+    "chest": ("chestdepth", "depth"),
+    "abdomen": ("abdominalextensiondepthsitting", "depth"),
+    "buttock": ("buttockdepth", "depth"),
+    "head": ("headlength", "depth"),
+}
+COLUMNS = ["subjectid", "Gender", "stature"] + [c for c, _ in DIMENSIONS.values()]
+
+
+def extract(raw: Path) -> None:
+    rows = []
+    for name in ("ansur2_male_public.csv", "ansur2_female_public.csv"):  # both hold Latin-1 bytes
+        path = raw / name
+        print(f"{name}: sha256 {hashlib.sha256(path.read_bytes()).hexdigest()}")
+        with open(path, encoding="latin-1", newline="") as f:
+            reader = csv.DictReader(f)
+            key = {c.lower().lstrip("\ufeff"): c for c in reader.fieldnames}
+            for row in reader:
+                rows.append([row[key[c.lower()]] for c in COLUMNS])
+    SUBSET.parent.mkdir(parents=True, exist_ok=True)
+    with open(SUBSET, "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(COLUMNS)
+        w.writerows(rows)
+
+
+def percentile(sorted_values, p):
+    """Linear interpolation between closest ranks (numpy's default)."""
+    k = (len(sorted_values) - 1) * p / 100
+    lo = math.floor(k)
+    hi = min(lo + 1, len(sorted_values) - 1)
+    return sorted_values[lo] + (sorted_values[hi] - sorted_values[lo]) * (k - lo)
+
+
+def derive(subset: Path = SUBSET) -> list[dict]:
+    with open(subset, newline="") as f:
+        rows = list(csv.DictReader(f))
+    out = []
+    for sex in ("male", "female"):
+        group = [r for r in rows if r["Gender"].strip().lower() == sex]
+        for name, (column, kind) in DIMENSIONS.items():
+            ratios = sorted(
+                (float(r[column]) / math.pi if kind == "circumference" else float(r[column])) / float(r["stature"])
+                for r in group
+            )
+            out.append({
+                "thickness": name, "sex": sex, "source_column": column, "basis": kind,
+                "mean": statistics.fmean(ratios), "sd": statistics.stdev(ratios),
+                "p5": percentile(ratios, 5), "p50": percentile(ratios, 50), "p95": percentile(ratios, 95),
+                "n": len(ratios),
+            })
+    return out
+
+
+def write(table: list[dict], path: Path = TABLE) -> None:
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(table[0]), lineterminator="\n")
+        w.writeheader()
+        for row in table:
+            w.writerow({k: (f"{v:.6f}" if isinstance(v, float) else v) for k, v in row.items()})
+
+
+if __name__ == "__main__":
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--raw", type=Path, help="directory of the ANSUR II public-release CSV files")
+    args = ap.parse_args()
+    if args.raw:
+        extract(args.raw)
+    write(derive())
+    print(f"wrote {TABLE.relative_to(ROOT)}")

@@ -1,0 +1,58 @@
+"""ANSUR II segment thicknesses (manikin.anthropometry.thickness_ratios / thicknesses)."""
+
+import importlib.util
+import math
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+import manikin
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _derivation():
+    spec = importlib.util.spec_from_file_location("derive", ROOT / "scripts" / "derive_ansur2_thickness.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_shipped_table_is_the_derivation_of_the_survey_subset():
+    shipped = manikin.anthropometry.thickness_ratios()
+    derived = pd.DataFrame(_derivation().derive())
+    assert list(shipped.columns) == list(derived.columns)
+    assert (shipped[["thickness", "sex", "n"]].to_numpy() == derived[["thickness", "sex", "n"]].to_numpy()).all()
+    for c in ("mean", "sd", "p5", "p50", "p95"):
+        assert shipped[c].to_numpy() == pytest.approx(derived[c].to_numpy(), abs=5e-7), c
+    assert set(shipped["n"]) == {4082, 1986}  # every subject of the public release
+
+
+def test_thicknesses_scale_with_stature_and_are_plausible():
+    m = manikin.anthropometry.thicknesses("male", 1.75)
+    assert set(m) == set(manikin.anthropometry.THICKNESSES)
+    # a 1.75 m man: thigh ≈ 0.20 m, head length ≈ 0.20 m, chest depth ≈ 0.25 m (the survey's medians)
+    assert 0.17 < m["thigh"] < 0.23 and 0.18 < m["head"] < 0.22 and 0.22 < m["chest"] < 0.28
+    tall = manikin.anthropometry.thicknesses("male", 1.925)
+    assert all(math.isclose(tall[k], 1.1 * m[k], rel_tol=1e-12) for k in m)
+    thick = manikin.anthropometry.thicknesses("female", 1.65, statistic="p95")
+    thin = manikin.anthropometry.thicknesses("female", 1.65, statistic="p5")
+    assert all(thin[k] < thick[k] for k in thin)
+
+
+@pytest.mark.parametrize(
+    "args, error, message",
+    [
+        (("other", 1.7), ValueError, "sex"),
+        ((1, 1.7), TypeError, "sex"),
+        (("male", "tall"), TypeError, "stature"),
+        (("male", 17.0), ValueError, "stature"),
+        (("male", float("nan")), ValueError, "stature"),
+    ],
+)
+def test_bad_input_is_named(args, error, message):
+    with pytest.raises(error, match=message):
+        manikin.anthropometry.thicknesses(*args)
+    with pytest.raises(ValueError, match="statistic"):
+        manikin.anthropometry.thicknesses("male", 1.7, statistic="p99")
