@@ -31,7 +31,7 @@ def main():
     task, body = mp.Task(1.0, (0.0, -50.0)), mp.WorkerBody.from_anthropometry()
     reach_body = reach.ReachBody.from_anthropometry("deleva_male", stature=1.80)
     cases = {
-        "posture.predict(body, Task(1.0, (0, -50)), starts=1)": lambda: mp.predict(body, task),
+        "posture.predict(body, Task(1.0, (0, -50)), starts=1)": lambda: mp.predict(body, task, starts=1),
         "reach.predict(body, (0.25, 0.75, 0.35)), 10 steps": lambda: reach.predict(reach_body, (0.25, 0.75, 0.35)),
     }
     for name, call in cases.items():
