@@ -220,7 +220,9 @@ class PostureResult:
 
     Every field of the native result is an attribute (``manikin._core.PostureResult.fields`` lists them with
     their meaning and units): ``success``, ``reason``, ``time_limited``, ``status``, ``objective``,
-    ``theta`` (10,) rad, ``x``, ``split``, ``max_violation``, ``worst_constraint``, ``com``, ``cop``,
+    ``theta`` (10,) rad, ``x``, ``split``, ``max_violation``, ``worst_constraint``, ``at_range_limit`` (the
+    ranges of motion and angle bounds within 1°) and ``active_constraints`` (the balance, sight and custom
+    inequalities at their limit; both comma-separated names), ``com``, ``cop``,
     ``hand_r``, ``hand_l``, ``ankle_l``, ``hip``, ``reaction_r``, ``reaction_l`` ((2,) m or N),
     ``balance_margin`` (m, < 0 outside the base of support), ``evaluations``, ``starts``,
     ``starts_feasible``, ``n_starts_at_best``, ``n_local_optima``, ``solver_variables``, ``solve_time_s``;
