@@ -21,6 +21,7 @@ from typing import Optional
 import numpy as np
 
 from . import _core, anthropometry
+from ._native_view import NativeView
 from ._validation import by_name, check_finite, choice, flag, float_array, integer, mapping, pair, real_number
 
 __all__ = [
@@ -201,7 +202,7 @@ def _columns(result, groups, *, last: bool) -> dict:
 _PRESENTED = {"points", "target", "trunk_residuals", "trunk_flexion", "trunk_bending"}
 
 
-class ReachResult:
+class ReachResult(NativeView):
     """One predicted reach, a row per step (the start posture first): a view of the native result (nothing is
     copied or converted until asked for), immutable.
 
@@ -223,16 +224,7 @@ class ReachResult:
         object.__setattr__(self, "trunk", trunk)
         object.__setattr__(self, "_mirror", mirror)
 
-    def __getattr__(self, name):
-        if name in _NATIVE_FIELDS and name not in _PRESENTED:
-            return getattr(self._native, name)
-        raise AttributeError(f"ReachResult has no attribute {name!r}")
-
-    def __setattr__(self, name, value):
-        raise AttributeError("ReachResult is immutable")
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | (set(_NATIVE_FIELDS) - _PRESENTED))
+    _native_fields = frozenset(_NATIVE_FIELDS) - _PRESENTED
 
     def __repr__(self):
         state = "success" if self.success else f"failed: {self.reason}"

@@ -19,6 +19,7 @@ from typing import Union
 import numpy as np
 
 from .. import _core, anthropometry
+from .._native_view import NativeView
 from .._validation import check_finite, float_array, real_number
 from ..body import Segment
 
@@ -168,7 +169,7 @@ _STATICS_PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proxi
                       "distal": "distal"}
 
 
-class WorkerStatics:
+class WorkerStatics(NativeView):
     """Statics of one posture: a view of the native statics (nothing is copied until asked for), immutable.
 
     Every result field of the native statics is an attribute (``manikin._core.WorkerStatics.fields`` lists
@@ -186,16 +187,7 @@ class WorkerStatics:
     def __init__(self, native):
         object.__setattr__(self, "_native", native)
 
-    def __getattr__(self, name):
-        if name in _STATICS_FIELDS and name not in _STATICS_PRESENTED:
-            return getattr(self._native, name)
-        raise AttributeError(f"WorkerStatics has no attribute {name!r}")
-
-    def __setattr__(self, name, value):
-        raise AttributeError("WorkerStatics is immutable")
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | (set(_STATICS_FIELDS) - set(_STATICS_PRESENTED)))
+    _native_fields = frozenset(_STATICS_FIELDS) - set(_STATICS_PRESENTED)
 
     def __repr__(self):
         peak = max(self.joint_moments.items(), key=lambda kv: abs(kv[1]))

@@ -15,6 +15,7 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
+from .._native_view import NativeView
 from .._validation import by_name, check_finite, choice, flag, float_array, integer, pair, real_number
 from ._worker import JOINTS, SEGMENTS, WorkerBody, check_body, hand_loads
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
@@ -214,7 +215,7 @@ _PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proximal": "p
               "heel_ball": "heel_moment, ball_moment", "terms": "terms", "term_names": "terms"}
 
 
-class PostureResult:
+class PostureResult(NativeView):
     """The predicted posture for one task: a view of the native result (nothing is copied or converted until
     asked for), immutable.
 
@@ -243,17 +244,7 @@ class PostureResult:
         object.__setattr__(self, "_extra_names", tuple(extra_names))
         object.__setattr__(self, "_foot", foot)
 
-    def __getattr__(self, name):
-        # the native fields, declared once in C++ (only reached for names not defined on this class)
-        if name in _NATIVE_FIELDS and name not in _PRESENTED:
-            return getattr(self._native, name)
-        raise AttributeError(f"PostureResult has no attribute {name!r}")
-
-    def __setattr__(self, name, value):
-        raise AttributeError("PostureResult is immutable")
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | (set(_NATIVE_FIELDS) - set(_PRESENTED)))
+    _native_fields = frozenset(_NATIVE_FIELDS) - set(_PRESENTED)
 
     def __repr__(self):
         state = "success" if self.success else f"failed: {self.reason}"
