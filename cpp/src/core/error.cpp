@@ -1,5 +1,6 @@
 #include <charconv>
 #include <cmath>
+#include <string>
 
 #include "manikin/core/check.hpp"
 
@@ -29,6 +30,12 @@ void check_in_range(double value, double lo, double hi, std::string_view name) {
   if (value < lo || value > hi)
     throw InvalidArgument(std::string(name) + " is " + format_number(value) + "; it must be in [" +
                           format_number(lo) + ", " + format_number(hi) + "]");
+}
+
+void check_count(long long value, long long lo, long long hi, std::string_view name) {
+  if (value < lo || value > hi)
+    throw InvalidArgument(std::string(name) + " is " + std::to_string(value) + "; it must be in [" + std::to_string(lo) +
+                          ", " + std::to_string(hi) + "]");
 }
 
 }  // namespace manikin

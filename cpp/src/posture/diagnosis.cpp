@@ -85,19 +85,15 @@ bool precheck(const PostureProblem& p, PostureResult& r) {
 }
 
 void check_solver(const SolverOptions& so, const PostureProblem& p) {
-  if (so.starts < 1 || so.starts > max_starts)
-    throw InvalidArgument("starts is " + std::to_string(so.starts) + "; it must be in [1, " + std::to_string(max_starts) + "]");
-  if (so.max_evaluations < 1 || so.max_evaluations > max_evaluations_limit)
-    throw InvalidArgument("max_evaluations is " + std::to_string(so.max_evaluations) + "; it must be in [1, " +
-                          std::to_string(max_evaluations_limit) + "]");
+  check_count(so.starts, 1, max_starts, "starts");
+  check_count(so.max_evaluations, 1, max_evaluations_limit, "max_evaluations");
   check_positive(so.max_time, "max_time");
   if (so.max_time > max_time_limit)
     throw InvalidArgument("max_time is " + format_number(so.max_time) + " s; it must be at most " +
                           format_number(max_time_limit) + " s");
   check_positive(so.ftol_rel, "ftol_rel");
   check_positive(so.xtol_rel, "xtol_rel");
-  if (so.closure_steps < 0 || so.closure_steps > 100)
-    throw InvalidArgument("closure_steps is " + std::to_string(so.closure_steps) + "; it must be in [0, 100]");
+  check_count(so.closure_steps, 0, 100, "closure_steps");
   check_positive(so.feasibility_tolerance, "feasibility_tolerance");
   check_positive(so.same_optimum, "same_optimum");
   check_positive(so.best_tolerance, "best_tolerance");

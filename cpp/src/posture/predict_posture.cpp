@@ -142,7 +142,7 @@ std::vector<PostureResult> predict_postures(const WorkerModel& model, const std:
                                             bool warm_start, int block) {
   if (tasks.empty()) throw InvalidArgument("tasks is empty; give at least one task");
   check_threads(threads);
-  if (block < 1 || block > 1000000) throw InvalidArgument("block is " + std::to_string(block) + "; it must be in [1, 1000000]");
+  check_count(block, 1, 1000000, "block");
   // Validate every task before any work starts (a bad task anywhere fails the call at once).
   for (std::size_t k = 0; k < tasks.size(); ++k) {
     try {

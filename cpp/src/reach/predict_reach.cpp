@@ -37,11 +37,8 @@ double range_cost(const JointRanges& r, const ReachVector& q) {
 }
 
 void check_options(const ReachOptions& o) {
-  if (o.steps < 1 || o.steps > max_reach_steps)
-    throw InvalidArgument("steps is " + std::to_string(o.steps) + "; it must be in [1, " + std::to_string(max_reach_steps) + "]");
-  if (o.max_iterations < 1 || o.max_iterations > max_reach_iterations)
-    throw InvalidArgument("max_iterations is " + std::to_string(o.max_iterations) + "; it must be in [1, " +
-                          std::to_string(max_reach_iterations) + "]");
+  check_count(o.steps, 1, max_reach_steps, "steps");
+  check_count(o.max_iterations, 1, max_reach_iterations, "max_iterations");
   check_positive(o.tolerance, "tolerance");
   check_positive(o.reach_tolerance, "reach_tolerance");
   check_finite(o.nullspace_gain, "nullspace_gain");

@@ -21,6 +21,8 @@ void check_finite(double value, std::string_view name);
 void check_positive(double value, std::string_view name);
 /// Throws unless `value` is finite and lo <= value <= hi.
 void check_in_range(double value, double lo, double hi, std::string_view name);
+/// Throws unless the count lo <= value <= hi ("starts is 0; it must be in [1, 1000000]").
+void check_count(long long value, long long lo, long long hi, std::string_view name);
 
 /// Throws unless every entry of `m` is finite; the message gives the first bad index ("theta[3, 1] is nan").
 template <typename Derived>

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "manikin/core/check.hpp"
 #include "manikin/core/error.hpp"
 #include "manikin/core/interrupt.hpp"
 
@@ -26,9 +27,7 @@ constexpr int max_threads = 256;
 
 /// Throws InvalidArgument unless 1 <= threads <= max_threads.
 inline void check_threads(long long threads, const char* name = "threads") {
-  if (threads < 1 || threads > max_threads)
-    throw InvalidArgument(std::string(name) + " is " + std::to_string(threads) + "; it must be in [1, " +
-                          std::to_string(max_threads) + "]");
+  check_count(threads, 1, max_threads, name);
 }
 
 template <typename F>
