@@ -4,7 +4,7 @@ an external CMake project that links an installed copy of the library with find_
 NLopt.
 
 The builds live in build/release, build/asan, build/bundled-nlopt and build/pytest-* (reused between runs; a fresh clone
-builds from scratch). Set MANIKIN_SKIP_CPP_TESTS=1 to skip them (for quick Python-only iterations).
+builds from scratch). They are the slow tier: `pytest --slow` runs them (tests/conftest.py).
 """
 
 import os
@@ -14,7 +14,7 @@ import subprocess
 import pytest
 
 pytestmark = [
-    pytest.mark.skipif(os.environ.get("MANIKIN_SKIP_CPP_TESTS") == "1", reason="MANIKIN_SKIP_CPP_TESTS=1"),
+    pytest.mark.slow,
     pytest.mark.skipif(shutil.which("cmake") is None, reason="cmake is not installed"),
 ]
 

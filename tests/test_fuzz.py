@@ -1,7 +1,7 @@
 """The anthropometric-table parser under libFuzzer with ASan+UBSan (issue 7): zero findings.
 
 Runs for MANIKIN_FUZZ_SECONDS (default 30) from the shipped tables as the seed corpus. Needs clang++
-(scripts/install-system-deps.sh installs it); MANIKIN_SKIP_CPP_TESTS=1 skips it with the other C++ builds.
+(scripts/install-system-deps.sh installs it); It is in the slow tier (`pytest --slow`) with the other C++ builds.
 """
 
 import os
@@ -13,7 +13,7 @@ import pytest
 from conftest import ROOT
 
 pytestmark = [
-    pytest.mark.skipif(os.environ.get("MANIKIN_SKIP_CPP_TESTS") == "1", reason="MANIKIN_SKIP_CPP_TESTS=1"),
+    pytest.mark.slow,
     pytest.mark.skipif(shutil.which("clang++") is None, reason="clang++ (libFuzzer) is not installed"),
 ]
 

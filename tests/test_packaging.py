@@ -5,8 +5,8 @@ every libnlopt file of the system reads as empty).
 Two builds: with the installed (Debian) NLopt, which auditwheel grafts into the wheel; and with the installed
 NLopt and Eigen hidden from CMake, so that the build compiles the NLopt shipped in third_party/ (no network) and
 takes Eigen from the cmeel-eigen build requirement, as the manylinux and macOS release builds do. The builds
-live in build/pytest-wheel-* (reused between runs). MANIKIN_SKIP_CPP_TESTS=1 skips them with the other native
-builds.
+live in build/pytest-wheel-* (reused between runs). They are in the slow tier (`pytest --slow`) with the other
+native builds.
 """
 
 import glob
@@ -18,9 +18,7 @@ import zipfile
 
 import pytest
 
-native_build = pytest.mark.skipif(
-    os.environ.get("MANIKIN_SKIP_CPP_TESTS") == "1", reason="MANIKIN_SKIP_CPP_TESTS=1"
-)
+native_build = pytest.mark.slow
 
 VARIANTS = {
     "installed-nlopt": {},
@@ -162,7 +160,7 @@ def test_ci_runs_the_readme_commands(root):
     """.ci/run calls exactly the README's second command (a fresh machine runs what a new user runs)."""
     readme = (root / "README.md").read_text()
     blocks = [b.split("```", 1)[0].strip() for b in readme.split("```sh\n")[1:3]]
-    assert blocks[0].endswith("manikin demo") and blocks[1].endswith("pytest"), blocks
+    assert blocks[0].endswith("manikin demo") and blocks[1].endswith("pytest --slow"), blocks
     assert "python3 -m venv .venv && . .venv/bin/activate" in blocks[0] and blocks[1].startswith(
         "./scripts/install-system-deps.sh"
     )

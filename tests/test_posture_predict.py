@@ -303,15 +303,20 @@ def test_solver_reductions_change_the_work_not_the_answer(body):
 
 
 # ---- hardening: threads with Python callables, clocks, limits, non-finite results --------------------------
-def test_python_terms_on_native_threads_do_not_crash():
+@pytest.mark.parametrize(
+    "tasks, repeats",
+    [(40, 1), pytest.param(400, 4, marks=pytest.mark.slow)],  # the slow tier: the long run (about 4 minutes)
+    ids=["short", "long"],
+)
+def test_python_terms_on_native_threads_do_not_crash(tasks, repeats):
     """Python terms and constraints are copied and destroyed by native worker threads without the GIL:
     they are held so that no Python object is touched there (SharedCallable). Repeated batches with
     out-of-reach tasks (early returns) and tiny budgets used to abort the interpreter."""
-    tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(400)]
+    tasks = [mp.Task(5.0 if i % 2 else 1.0, (0.0, -50.0)) for i in range(tasks)]
     term = mp.criteria.PythonTerm(fn=lambda s: 0.0, name="zero")
     extra = mp.PythonConstraint(fn=lambda s: [s.theta[4] - 3.0], name="torso_cap")
     for threads in (2, 3, 4):
-        for _ in range(4):
+        for _ in range(repeats):
             rs = mp.predict(mp.thesis_body(), tasks, criteria=mp.criteria.thesis_criteria() + term, threads=threads,
                             constraints=mp.Constraints(extra=(extra,)), max_evaluations=30, starts=1)
             assert len(rs) == len(tasks)

@@ -14,6 +14,9 @@ import manikin.posture as mp
 SCRIPT = ROOT / "examples" / "python" / "thesis_reproduction.py"
 STARTS = 40  # the full study (docs/validation.md) uses 200
 
+# The slow tier (`pytest --slow`): 24 cases x 2 variants x 40 starts, about 80 s.
+pytestmark = pytest.mark.slow
+
 
 @pytest.fixture(scope="module")
 def rows(tmp_path_factory):
