@@ -51,7 +51,7 @@ add_library(manikin
   cpp/src/dynamics/decomposition.cpp
   cpp/src/dynamics/statics_derivatives.cpp
   cpp/src/kinematics/markers.cpp
-  cpp/src/posture/worker.cpp
+  cpp/src/worker/worker.cpp
   cpp/src/posture/posture_problem.cpp
   cpp/src/posture/reduction.cpp
   cpp/src/posture/local_solve.cpp
@@ -84,6 +84,7 @@ if(MANIKIN_BUILD_PYTHON)
     python/bindings/bind_body.cpp
     python/bindings/bind_kinematics.cpp
     python/bindings/bind_dynamics.cpp
+    python/bindings/bind_worker.cpp
     python/bindings/bind_posture.cpp
     python/bindings/bind_reach.cpp
     python/bindings/bind_ergonomics.cpp

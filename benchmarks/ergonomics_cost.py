@@ -47,7 +47,7 @@ def main() -> None:
     loads = []
     for h in (1.5, 1.0, 0.5):
         t = time.perf_counter()
-        a = me.max_acceptable_load(body, h)
+        a = mp.max_acceptable_load(body, h)
         loads.append((h, time.perf_counter() - t, a.predictions))
     print("max_acceptable_load: " + ", ".join(f"{h} m {dt * 1e3:.0f} ms ({k} predictions)" for h, dt, k in loads))
     lift = me.lifting_task(10.0, horizontal=0.4, vertical=0.3, travel=0.5, lifts_per_minute=3, duration="moderate")

@@ -473,7 +473,7 @@ def test_the_max_acceptable_load_is_the_first_crossing_and_names_its_limit():
     body = mp.thesis_body()
     default = me.Assessment()
     # knuckle height: the disc's action limit binds
-    a = me.max_acceptable_load(body, 1.0)
+    a = mp.max_acceptable_load(body, 1.0)
     assert a.limit.startswith("L5/S1 compression") and a.result.verdict == "acceptable"
     assert a.bracket[1] - a.bracket[0] <= 1.0 and a.load == a.bracket[0]
     assert _acceptable(body, 1.0, a.bracket[0], default, me.NIOSH_ACTION_LIMIT)
@@ -482,27 +482,27 @@ def test_the_max_acceptable_load_is_the_first_crossing_and_names_its_limit():
     assert a.mass == pytest.approx(2 * a.load / 9.81)
     assert a.result.l5s1_compression <= me.NIOSH_ACTION_LIMIT
     # a lower hand (a squat): the knees' strength binds first for the median worker
-    low = me.max_acceptable_load(body, 0.45)
+    low = mp.max_acceptable_load(body, 0.45)
     assert low.limit.startswith("strength: knee") and low.load < a.load
     assert not _acceptable(body, 0.45, low.bracket[1], default, me.NIOSH_ACTION_LIMIT)
     assert low.result.population_percent_capable >= 50.0
     # a stricter compression limit binds at a smaller load
-    strict = me.max_acceptable_load(body, 1.0, compression_limit=2500.0)
+    strict = mp.max_acceptable_load(body, 1.0, compression_limit=2500.0)
     assert strict.limit.startswith("L5/S1 compression") and strict.load < a.load
     # a task with no posture at all
-    high = me.max_acceptable_load(body, 2.6)
+    high = mp.max_acceptable_load(body, 2.6)
     assert high.load == 0.0 and high.limit.startswith("infeasible: out of reach") and high.predictions == 1
     # nothing binds up to max_load
-    light = me.max_acceptable_load(body, 1.0, max_load=50.0, grid=2)
+    light = mp.max_acceptable_load(body, 1.0, max_load=50.0, grid=2)
     assert light.limit == "none up to max_load" and light.load == 50.0 and light.bracket[1] == math.inf
     for bad, match in ((dict(tolerance=0.0), "tolerance"), (dict(max_load=-1.0), "max_load"),
                        (dict(max_load=1e300), "max_load"), (dict(tolerance=1e-300), "tolerance"),
                        (dict(grid=0), "grid"), (dict(compression_limit=float("nan")), "compression_limit"),
                        (dict(direction_deg=float("inf")), "direction_deg")):
         with pytest.raises(ValueError, match=match):
-            me.max_acceptable_load(body, 1.0, **bad)
+            mp.max_acceptable_load(body, 1.0, **bad)
     with pytest.raises(TypeError, match="assessment"):
-        me.max_acceptable_load(body, 1.0, assessment=None)
+        mp.max_acceptable_load(body, 1.0, assessment=None)
 
 
 def test_a_users_strength_table_fills_the_joints_without_an_open_model(tmp_path):

@@ -208,7 +208,7 @@ def test_bad_input_raises_naming_the_argument(call, message):
 def test_wrong_types_raise_type_error():
     with pytest.raises(TypeError, match="tasks\\[0\\] is str"):
         mp.predict(mp.thesis_body(), "1.0 m", starts=1)
-    with pytest.raises(TypeError, match="body must be a manikin.posture.WorkerBody, not str"):
+    with pytest.raises(TypeError, match="body must be a manikin.worker.WorkerBody, not str"):
         mp.predict("thesis", mp.Task(1.0), starts=1)
     with pytest.raises(TypeError):
         mp.predict(mp.thesis_body(), mp.Task(1.0), starts=2.5)

@@ -446,7 +446,7 @@ def test_max_acceptable_load_family(height, direction, max_load, tolerance, grid
     """max_acceptable_load: a load in [0, max_load] whose bracket holds it and names a limit, or a named error."""
 
     def call():
-        a = manikin.ergonomics.max_acceptable_load(POSTURE_BODY, height, direction_deg=direction, max_load=max_load,
+        a = manikin.posture.max_acceptable_load(POSTURE_BODY, height, direction_deg=direction, max_load=max_load,
                                                    tolerance=tolerance, grid=grid, starts=2)
         assert 0 <= a.load <= max_load and a.bracket[0] == a.load and a.limit
         assert a.bracket[1] == math.inf or a.bracket[1] - a.bracket[0] <= tolerance + 1e-9 or a.load == 0

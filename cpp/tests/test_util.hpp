@@ -4,7 +4,7 @@
 
 #include "manikin/core/error.hpp"
 #include "manikin/posture/posture_problem.hpp"
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 
 namespace manikin::test {
 
@@ -21,8 +21,8 @@ std::string error_of(F&& f) {
 
 /// The thesis's worker: Dendamrongvit (2002) Tables 4.1-4.2 (one side), masses from weights / 9.81, the
 /// COM fractions of its Lingo listing.
-inline posture::WorkerBody thesis_worker_body() {
-  posture::WorkerBody b;
+inline worker::WorkerBody thesis_worker_body() {
+  worker::WorkerBody b;
   b.shank = body::Segment{"shank", 0.425646566, 37.78811582 / 9.81, 0.371, {}};
   b.thigh = body::Segment{"thigh", 0.423916295, 90.51571928 / 9.81, 0.372, {}};
   b.torso = body::Segment{"torso", 0.498317931, 445.5482493 / 9.81, 0.38, {}};

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <random>
 
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 #include "test_util.hpp"
 
-using namespace manikin::posture;
+using namespace manikin::worker;
 using manikin::test::thesis_worker_body;
 using manikin::test::error_of;
 

@@ -20,7 +20,7 @@ tasks = [mp.Task(h, (0.0, -100.0)) for h in (1.5, 1.0, 0.5)]  # 100 N down on ea
 results = mp.predict(body, tasks)
 print(f"{'hands':>6} {'L5/S1 N':>8} {'zone':>32} {'capable':>8} {'at':>8} {'verdict':>12}  largest box")
 for task, r in zip(tasks, results):
-    box = me.max_acceptable_load(body, task.hand_height)
+    box = mp.max_acceptable_load(body, task.hand_height)
     print(f"{task.hand_height:>5.1f}m {r.l5s1_compression:>8.0f} {me.niosh_zone(r.l5s1_compression):>32} "
           f"{r.population_percent_capable:>7.1f}% {r.limiting_joint:>8} {r.verdict:>12}  "
           f"{box.mass:.1f} kg ({box.limit})")

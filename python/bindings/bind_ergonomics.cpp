@@ -1,9 +1,12 @@
-// The ergonomics room: the low back's load of a worker's posture (ergonomics/low_back.hpp).
+// The ergonomics room: the low back's load of a worker's posture (ergonomics/low_back.hpp), joint strength
+// (strength.hpp), the assessment of a posture (assessment.hpp) and the lifting equation (lifting_equation.hpp).
+#include "manikin/ergonomics/assessment.hpp"
 #include "manikin/ergonomics/lifting_equation.hpp"
 #include "manikin/ergonomics/low_back.hpp"
 #include "manikin/ergonomics/strength.hpp"
 #include "manikin/core/check.hpp"
 #include "pybind.hpp"
+#include "result_fields.hpp"
 
 namespace manikin::python {
 
@@ -17,13 +20,8 @@ void bind_ergonomics(py::module_& m) {
       .def_readwrite("pelvis_mass", &LowBackModel::pelvis_mass)
       .def_readwrite("pelvis_com", &LowBackModel::pelvis_com)
       .def_readwrite("muscle_arm", &LowBackModel::muscle_arm);
-  py::class_<LowBackLoad>(m, "LowBackLoad", "The low back's load in one posture (ergonomics/low_back.hpp).")
-      .def_readonly("l5s1", &LowBackLoad::l5s1, "(2,) the L5/S1 point, m")
-      .def_readonly("force", &LowBackLoad::force, "(2,) force on the upper body from below L5/S1, N")
-      .def_readonly("moment", &LowBackLoad::moment, "moment on the upper body from below, N·m (> 0: extensor)")
-      .def_readonly("muscle_force", &LowBackLoad::muscle_force, "the single equivalent muscle's pull, N")
-      .def_readonly("compression", &LowBackLoad::compression, "disc compression along the trunk, N")
-      .def_readonly("shear", &LowBackLoad::shear, "shear across the trunk (forward +), N");
+  py::class_<LowBackLoad> low_back(m, "LowBackLoad", "The low back's load in one posture (ergonomics/low_back.hpp).");
+  bind_result_fields(low_back, [](auto&& visit) { for_each_low_back_load_field(visit); });
   m.def("low_back_load", &low_back_load, py::arg("model"), py::arg("statics"), py::arg("low_back"));
   py::class_<StrengthCurve>(m, "StrengthCurve")
       .def(py::init([](double c1, double c1_sd, double c2, double c3) { return StrengthCurve{c1, c1_sd, c2, c3}; }),
@@ -35,6 +33,38 @@ void bind_ergonomics(py::module_& m) {
   m.def("isometric_strength", &isometric_strength, py::arg("curve"), py::arg("angle"), py::arg("weight_height"));
   m.def("isometric_strength_sd", &isometric_strength_sd, py::arg("curve"), py::arg("angle"), py::arg("weight_height"));
   m.def("percent_capable", &percent_capable, py::arg("mean"), py::arg("sd"), py::arg("moment"));
+  // The ergonomic assessment of a posture (ergonomics/assessment.hpp): its fields declared once in
+  // for_each_posture_assessment_field (a posture::PostureResult carries them too).
+  py::class_<JointStrength>(m, "JointStrength", "One joint's strength curves and how their angle follows from the posture.")
+      .def(py::init<>())
+      .def_readwrite("joint", &JointStrength::joint)
+      .def_readwrite("positive", &JointStrength::positive, "the curve for a counter-clockwise moment on the distal segment")
+      .def_readwrite("negative", &JointStrength::negative, "the curve for a clockwise one")
+      .def_readwrite("segment", &JointStrength::segment)
+      .def_readwrite("reference", &JointStrength::reference, "-1: the floor")
+      .def_readwrite("angle_scale", &JointStrength::angle_scale)
+      .def_readwrite("angle_offset", &JointStrength::angle_offset, "rad")
+      .def_readwrite("heel_raise_scale", &JointStrength::heel_raise_scale);
+  py::class_<PostureAssessmentModel>(m, "PostureAssessmentModel", "What an ergonomic assessment needs besides the posture.")
+      .def(py::init<>())
+      .def_readwrite("low_back", &PostureAssessmentModel::low_back)
+      .def_readwrite("strength", &PostureAssessmentModel::strength)
+      .def_readwrite("weight_height", &PostureAssessmentModel::weight_height, "N·m")
+      .def_readwrite("design_percent", &PostureAssessmentModel::design_percent, "%")
+      .def_readwrite("action_limit", &PostureAssessmentModel::action_limit, "N")
+      .def_readwrite("maximum_limit", &PostureAssessmentModel::maximum_limit, "N");
+  py::class_<PostureAssessment> assessment(m, "PostureAssessment", "The ergonomic assessment of one posture.");
+  bind_result_fields(assessment, [](auto&& visit) { for_each_posture_assessment_field(visit); });
+  m.def("check_assessment_model", &check_assessment_model, py::arg("model"));
+  m.def("assess_posture", &assess_posture, py::arg("model"), py::arg("statics"), py::arg("theta"),
+        py::arg("heel_raise"), py::arg("assessment"));
+  m.def(
+      "posture_assessment_table",
+      [](const py::sequence& assessments) {
+        return result_table<PostureAssessment>(assessments, {},
+                                               [](auto&& visit) { for_each_posture_assessment_field(visit); });
+      },
+      py::arg("assessments"));
   // the revised NIOSH lifting equation (ergonomics/lifting_equation.hpp)
   py::enum_<Coupling>(m, "Coupling").value("good", Coupling::good).value("fair", Coupling::fair).value("poor", Coupling::poor);
   py::enum_<LiftingDuration>(m, "LiftingDuration")
@@ -42,37 +72,34 @@ void bind_ergonomics(py::module_& m) {
       .value("moderate", LiftingDuration::moderate_duration)
       .value("long", LiftingDuration::long_duration);
   py::enum_<LiftingUnits>(m, "LiftingUnits").value("metric", LiftingUnits::metric).value("us", LiftingUnits::us);
-  py::class_<LiftingTask>(m, "LiftingTask", "One lift at one end of a lifting task (SI: kg, m, rad).")
-      .def(py::init<>())
-      .def_readwrite("load", &LiftingTask::load, "kg")
-      .def_readwrite("horizontal", &LiftingTask::horizontal, "H, m")
-      .def_readwrite("vertical", &LiftingTask::vertical, "V, m")
-      .def_readwrite("travel", &LiftingTask::travel, "D, m")
-      .def_readwrite("asymmetry", &LiftingTask::asymmetry, "A, rad")
-      .def_readwrite("lifts_per_minute", &LiftingTask::lifts_per_minute)
-      .def_readwrite("duration", &LiftingTask::duration)
-      .def_readwrite("coupling", &LiftingTask::coupling);
-  py::class_<LiftingResult>(m, "LiftingResult", "The revised NIOSH lifting equation's multipliers, RWL and LI.")
-      .def_readonly("hm", &LiftingResult::hm)
-      .def_readonly("vm", &LiftingResult::vm)
-      .def_readonly("dm", &LiftingResult::dm)
-      .def_readonly("am", &LiftingResult::am)
-      .def_readonly("fm", &LiftingResult::fm)
-      .def_readonly("cm", &LiftingResult::cm)
-      .def_readonly("firwl", &LiftingResult::firwl, "the frequency-independent RWL (FM = 1), kg")
-      .def_readonly("rwl", &LiftingResult::rwl, "the recommended weight limit, kg")
-      .def_readonly("li", &LiftingResult::li, "the lifting index, load / RWL")
-      .def_readonly("outside", &LiftingResult::outside, "the variables outside the equation's range, '' if none")
-      .def("__repr__", [](const LiftingResult& r) {
-        return "LiftingResult(rwl=" + format_number(r.rwl) + " kg, li=" + format_number(r.li) + ")";
-      });
-  py::class_<CompositeLifting>(m, "CompositeLifting", "A multi-task job's lifting indices (the manual's §2.4).")
-      .def_readonly("firwl", &CompositeLifting::firwl, "kg, per task")
-      .def_readonly("strwl", &CompositeLifting::strwl, "kg, per task")
-      .def_readonly("fili", &CompositeLifting::fili)
-      .def_readonly("stli", &CompositeLifting::stli)
-      .def_readonly("order", &CompositeLifting::order, "the tasks by decreasing STLI")
-      .def_readonly("cli", &CompositeLifting::cli, "the composite lifting index");
+  py::class_<LiftingTask> lifting_task(m, "LiftingTask", "One lift at one end of a lifting task (SI: kg, m, rad).");
+  lifting_task.def(py::init<>());
+  bind_option_fields(lifting_task, [](auto&& visit) { for_each_lifting_task_field(visit); });
+  py::class_<LiftingResult> lifting(m, "LiftingResult", "The revised NIOSH lifting equation's multipliers, RWL and LI.");
+  bind_result_fields(lifting, [](auto&& visit) { for_each_lifting_result_field(visit); });
+  lifting.def("__repr__", [](const LiftingResult& r) {
+    return "LiftingResult(rwl=" + format_number(r.rwl) + " kg, li=" + format_number(r.li) + ")";
+  });
+  py::class_<CompositeLifting> composite(m, "CompositeLifting", "A multi-task job's lifting indices (the manual's §2.4).");
+  bind_result_fields<false>(composite, [](auto&& visit) { for_each_composite_lifting_field(visit); });
+  composite.def(
+      "to_dataframe",
+      [](const CompositeLifting& c) {
+        // a row per task, in the order given: its RWLs and lifting indices and its rank by STLI (0: the most
+        // stressful); the CLI in the frame's attrs
+        std::vector<int> rank(c.order.size());
+        for (std::size_t k = 0; k < c.order.size(); ++k) rank[static_cast<std::size_t>(c.order[k])] = static_cast<int>(k);
+        py::dict cols;
+        cols["firwl"] = c.firwl;
+        cols["strwl"] = c.strwl;
+        cols["fili"] = c.fili;
+        cols["stli"] = c.stli;
+        cols["stli_rank"] = rank;
+        py::object df = py::module_::import("pandas").attr("DataFrame")(cols);
+        df.attr("attrs")["cli"] = c.cli;
+        return df;
+      },
+      "A row per task (firwl, strwl kg; fili, stli; stli_rank: 0 the most stressful); attrs['cli'].");
   m.def("frequency_multiplier", &frequency_multiplier, py::arg("lifts_per_minute"), py::arg("duration"), py::arg("low"),
         py::arg("interpolate") = false);
   m.def("coupling_multiplier", &coupling_multiplier, py::arg("coupling"), py::arg("low"));

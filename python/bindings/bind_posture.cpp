@@ -1,14 +1,11 @@
-// Posture (Dendamrongvit 2002): the worker model and its statics; the task, options and result structs,
-// custom Python terms and constraints, and the solve calls (GIL released; Python callbacks take it back).
-#include <algorithm>
-#include <limits>
-#include <type_traits>
-
+// Posture (Dendamrongvit 2002): the task, options and result structs, custom Python terms and constraints,
+// and the solve calls (GIL released; Python callbacks take it back). The worker it stands on is bound in
+// bind_worker.cpp, the assessment a result carries in bind_ergonomics.cpp.
 #include "manikin/core/error.hpp"
 #include "manikin/core/math.hpp"
 #include "manikin/posture/predict_posture.hpp"
-#include "manikin/posture/worker.hpp"
 #include "pybind.hpp"
+#include "result_fields.hpp"
 
 namespace manikin::python {
 namespace {
@@ -37,202 +34,11 @@ py::dict state_dict(const PostureState& s) {
   return out;
 }
 
-const char* layout_name(FieldLayout layout) {
-  switch (layout) {
-    case FieldLayout::value: return "value";
-    case FieldLayout::point: return "point";
-    case FieldLayout::per_joint: return "per_joint";
-    case FieldLayout::segment_angle: return "segment_angle";
-    case FieldLayout::per_term: return "per_term";
-    case FieldLayout::array: return "array";
-  }
-  return "array";
-}
-
-/// The columns of a table with one row per result, from for_each_posture_result_field (the one list of the
-/// fields): values by name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as
-/// term_<name>, segment angles as <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
-/// empty). Runs with the GIL (it builds Python objects); the results are not copied.
-/// The columns of a table with one row per result, laid out by the result's field list (for_each_field: the
-/// list of for_each_posture_result_field or for_each_worker_statics_field).
-template <class Result, class ForEach>
-py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std::string>& groups, ForEach for_each) {
-  const auto n = static_cast<py::ssize_t>(rs.size());
-  py::dict cols;
-  auto column = [&](const std::string& name, auto value) {  // value(r) → double, int or bool
-    using T = decltype(value(*rs.front()));
-    py::array_t<T> a(n);
-    auto out = a.template mutable_unchecked<1>();
-    for (py::ssize_t i = 0; i < n; ++i) out(i) = value(*rs[static_cast<std::size_t>(i)]);
-    cols[py::str(name)] = a;
-  };
-  if (rs.empty()) return cols;
-  for_each([&](const char* name, auto member, FieldLayout layout, const char* group, const char*) {
-    if (!groups.empty() && std::find(groups.begin(), groups.end(), group) == groups.end()) return;
-    using T = std::decay_t<decltype(std::declval<Result>().*member)>;
-    if constexpr (std::is_same_v<T, std::string>) {
-      py::list l;
-      for (const auto* r : rs) l.append(r->*member);
-      cols[name] = l;
-    } else if constexpr (std::is_arithmetic_v<T>) {
-      column(name, [member](const Result& r) { return r.*member; });
-    } else if constexpr (is_eigen<T>) {
-      // NaN where a result lacks the entry (no solve): a column is never silently shifted
-      auto entry = [member](const Result& r, Eigen::Index i) {
-        const auto& v = r.*member;
-        return i < v.size() ? static_cast<double>(v.data()[i]) : std::numeric_limits<double>::quiet_NaN();
-      };
-      const std::string base = name;
-      if (layout == FieldLayout::point) {
-        column(base + "_x", [&](const Result& r) { return entry(r, 0); });
-        column(base + "_y", [&](const Result& r) { return entry(r, 1); });
-      } else if (layout == FieldLayout::per_joint) {
-        for (Eigen::Index j = 0; j < worker_joint_count; ++j)
-          column(std::string(worker_joint_names()[j]) + "_" + base, [&](const Result& r) { return entry(r, j); });
-      } else if (layout == FieldLayout::segment_angle) {
-        for (Eigen::Index k = 0; k < worker_segment_count; ++k)
-          column(std::string(worker_segment_names()[k]) + "_deg",
-                 [&](const Result& r) { return entry(r, k) / deg; });
-      } else if (layout == FieldLayout::per_term) {
-        if constexpr (std::is_same_v<Result, PostureResult>) {  // only a posture result has terms
-          std::vector<std::string> names;  // every result's term names, in order of first appearance
-          for (const auto* r : rs)
-            for (const auto& t : r->term_names)
-              if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
-          for (const auto& t : names)
-            column("term_" + t, [&](const Result& r) {
-              const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
-              return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
-                                              : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
-            });
-        }
-      }
-    }
-  });
-  return cols;
-}
-
-/// Binds every field of a result class from its one field list (for_each: for_each_posture_result_field,
-/// for_each_posture_assessment_field or for_each_worker_statics_field): arrays as read-only views that keep
-/// the result alive (a 2 × n matrix as n rows of (x, y), one per joint or segment; the statics' 2 × 11 joint
-/// points without their unused eleventh column), the rest read-only; the class's `fields` lists them (name,
-/// layout, group, meaning).
-template <class Result, class ForEach>
-void bind_result_fields(py::class_<Result>& cls, ForEach for_each) {
-  py::list fields;
-  for_each([&](const char* name, auto member, FieldLayout layout, const char* group, const char* doc) {
-    using T = std::decay_t<decltype(std::declval<Result>().*member)>;
-    if constexpr (is_eigen<T>) {
-      cls.def_property_readonly(
-          name,
-          [member](py::object self) {
-            const T& v = self.cast<const Result&>().*member;
-            if constexpr (T::RowsAtCompileTime == 2 && T::ColsAtCompileTime == worker_segment_count + 1)
-              return readonly_view(Eigen::Map<const Eigen::Matrix<double, 2, worker_segment_count>>(v.data()), self, true);
-            else
-              return readonly_view(v, self, T::RowsAtCompileTime == 2);
-          },
-          doc);
-    } else {
-      cls.def_readonly(name, member, doc);
-    }
-    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
-  });
-  cls.attr("fields") = py::tuple(fields);
-}
-
 }  // namespace
 
 void bind_posture(py::module_& m) {
-  // the worker: its model and statics (worker.hpp)
-  py::class_<Foot>(m, "Foot")
-      .def(py::init<>())
-      .def_readwrite("heel_x", &Foot::heel_x)
-      .def_readwrite("ball_x", &Foot::ball_x)
-      .def_readwrite("toe_x", &Foot::toe_x)
-      .def_readwrite("sole_y", &Foot::sole_y)
-      .def_readwrite("com_x", &Foot::com_x)
-      .def_readwrite("com_y", &Foot::com_y)
-      .def_readwrite("mass", &Foot::mass);
-  py::class_<WorkerModel>(m, "WorkerModel")
-      .def(py::init([](body::Segment shank, body::Segment thigh, body::Segment torso, body::Segment upper_arm,
-                       body::Segment forearm, body::Segment neck_head, Foot foot, double shoulder_attach,
-                       double neck_attach) {
-             return WorkerModel(WorkerBody{std::move(shank), std::move(thigh), std::move(torso), std::move(upper_arm),
-                                           std::move(forearm), std::move(neck_head), foot, shoulder_attach,
-                                           neck_attach});
-           }),
-           py::arg("shank"), py::arg("thigh"), py::arg("torso"), py::arg("upper_arm"), py::arg("forearm"),
-           py::arg("neck_head"), py::arg("foot"), py::arg("shoulder_attach"), py::arg("neck_attach"))
-      .def_property_readonly("total_mass", &WorkerModel::total_mass)
-      .def_property_readonly("foot", [](const WorkerModel& w) { return w.body().foot; });
-  m.def("heel_raised", &heel_raised, py::arg("model"), py::arg("heel_raise"));
-  m.attr("worker_segment_names") =
-      py::cast(std::vector<std::string>(worker_segment_names().begin(), worker_segment_names().end()));
-  m.attr("worker_joint_names") =
-      py::cast(std::vector<std::string>(worker_joint_names().begin(), worker_joint_names().end()));
-  // The statics: the native struct itself, its result fields declared once (for_each_worker_statics_field)
-  // and bound from that list (arrays as read-only views that keep it alive; the 2 × n points and forces as n
-  // rows of (x, y), the joint points without their unused eleventh column).
-  py::class_<WorkerStatics> statics(m, "WorkerStatics", "The native statics of one posture (manikin.posture.WorkerStatics wraps it).");
-  bind_result_fields(statics, [](auto&& f) { for_each_worker_statics_field(f); });
-  m.def(
-      "worker_statics",
-      [](const WorkerModel& model, const Eigen::VectorXd& theta, const Eigen::Vector2d& right_ankle,
-         const Eigen::Vector2d& hand_r, const Eigen::Vector2d& hand_l, double split, double gravity) {
-        WorkerStatics s(model);
-        worker_statics(model, s, theta, right_ankle, WorkerLoads{hand_r, hand_l, split, gravity});
-        return s;
-      },
-      py::arg("model"), py::arg("theta"), py::arg("right_ankle"), py::arg("hand_r"), py::arg("hand_l"),
-      py::arg("split"), py::arg("gravity"));
-  m.def(
-      "worker_statics_table",
-      [](const py::sequence& statics, const std::vector<std::string>& groups) {
-        std::vector<const WorkerStatics*> ss;
-        ss.reserve(py::len(statics));
-        for (const auto& h : statics) ss.push_back(&h.cast<const WorkerStatics&>());
-        return field_table(ss, groups, [](auto&& visit) { for_each_worker_statics_field(visit); });
-      },
-      py::arg("statics"), py::arg("groups") = std::vector<std::string>{});
-  // The ergonomic assessment of a posture (ergonomics/assessment.hpp), bound here with the posture's
-  // fields: a PostureResult carries its fields, declared once in for_each_posture_assessment_field.
-  using ergonomics::JointStrength;
-  using ergonomics::PostureAssessment;
-  using ergonomics::PostureAssessmentModel;
-  py::class_<JointStrength>(m, "JointStrength", "One joint's strength curves and how their angle follows from the posture.")
-      .def(py::init<>())
-      .def_readwrite("joint", &JointStrength::joint)
-      .def_readwrite("positive", &JointStrength::positive, "the curve for a counter-clockwise moment on the distal segment")
-      .def_readwrite("negative", &JointStrength::negative, "the curve for a clockwise one")
-      .def_readwrite("segment", &JointStrength::segment)
-      .def_readwrite("reference", &JointStrength::reference, "-1: the floor")
-      .def_readwrite("angle_scale", &JointStrength::angle_scale)
-      .def_readwrite("angle_offset", &JointStrength::angle_offset, "rad")
-      .def_readwrite("heel_raise_scale", &JointStrength::heel_raise_scale);
-  py::class_<PostureAssessmentModel>(m, "PostureAssessmentModel", "What an ergonomic assessment needs besides the posture.")
-      .def(py::init<>())
-      .def_readwrite("low_back", &PostureAssessmentModel::low_back)
-      .def_readwrite("strength", &PostureAssessmentModel::strength)
-      .def_readwrite("weight_height", &PostureAssessmentModel::weight_height, "N·m")
-      .def_readwrite("design_percent", &PostureAssessmentModel::design_percent, "%")
-      .def_readwrite("action_limit", &PostureAssessmentModel::action_limit, "N")
-      .def_readwrite("maximum_limit", &PostureAssessmentModel::maximum_limit, "N");
-  py::class_<PostureAssessment> assessment(m, "PostureAssessment", "The ergonomic assessment of one posture.");
-  bind_result_fields(assessment, [](auto&& visit) { ergonomics::for_each_posture_assessment_field(visit); });
-  m.def("check_assessment_model", &ergonomics::check_assessment_model, py::arg("model"));
-  m.def("assess_posture", &ergonomics::assess_posture, py::arg("model"), py::arg("statics"), py::arg("theta"),
-        py::arg("heel_raise"), py::arg("assessment"));
-  m.def(
-      "posture_assessment_table",
-      [](const py::sequence& assessments) {
-        std::vector<const PostureAssessment*> as;
-        as.reserve(py::len(assessments));
-        for (const auto& h : assessments) as.push_back(&h.cast<const PostureAssessment&>());
-        return field_table(as, {}, [](auto&& visit) { ergonomics::for_each_posture_assessment_field(visit); });
-      },
-      py::arg("assessments"));
   // the problem, its options and the solves (posture_problem.hpp, predict_posture.hpp)
+  m.def("heel_raised", &heel_raised, py::arg("model"), py::arg("heel_raise"));
   py::class_<PostureTask>(m, "PostureTask")
       .def(py::init<>())
       .def_readwrite("hand_height", &PostureTask::hand_height)
@@ -452,10 +258,7 @@ void bind_posture(py::module_& m) {
   m.def(
       "posture_result_table",
       [](const py::sequence& results, const std::vector<std::string>& groups) {
-        std::vector<const PostureResult*> rs;
-        rs.reserve(py::len(results));
-        for (const auto& h : results) rs.push_back(&h.cast<const PostureResult&>());
-        return field_table(rs, groups, [](auto&& visit) { for_each_posture_result_field(visit); });
+        return result_table<PostureResult>(results, groups, [](auto&& visit) { for_each_posture_result_field(visit); });
       },
       py::arg("results"), py::arg("groups") = std::vector<std::string>{});
   m.def(

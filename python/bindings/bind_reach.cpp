@@ -2,25 +2,11 @@
 // released around the pure C++ work).
 #include "manikin/reach/predict_reach.hpp"
 #include "pybind.hpp"
+#include "result_fields.hpp"
 
 namespace manikin::python {
 
 using namespace manikin::reach;
-
-namespace {
-const char* reach_layout_name(ReachFieldLayout layout) {
-  switch (layout) {
-    case ReachFieldLayout::value: return "value";
-    case ReachFieldLayout::vector3: return "vector3";
-    case ReachFieldLayout::per_dof: return "per_dof";
-    case ReachFieldLayout::per_point: return "per_point";
-    case ReachFieldLayout::per_step: return "per_step";
-    case ReachFieldLayout::step_angle: return "step_angle";
-    case ReachFieldLayout::per_trunk_equation: return "per_trunk_equation";
-  }
-  return "value";
-}
-}  // namespace
 
 void bind_reach(py::module_& m) {
   m.attr("reach_joint_names") = std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
@@ -94,17 +80,8 @@ void bind_reach(py::module_& m) {
   // The result: the native struct, its fields declared once (for_each_reach_result_field) and bound from that
   // list (arrays as read-only views that keep the result alive).
   py::class_<ReachResult> result(m, "ReachResult", "The native answer for one reach (manikin.reach.ReachResult wraps it).");
-  py::list fields;
-  for_each_reach_result_field([&](const char* name, auto member, ReachFieldLayout layout, const char* group, const char* doc) {
-    using T = std::decay_t<decltype(std::declval<ReachResult>().*member)>;
-    if constexpr (is_eigen<T>)
-      result.def_property_readonly(
-          name, [member](py::object self) { return readonly_view(self.cast<const ReachResult&>().*member, self); }, doc);
-    else
-      result.def_readonly(name, member, doc);
-    fields.append(py::make_tuple(name, reach_layout_name(layout), group, doc));
-  });
-  result.attr("fields") = py::tuple(fields);
+  // its table is manikin.reach.ReachResult.to_dataframe (a row per step), not a one-row native one
+  bind_result_fields<false>(result, [](auto&& visit) { for_each_reach_result_field(visit); });
   m.def(
       "predict_reach",
       [](const ReachModel& model, const Eigen::Vector3d& target, const ReachOptions& options) {

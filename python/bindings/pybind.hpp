@@ -97,6 +97,7 @@ void bind_errors(py::module_& m);
 void bind_body(py::module_& m);
 void bind_kinematics(py::module_& m);
 void bind_dynamics(py::module_& m);
+void bind_worker(py::module_& m);
 void bind_posture(py::module_& m);
 void bind_reach(py::module_& m);
 void bind_ergonomics(py::module_& m);

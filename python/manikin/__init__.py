@@ -5,14 +5,16 @@ has x forward, y up; segment angles are absolute, counter-clockwise from +x.
 
 Rooms: :mod:`manikin.body` (``Segment``), :mod:`manikin.anthropometry` (tables and scaling),
 :mod:`manikin.kinematics` (``PlanarTree``, ``PlanarChain``), :mod:`manikin.signal` (``lowpass``,
-``derivative``), :mod:`manikin.dynamics` (``inverse_dynamics``, ``statics``), :mod:`manikin.posture`
+``derivative``), :mod:`manikin.dynamics` (``inverse_dynamics``, ``statics``), :mod:`manikin.worker` (the two-sided
+standing worker and its statics), :mod:`manikin.posture`
 (standing posture prediction), :mod:`manikin.reach` (seated reach prediction, 3-D: X right, Y forward,
 Z up), :mod:`manikin.ergonomics` (the low back's load against the NIOSH limits).
 """
 
-from . import anthropometry, ergonomics, plot, posture, reach, signal
+from . import anthropometry, ergonomics, plot, posture, reach, signal, worker
 from ._core import InvalidArgumentError, ManikinError, __version__
 from .body import Segment
+from .constants import GRAVITY
 from .dynamics import (
     ContributionResult,
     ExternalForce,
@@ -29,6 +31,7 @@ from .signal import derivative, lowpass
 # package metadata reads the same line (pyproject.toml, tool.scikit-build.metadata.version).
 
 __all__ = [
+    "GRAVITY",
     "ContributionResult",
     "derivative",
     "inverse_dynamics_from_markers",
@@ -49,6 +52,7 @@ __all__ = [
     "plot",
     "posture",
     "signal",
+    "worker",
     "inverse_dynamics",
     "statics",
 ]

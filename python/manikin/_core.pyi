@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'Foot', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'assess_posture', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'composite_lifting_index', 'coupling_multiplier', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'lifting_equation', 'load_table_csv', 'low_back_load', 'max_threads', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
+__all__: list[str] = ['AnthropometricTable', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'Foot', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'assess_posture', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'composite_lifting_index', 'coupling_multiplier', 'default_gravity', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'lifting_equation', 'load_table_csv', 'low_back_load', 'max_threads', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -177,9 +177,22 @@ class WorkerModel:
         ...
 class WorkerStatics:
     """
-    The native statics of one posture (manikin.posture.WorkerStatics wraps it).
+    The native statics of one posture (manikin.worker.WorkerStatics wraps it).
     """
+    __hash__: typing.ClassVar[None] = None
     fields: typing.ClassVar[tuple] = (('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('hip', 'point', 'points', '(2,) hip joint, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_r', 'point', 'points', '(2,) right ankle, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m'), ('com', 'point', 'balance', '(2,) whole-body centre of mass (feet included), m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet (on the floor), m'), ('cop_r', 'point', 'balance', '(2,) centre of pressure of the right foot, m'), ('cop_l', 'point', 'balance', '(2,) centre of pressure of the left foot, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('heel_moment_r', 'value', 'balance', "Kerk's moment about the right heel, N·m"), ('ball_moment_r', 'value', 'balance', "Kerk's moment about the right ball, N·m"), ('heel_moment_l', 'value', 'balance', "Kerk's moment about the left heel, N·m"), ('ball_moment_l', 'value', 'balance', "Kerk's moment about the left ball, N·m"), ('split', 'value', 'loads', "the right leg's share of the upper-body load"), ('gravity', 'value', 'loads', 'gravitational acceleration, m/s²'))
+    def __eq__(self, arg0: WorkerStatics) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: WorkerStatics) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        One row: every tabulated field, laid out by the field list (a pandas.DataFrame).
+        """
     @property
     def ankle_l(self) -> numpy.ndarray:
         """
@@ -285,6 +298,96 @@ class WorkerStatics:
         """
         the right leg's share of the upper-body load
         """
+class LowBackModel:
+    def __init__(self) -> None:
+        ...
+    @property
+    def l5s1(self) -> float:
+        ...
+    @l5s1.setter
+    def l5s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def muscle_arm(self) -> float:
+        ...
+    @muscle_arm.setter
+    def muscle_arm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pelvis_com(self) -> float:
+        ...
+    @pelvis_com.setter
+    def pelvis_com(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pelvis_mass(self) -> float:
+        ...
+    @pelvis_mass.setter
+    def pelvis_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LowBackLoad:
+    """
+    The low back's load in one posture (ergonomics/low_back.hpp).
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('l5s1', 'point', 'low_back', '(2,) the L5/S1 point, m'), ('force', 'point', 'low_back', '(2,) force on the upper body from below L5/S1, N'), ('moment', 'value', 'low_back', 'moment on the upper body from below, N·m (> 0: extensor)'), ('muscle_force', 'value', 'low_back', "the single equivalent muscle's pull, N"), ('compression', 'value', 'low_back', 'disc compression along the trunk, N'), ('shear', 'value', 'low_back', 'shear across the trunk (forward +), N'))
+    def __eq__(self, arg0: LowBackLoad) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: LowBackLoad) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        One row: every tabulated field, laid out by the field list (a pandas.DataFrame).
+        """
+    @property
+    def compression(self) -> float:
+        """
+        disc compression along the trunk, N
+        """
+    @property
+    def force(self) -> numpy.ndarray:
+        """
+        (2,) force on the upper body from below L5/S1, N
+        """
+    @property
+    def l5s1(self) -> numpy.ndarray:
+        """
+        (2,) the L5/S1 point, m
+        """
+    @property
+    def moment(self) -> float:
+        """
+        moment on the upper body from below, N·m (> 0: extensor)
+        """
+    @property
+    def muscle_force(self) -> float:
+        """
+        the single equivalent muscle's pull, N
+        """
+    @property
+    def shear(self) -> float:
+        """
+        shear across the trunk (forward +), N
+        """
+class StrengthCurve:
+    def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c1_sd: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def c1(self) -> float:
+        ...
+    @property
+    def c1_sd(self) -> float:
+        ...
+    @property
+    def c2(self) -> float:
+        ...
+    @property
+    def c3(self) -> float:
+        ...
 class JointStrength:
     """
     One joint's strength curves and how their angle follows from the posture.
@@ -318,20 +421,20 @@ class JointStrength:
     def joint(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def negative(self) -> ...:
+    def negative(self) -> StrengthCurve:
         """
         the curve for a clockwise one
         """
     @negative.setter
-    def negative(self, arg0: ...) -> None:
+    def negative(self, arg0: StrengthCurve) -> None:
         ...
     @property
-    def positive(self) -> ...:
+    def positive(self) -> StrengthCurve:
         """
         the curve for a counter-clockwise moment on the distal segment
         """
     @positive.setter
-    def positive(self, arg0: ...) -> None:
+    def positive(self, arg0: StrengthCurve) -> None:
         ...
     @property
     def reference(self) -> int:
@@ -351,7 +454,7 @@ class PostureAssessmentModel:
     """
     What an ergonomic assessment needs besides the posture.
     """
-    low_back: ...
+    low_back: LowBackModel
     def __init__(self) -> None:
         ...
     @property
@@ -396,7 +499,20 @@ class PostureAssessment:
     """
     The ergonomic assessment of one posture.
     """
+    __hash__: typing.ClassVar[None] = None
     fields: typing.ClassVar[tuple] = (('l5s1', 'point', 'assessment', '(2,) the L5/S1 point, m'), ('l5s1_moment', 'value', 'assessment', 'moment on the upper body at L5/S1, N·m (> 0: extensor)'), ('l5s1_muscle_force', 'value', 'assessment', "the single equivalent muscle's pull, N"), ('l5s1_compression', 'value', 'assessment', 'L5/S1 disc compression, N'), ('l5s1_shear', 'value', 'assessment', 'L5/S1 shear across the trunk (forward +), N'), ('strength', 'per_joint', 'assessment', "(12,) mean strength in the moment's direction, N·m (NaN: no strength data)"), ('strength_sd', 'per_joint', 'assessment', '(12,) its SD across the population, N·m'), ('percent_capable', 'per_joint', 'assessment', "(12,) % of the population strong enough for the joint's moment (NaN: no strength data)"), ('population_percent_capable', 'value', 'assessment', 'the smallest percent_capable over the measured joints, %'), ('limiting_joint', 'value', 'assessment', 'the joint of population_percent_capable'), ('verdict', 'value', 'assessment', "acceptable, caution, unacceptable or infeasible ('' when not assessed)"), ('verdict_reason', 'value', 'assessment', 'the limits that decide the verdict'))
+    def __eq__(self, arg0: PostureAssessment) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: PostureAssessment) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        One row: every tabulated field, laid out by the field list (a pandas.DataFrame).
+        """
     @property
     def l5s1(self) -> numpy.ndarray:
         """
@@ -456,6 +572,347 @@ class PostureAssessment:
     def verdict_reason(self) -> str:
         """
         the limits that decide the verdict
+        """
+class Coupling:
+    """
+    Members:
+    
+      good
+    
+      fair
+    
+      poor
+    """
+    __members__: typing.ClassVar[dict[str, Coupling]]
+    fair: typing.ClassVar[Coupling]
+    good: typing.ClassVar[Coupling]
+    poor: typing.ClassVar[Coupling]
+    @typing.overload
+    def __eq__(self, other: Coupling) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Coupling) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LiftingDuration:
+    """
+    Members:
+    
+      short
+    
+      moderate
+    
+      long
+    """
+    __members__: typing.ClassVar[dict[str, LiftingDuration]]
+    long: typing.ClassVar[LiftingDuration]
+    moderate: typing.ClassVar[LiftingDuration]
+    short: typing.ClassVar[LiftingDuration]
+    @typing.overload
+    def __eq__(self, other: LiftingDuration) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LiftingDuration) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LiftingUnits:
+    """
+    Members:
+    
+      metric
+    
+      us
+    """
+    __members__: typing.ClassVar[dict[str, LiftingUnits]]
+    metric: typing.ClassVar[LiftingUnits]
+    us: typing.ClassVar[LiftingUnits]
+    @typing.overload
+    def __eq__(self, other: LiftingUnits) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: LiftingUnits) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class LiftingTask:
+    """
+    One lift at one end of a lifting task (SI: kg, m, rad).
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('load', 'value', 'task', "the object's mass, kg"), ('horizontal', 'value', 'task', 'H: the hands from the midpoint between the ankles, m'), ('vertical', 'value', 'task', 'V: the hands above the floor, m'), ('travel', 'value', 'task', 'D: the vertical travel of the lift, m'), ('asymmetry', 'value', 'task', 'A: the asymmetry angle, rad'), ('lifts_per_minute', 'value', 'task', 'F: the frequency, lifts/min'), ('duration', 'value', 'task', 'the work duration (short, moderate, long)'), ('coupling', 'value', 'task', 'the hand-to-object coupling (good, fair, poor)'))
+    def __eq__(self, arg0: LiftingTask) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self) -> None:
+        ...
+    def __ne__(self, arg0: LiftingTask) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def asymmetry(self) -> float:
+        """
+        A: the asymmetry angle, rad
+        """
+    @asymmetry.setter
+    def asymmetry(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def coupling(self) -> Coupling:
+        """
+        the hand-to-object coupling (good, fair, poor)
+        """
+    @coupling.setter
+    def coupling(self, arg0: Coupling) -> None:
+        ...
+    @property
+    def duration(self) -> LiftingDuration:
+        """
+        the work duration (short, moderate, long)
+        """
+    @duration.setter
+    def duration(self, arg0: LiftingDuration) -> None:
+        ...
+    @property
+    def horizontal(self) -> float:
+        """
+        H: the hands from the midpoint between the ankles, m
+        """
+    @horizontal.setter
+    def horizontal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lifts_per_minute(self) -> float:
+        """
+        F: the frequency, lifts/min
+        """
+    @lifts_per_minute.setter
+    def lifts_per_minute(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def load(self) -> float:
+        """
+        the object's mass, kg
+        """
+    @load.setter
+    def load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def travel(self) -> float:
+        """
+        D: the vertical travel of the lift, m
+        """
+    @travel.setter
+    def travel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def vertical(self) -> float:
+        """
+        V: the hands above the floor, m
+        """
+    @vertical.setter
+    def vertical(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class LiftingResult:
+    """
+    The revised NIOSH lifting equation's multipliers, RWL and LI.
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('hm', 'value', 'multipliers', 'the horizontal multiplier'), ('vm', 'value', 'multipliers', 'the vertical multiplier'), ('dm', 'value', 'multipliers', 'the distance multiplier'), ('am', 'value', 'multipliers', 'the asymmetric multiplier'), ('fm', 'value', 'multipliers', 'the frequency multiplier'), ('cm', 'value', 'multipliers', 'the coupling multiplier'), ('firwl', 'value', 'result', 'the frequency-independent RWL (FM = 1), kg'), ('rwl', 'value', 'result', 'the recommended weight limit, kg'), ('li', 'value', 'result', 'the lifting index, load / RWL'), ('outside', 'value', 'result', "the variables outside the equation's range, '' if none"))
+    def __eq__(self, arg0: LiftingResult) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: LiftingResult) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        One row: every tabulated field, laid out by the field list (a pandas.DataFrame).
+        """
+    @property
+    def am(self) -> float:
+        """
+        the asymmetric multiplier
+        """
+    @property
+    def cm(self) -> float:
+        """
+        the coupling multiplier
+        """
+    @property
+    def dm(self) -> float:
+        """
+        the distance multiplier
+        """
+    @property
+    def firwl(self) -> float:
+        """
+        the frequency-independent RWL (FM = 1), kg
+        """
+    @property
+    def fm(self) -> float:
+        """
+        the frequency multiplier
+        """
+    @property
+    def hm(self) -> float:
+        """
+        the horizontal multiplier
+        """
+    @property
+    def li(self) -> float:
+        """
+        the lifting index, load / RWL
+        """
+    @property
+    def outside(self) -> str:
+        """
+        the variables outside the equation's range, '' if none
+        """
+    @property
+    def rwl(self) -> float:
+        """
+        the recommended weight limit, kg
+        """
+    @property
+    def vm(self) -> float:
+        """
+        the vertical multiplier
+        """
+class CompositeLifting:
+    """
+    A multi-task job's lifting indices (the manual's §2.4).
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('firwl', 'array', 'tasks', 'per task, the frequency-independent RWL, kg'), ('strwl', 'array', 'tasks', 'per task, the single-task RWL, kg'), ('fili', 'array', 'tasks', 'per task, the frequency-independent lifting index'), ('stli', 'array', 'tasks', 'per task, the single-task lifting index'), ('order', 'array', 'tasks', 'the tasks by decreasing STLI'), ('cli', 'value', 'result', 'the composite lifting index'))
+    def __eq__(self, arg0: CompositeLifting) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: CompositeLifting) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        A row per task (firwl, strwl kg; fili, stli; stli_rank: 0 the most stressful); attrs['cli'].
+        """
+    @property
+    def cli(self) -> float:
+        """
+        the composite lifting index
+        """
+    @property
+    def fili(self) -> list[float]:
+        """
+        per task, the frequency-independent lifting index
+        """
+    @property
+    def firwl(self) -> list[float]:
+        """
+        per task, the frequency-independent RWL, kg
+        """
+    @property
+    def order(self) -> list[int]:
+        """
+        the tasks by decreasing STLI
+        """
+    @property
+    def stli(self) -> list[float]:
+        """
+        per task, the single-task lifting index
+        """
+    @property
+    def strwl(self) -> list[float]:
+        """
+        per task, the single-task RWL, kg
         """
 class PostureTask:
     def __init__(self) -> None:
@@ -999,7 +1456,20 @@ class PostureResult:
     """
     The native answer for one task (manikin.posture.PostureResult wraps it).
     """
+    __hash__: typing.ClassVar[None] = None
     fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('at_range_limit', 'value', 'result', 'the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated'), ('active_constraints', 'value', 'result', 'the active stability, line-of-sight, body-contact and custom inequalities (within 1e-4 of their limit), comma-separated'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'), ('l5s1', 'point', 'assessment', '(2,) the L5/S1 point, m'), ('l5s1_moment', 'value', 'assessment', 'moment on the upper body at L5/S1, N·m (> 0: extensor)'), ('l5s1_muscle_force', 'value', 'assessment', "the single equivalent muscle's pull, N"), ('l5s1_compression', 'value', 'assessment', 'L5/S1 disc compression, N'), ('l5s1_shear', 'value', 'assessment', 'L5/S1 shear across the trunk (forward +), N'), ('strength', 'per_joint', 'assessment', "(12,) mean strength in the moment's direction, N·m (NaN: no strength data)"), ('strength_sd', 'per_joint', 'assessment', '(12,) its SD across the population, N·m'), ('percent_capable', 'per_joint', 'assessment', "(12,) % of the population strong enough for the joint's moment (NaN: no strength data)"), ('population_percent_capable', 'value', 'assessment', 'the smallest percent_capable over the measured joints, %'), ('limiting_joint', 'value', 'assessment', 'the joint of population_percent_capable'), ('verdict', 'value', 'assessment', "acceptable, caution, unacceptable or infeasible ('' when not assessed)"), ('verdict_reason', 'value', 'assessment', 'the limits that decide the verdict'))
+    def __eq__(self, arg0: PostureResult) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: PostureResult) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dataframe(self) -> typing.Any:
+        """
+        One row: every tabulated field, laid out by the field list (a pandas.DataFrame).
+        """
     @property
     def active_constraints(self) -> str:
         """
@@ -1430,7 +1900,16 @@ class ReachResult:
     """
     The native answer for one reach (manikin.reach.ReachResult wraps it).
     """
+    __hash__: typing.ClassVar[None] = None
     fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'the hand tip reached the target (within reach_tolerance)'), ('reason', 'value', 'result', 'why not (out of reach: the distance left); empty on success'), ('final_error', 'value', 'result', "the hand tip's distance from the target, m"), ('target', 'vector3', 'result', '(3,) the target, m, hip frame (X right, Y forward, Z up)'), ('theta', 'per_dof', 'angles', '(steps + 1, 10) joint angles, rad, the start posture first'), ('points', 'per_point', 'points', '(steps + 1, 21) x, y, z of each point (reach_point_names), m'), ('trunk_flexion', 'step_angle', 'trunk', "(steps + 1,) the hip-sternum line's flexion, rad"), ('trunk_bending', 'step_angle', 'trunk', "(steps + 1,) the hip-sternum line's lateral bending, rad"), ('trunk_extrapolated', 'value', 'trunk', "some step's trunk flexion exceeds the regressions' measured range (52.82 degrees): eqs 7-10 extrapolated"), ('trunk_residuals', 'per_trunk_equation', 'trunk', '(steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad'), ('hand_error', 'per_step', 'path', "(steps + 1,) the hand tip's distance from its path point, m"), ('cost', 'per_step', 'path', '(steps + 1,) the joint-range cost'), ('iterations', 'value', 'solver', 'inner corrections over all steps'), ('solve_time_s', 'value', 'timing', 'wall time of the native reach, s'))
+    def __eq__(self, arg0: ReachResult) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __ne__(self, arg0: ReachResult) -> bool:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
     @property
     def cost(self) -> numpy.ndarray:
         """
@@ -1500,351 +1979,6 @@ class ReachResult:
     def trunk_residuals(self) -> numpy.ndarray:
         """
         (steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad
-        """
-class LowBackModel:
-    def __init__(self) -> None:
-        ...
-    @property
-    def l5s1(self) -> float:
-        ...
-    @l5s1.setter
-    def l5s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def muscle_arm(self) -> float:
-        ...
-    @muscle_arm.setter
-    def muscle_arm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def pelvis_com(self) -> float:
-        ...
-    @pelvis_com.setter
-    def pelvis_com(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def pelvis_mass(self) -> float:
-        ...
-    @pelvis_mass.setter
-    def pelvis_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class LowBackLoad:
-    """
-    The low back's load in one posture (ergonomics/low_back.hpp).
-    """
-    @property
-    def compression(self) -> float:
-        """
-        disc compression along the trunk, N
-        """
-    @property
-    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) force on the upper body from below L5/S1, N
-        """
-    @property
-    def l5s1(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        """
-        (2,) the L5/S1 point, m
-        """
-    @property
-    def moment(self) -> float:
-        """
-        moment on the upper body from below, N·m (> 0: extensor)
-        """
-    @property
-    def muscle_force(self) -> float:
-        """
-        the single equivalent muscle's pull, N
-        """
-    @property
-    def shear(self) -> float:
-        """
-        shear across the trunk (forward +), N
-        """
-class StrengthCurve:
-    def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c1_sd: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def c1(self) -> float:
-        ...
-    @property
-    def c1_sd(self) -> float:
-        ...
-    @property
-    def c2(self) -> float:
-        ...
-    @property
-    def c3(self) -> float:
-        ...
-class Coupling:
-    """
-    Members:
-    
-      good
-    
-      fair
-    
-      poor
-    """
-    __members__: typing.ClassVar[dict[str, Coupling]]
-    fair: typing.ClassVar[Coupling]
-    good: typing.ClassVar[Coupling]
-    poor: typing.ClassVar[Coupling]
-    @typing.overload
-    def __eq__(self, other: Coupling) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: Coupling) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class LiftingDuration:
-    """
-    Members:
-    
-      short
-    
-      moderate
-    
-      long
-    """
-    __members__: typing.ClassVar[dict[str, LiftingDuration]]
-    long: typing.ClassVar[LiftingDuration]
-    moderate: typing.ClassVar[LiftingDuration]
-    short: typing.ClassVar[LiftingDuration]
-    @typing.overload
-    def __eq__(self, other: LiftingDuration) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: LiftingDuration) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class LiftingUnits:
-    """
-    Members:
-    
-      metric
-    
-      us
-    """
-    __members__: typing.ClassVar[dict[str, LiftingUnits]]
-    metric: typing.ClassVar[LiftingUnits]
-    us: typing.ClassVar[LiftingUnits]
-    @typing.overload
-    def __eq__(self, other: LiftingUnits) -> bool:
-        ...
-    @typing.overload
-    def __eq__(self, other: typing.Any) -> bool:
-        ...
-    def __getstate__(self) -> int:
-        ...
-    def __hash__(self) -> int:
-        ...
-    def __index__(self) -> int:
-        ...
-    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __int__(self) -> int:
-        ...
-    @typing.overload
-    def __ne__(self, other: LiftingUnits) -> bool:
-        ...
-    @typing.overload
-    def __ne__(self, other: typing.Any) -> bool:
-        ...
-    def __repr__(self) -> str:
-        ...
-    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
-        ...
-    def __str__(self) -> str:
-        ...
-    @property
-    def name(self) -> str:
-        ...
-    @property
-    def value(self) -> int:
-        ...
-class LiftingTask:
-    """
-    One lift at one end of a lifting task (SI: kg, m, rad).
-    """
-    coupling: Coupling
-    duration: LiftingDuration
-    def __init__(self) -> None:
-        ...
-    @property
-    def asymmetry(self) -> float:
-        """
-        A, rad
-        """
-    @asymmetry.setter
-    def asymmetry(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def horizontal(self) -> float:
-        """
-        H, m
-        """
-    @horizontal.setter
-    def horizontal(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def lifts_per_minute(self) -> float:
-        ...
-    @lifts_per_minute.setter
-    def lifts_per_minute(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def load(self) -> float:
-        """
-        kg
-        """
-    @load.setter
-    def load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def travel(self) -> float:
-        """
-        D, m
-        """
-    @travel.setter
-    def travel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-    @property
-    def vertical(self) -> float:
-        """
-        V, m
-        """
-    @vertical.setter
-    def vertical(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
-        ...
-class LiftingResult:
-    """
-    The revised NIOSH lifting equation's multipliers, RWL and LI.
-    """
-    def __repr__(self) -> str:
-        ...
-    @property
-    def am(self) -> float:
-        ...
-    @property
-    def cm(self) -> float:
-        ...
-    @property
-    def dm(self) -> float:
-        ...
-    @property
-    def firwl(self) -> float:
-        """
-        the frequency-independent RWL (FM = 1), kg
-        """
-    @property
-    def fm(self) -> float:
-        ...
-    @property
-    def hm(self) -> float:
-        ...
-    @property
-    def li(self) -> float:
-        """
-        the lifting index, load / RWL
-        """
-    @property
-    def outside(self) -> str:
-        """
-        the variables outside the equation's range, '' if none
-        """
-    @property
-    def rwl(self) -> float:
-        """
-        the recommended weight limit, kg
-        """
-    @property
-    def vm(self) -> float:
-        ...
-class CompositeLifting:
-    """
-    A multi-task job's lifting indices (the manual's §2.4).
-    """
-    @property
-    def cli(self) -> float:
-        """
-        the composite lifting index
-        """
-    @property
-    def fili(self) -> list[float]:
-        ...
-    @property
-    def firwl(self) -> list[float]:
-        """
-        kg, per task
-        """
-    @property
-    def order(self) -> list[int]:
-        """
-        the tasks by decreasing STLI
-        """
-    @property
-    def stli(self) -> list[float]:
-        ...
-    @property
-    def strwl(self) -> list[float]:
-        """
-        kg, per task
         """
 def assess_posture(model: WorkerModel, statics: WorkerStatics, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], heel_raise: typing.SupportsFloat | typing.SupportsIndex, assessment: PostureAssessmentModel) -> PostureAssessment:
     ...
@@ -1929,6 +2063,7 @@ def worker_statics(model: WorkerModel, theta: typing.Annotated[numpy.typing.Arra
 def worker_statics_table(statics: collections.abc.Sequence, groups: collections.abc.Sequence[str] = []) -> dict:
     ...
 __version__: str = '0.1.0'
+default_gravity: float = 9.81
 force_term_names: list = ['gravity', 'own_tangential', 'own_normal', 'other_tangential', 'other_normal', 'coriolis', 'base', 'external', 'distal']
 max_threads: int = 256
 niosh_action_limit: float = 3400.0

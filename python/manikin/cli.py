@@ -14,7 +14,12 @@ import math
 import os
 import sys
 
-from . import __version__, anthropometry
+from . import anthropometry, ergonomics
+from . import ergonomics as me
+from . import posture as mp
+from . import study as ms
+from ._core import __version__
+from .plot import postures
 
 
 def _body(args) -> int:
@@ -63,8 +68,6 @@ def _check_writable_file(path: str, what: str) -> None:
 
 
 def _demo(args) -> int:
-    from . import posture as mp
-
     png = None
     if args.png:
         if not os.path.isdir(args.output_dir):
@@ -94,7 +97,6 @@ def _demo(args) -> int:
         f"directions), table {table}, {body.total_mass:.1f} kg, "
         + (f"{args.starts} starts per task" if args.starts else "adaptive multistart (the global answer)")
     )
-    from . import ergonomics
 
     assessment = ergonomics.Assessment(design_percent=args.design_percent)
     results = [
@@ -141,7 +143,6 @@ def _demo(args) -> int:
             print("(no figure: matplotlib is not installed; pip install 'manikin[plot]')")
     if png and matplotlib is not None:
         matplotlib.use("Agg")
-        from .plot import postures
 
         fig = postures(results)
         fig.savefig(png, dpi=90)
@@ -150,9 +151,6 @@ def _demo(args) -> int:
 
 
 def _assess(args) -> int:
-    from . import ergonomics as me
-    from . import posture as mp
-
     table = "deleva_female" if args.sex == "female" and args.table == "deleva_male" else args.table
     try:
         fx, fy = (float(v) for v in args.load.split(","))
@@ -208,7 +206,6 @@ def _short(names: str) -> str:
 def _study(args) -> int:
     from pathlib import Path
 
-    from . import study as ms
 
     s = ms.load(args.config)
     output = args.output or str(Path(args.config).with_name(Path(args.config).stem + "-results"))

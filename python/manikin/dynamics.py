@@ -16,8 +16,12 @@ import numpy as np
 import pandas as pd
 
 from . import _core
+from ._native_view import ValueResult
 from ._validation import check_finite, choice, float_array, frames, frames_like, real_number
+from .body import Segment
+from .constants import GRAVITY
 from .kinematics import PlanarChain, PlanarTree
+from .plot import moments as _plot_moments
 from .signal import derivative, lowpass  # the markers' smoothing and differentiation
 
 __all__ = [
@@ -51,8 +55,8 @@ class ExternalForce:
     moment: object = 0.0
 
 
-@dataclass(frozen=True)
-class InverseDynamicsResult:
+@dataclass(frozen=True, eq=False)
+class InverseDynamicsResult(ValueResult):
     """Joint forces and moments (leading T axis absent for a single posture).
 
     Attributes:
@@ -91,9 +95,7 @@ class InverseDynamicsResult:
 
     def plot_moments(self, t=None, **kwargs):
         """Joint moments over time: :func:`manikin.plot.moments`."""
-        from .plot import moments
-
-        return moments(self, t, **kwargs)
+        return _plot_moments(self, t, **kwargs)
 
     def to_dataframe(self) -> pd.DataFrame:
         """One row per frame and joint: frame, joint, fx, fy, f, direction_deg, moment (N, deg, N·m), and
@@ -161,7 +163,7 @@ def inverse_dynamics(
     alpha,
     *,
     external: Sequence[ExternalForce] = (),
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
     base_acceleration=None,
     base_position=None,
     method: str = "absolute",
@@ -208,15 +210,15 @@ def inverse_dynamics(
     return InverseDynamicsResult(tuple(tree.names), force, moment, com, terms)
 
 
-def statics(tree: PlanarTree, theta, *, external: Sequence[ExternalForce] = (), gravity: float = 9.81):
+def statics(tree: PlanarTree, theta, *, external: Sequence[ExternalForce] = (), gravity: float = GRAVITY):
     """Joint forces and moments of a still posture: :func:`inverse_dynamics` with ω = α = 0."""
     q = float_array(theta, "theta")
     zero = np.zeros_like(q)
     return inverse_dynamics(tree, q, zero, zero, external=external, gravity=gravity)
 
 
-@dataclass(frozen=True)
-class ContributionResult:
+@dataclass(frozen=True, eq=False)
+class ContributionResult(ValueResult):
     """Park's segment contributions: the joint forces and moments recomputed with one segment's relative
     angular velocity and acceleration removed.
 
@@ -260,7 +262,7 @@ def segment_contribution(
     alpha,
     *,
     external: Sequence[ExternalForce] = (),
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
     base_acceleration=None,
     threshold: float = 1e-6,
 ) -> ContributionResult:
@@ -321,7 +323,7 @@ def inverse_dynamics_from_markers(
     cutoff_hz: Optional[float] = None,
     order: int = 4,
     external: Sequence[ExternalForce] = (),
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
     method: str = "absolute",
     model: str = "segments",
 ) -> InverseDynamicsResult:
@@ -399,8 +401,6 @@ def inverse_dynamics_from_markers(
                                      None, theta, omega, alpha, lengths)
     base_acc = derivative(p[:, 0, :], dt, order=2)
     mean_length = lengths.mean(axis=0)
-    from .body import Segment
-
     segs = [
         Segment(names[i], mean_length[i], m[i], c[i], float(np.sqrt(inertia_[i] / m[i]) / mean_length[i]))
         for i in range(n)

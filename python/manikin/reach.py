@@ -23,6 +23,7 @@ import numpy as np
 from . import _core, anthropometry
 from ._native_view import NativeView
 from ._validation import by_name, check_finite, choice, flag, float_array, integer, mapping, pair, real_number
+from .plot import reach as _plot_reach
 
 __all__ = [
     "DOFS",
@@ -295,9 +296,7 @@ class ReachResult(NativeView):
     def plot(self, ax=None, *, steps=None, **line):
         """3-D stick figures of the reach (every step by default; ``steps`` picks some) and the target.
         Returns the axes."""
-        from .plot import reach as plot_reach
-
-        return plot_reach(self, ax=ax, steps=steps, **line)
+        return _plot_reach(self, ax=ax, steps=steps, **line)
 
 
 def _ranges(ranges_deg, weights, centres_deg=None):

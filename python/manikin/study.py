@@ -50,7 +50,15 @@ from typing import Optional
 
 import numpy as np
 
+from . import _core, anthropometry
+from . import ergonomics as me
+from . import posture as mp
+from . import reach as mr
 from ._validation import choice, integer
+from .ergonomics import NIOSH_ACTION_LIMIT
+from .plot import _pyplot
+from .plot import posture as draw
+from .posture.predict import _prepare
 
 __all__ = [
     "ConfigError", "ConfigTypeError", "OutputError", "Population", "SURVEYS", "Study", "Subject", "assessment_summary",
@@ -312,8 +320,6 @@ def _validate(study: Study, ctx):
         raise ConfigTypeError(f"population must be a manikin.study.Population, not {type(pop).__name__}")
     _text(pop.table, "population.table", text, "population", path, line_key="table")
     if pop.table != "deleva":
-        from . import anthropometry
-
         if pop.table not in anthropometry.names():
             _fail(f"population.table is {pop.table!r}; expected 'deleva' or one of {anthropometry.names()}", text,
                   "table", "population", path)
@@ -401,16 +407,12 @@ def _check_options(study, text, path):
         if key in _STUDY_OWNS:
             _fail(f"options.{key} is set by the study itself ({_STUDY_OWNS[key]})", text, str(key), None, path)
     if study.kind == "posture":
-        from .posture.predict import _prepare
-
         allowed = set(inspect.signature(_prepare).parameters) - {"body"}  # the study's subjects are the bodies
         unknown = sorted(str(k) for k in study.options if k not in allowed)
         if unknown:
             _fail(f"options has the unknown keys {unknown}; a posture study takes {sorted(allowed)}", text,
                   unknown[0], None, path)
         try:  # the Python edge's checks, then the native problem's on the first task of the grid
-            import manikin.posture as mp
-            from manikin import _core
 
             body = mp.WorkerBody.from_anthropometry()
             options, _, _ = _prepare(body=body, **_posture_options(study))
@@ -419,8 +421,6 @@ def _check_options(study, text, path):
         except (ValueError, TypeError) as exc:
             _fail(f"options: {exc}", text, "options", None, path)
     else:
-        from . import reach as mr
-
         allowed = set(inspect.signature(mr.predict).parameters) - {"body", "target", "threads"}
         unknown = sorted(str(k) for k in study.options if k not in allowed)
         if unknown:
@@ -438,7 +438,6 @@ def _posture_options(study):
 
 def _posture_task(row):
     """A grid row as a public :class:`manikin.posture.Task` (its validation included)."""
-    import manikin.posture as mp
 
     f = float(getattr(row, "load", 0.0))
     a = math.radians(float(getattr(row, "load_direction_deg", 0.0)))
@@ -460,8 +459,6 @@ def _check_tasks(study, text, path):
 def _check_bodies(study, subjects):
     """Every subject's body is built once before any work, so that a table that cannot be scaled to a
     subject is a ConfigError naming the subject, not a failure midway."""
-    import manikin.posture as mp
-    import manikin.reach as mr
 
     for s in subjects:
         try:
@@ -602,7 +599,6 @@ def load(path) -> Study:
 @functools.lru_cache(maxsize=64)
 def _worker_body(table, mass, stature):
     """A subject's body, built once for all its chunks (the body is immutable; building it reads the table)."""
-    import manikin.posture as mp
 
     return mp.WorkerBody.from_anthropometry(table, mass=mass, stature=stature, foot="scaled")
 
@@ -610,7 +606,6 @@ def _worker_body(table, mass, stature):
 @functools.lru_cache(maxsize=64)
 def _reach_body(table, stature):
     """A subject's seated body, built once for all its chunks."""
-    import manikin.reach as mr
 
     return mr.ReachBody.from_anthropometry(table, stature=stature)
 
@@ -619,8 +614,6 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
     """Solves one subject's block of posture tasks with the public :func:`manikin.posture.predict` (every option
     honoured, every task a validated :class:`~manikin.posture.Task`, the native batch on ``threads``) and
     tabulates the results with :func:`manikin.posture.results_table` (the columns of ``to_dataframe()``)."""
-    import manikin.ergonomics as me
-    import manikin.posture as mp
 
     body = _worker_body(subject.table, subject.mass, subject.stature)
     # each subject assessed as one of their sex: the L5/S1 of their survey, the strength of young adults
@@ -637,8 +630,6 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
 
 
 def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
-    import manikin.reach as mr
-
     body = _reach_body(subject.table, subject.stature)
     hand = study.options.get("hand", "right")
     side = -1.0 if hand == "left" else 1.0
@@ -899,7 +890,6 @@ def run(
 
     if not isinstance(study, Study):
         study = load(study)
-    from . import _core
 
     integer(threads, "threads", 1, _core.max_threads)
     choice(scheduler, "scheduler", ("local", "dask"))
@@ -1014,7 +1004,6 @@ def assessment_summary(df, by=None):
     of the sampled population's workers strong enough, body sizes included."""
     import pandas as pd
 
-    from .ergonomics import NIOSH_ACTION_LIMIT
 
     for col in ("subject", "success", "verdict", "l5s1_compression", "population_percent_capable", "limiting_joint"):
         if col not in df:
@@ -1049,7 +1038,6 @@ def assessment_summary(df, by=None):
 def heatmap(df, value: str, x: str, y: str, *, ax=None, aggfunc: str = "mean", cmap: str = "viridis"):
     """A heat map of ``value`` over two task axes (``aggfunc`` over the population and other axes).
     Returns the axes."""
-    from .plot import _pyplot
 
     for col in (value, x, y):
         if col not in df:
@@ -1067,7 +1055,6 @@ def heatmap(df, value: str, x: str, y: str, *, ax=None, aggfunc: str = "mean", c
 
 def distribution(df, value: str, *, by: str = "sex", ax=None, bins: int = 20):
     """Histograms of ``value`` over the population, one per group of ``by``. Returns the axes."""
-    from .plot import _pyplot
 
     for col in (value, by):
         if col not in df:
@@ -1085,10 +1072,7 @@ def postures(df, rows: Sequence[int], *, cols: int = 4):
     """Stick figures of selected result rows (indices of ``df``): a posture study's rebuilt from each row's
     subject and angles; a reach study's final postures in 3-D from the points it stored. Returns the
     figure."""
-    import manikin.posture as mp
 
-    from .plot import _pyplot
-    from .plot import posture as draw
 
     rows = list(rows)
     if not rows:

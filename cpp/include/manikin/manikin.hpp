@@ -18,7 +18,7 @@
 #include "manikin/kinematics/trajectory.hpp"
 #include "manikin/posture/posture_problem.hpp"
 #include "manikin/posture/predict_posture.hpp"
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 #include "manikin/reach/predict_reach.hpp"
 #include "manikin/reach/reach_model.hpp"
 #include "manikin/signal/filter.hpp"

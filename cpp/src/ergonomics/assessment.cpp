@@ -20,19 +20,19 @@ void check_assessment_model(const PostureAssessmentModel& m) {
   if (!(m.action_limit > 0 && m.action_limit <= m.maximum_limit))
     throw InvalidArgument("the compression limits are " + format_number(m.action_limit) + " N and " +
                           format_number(m.maximum_limit) + " N; expected 0 < action_limit <= maximum_limit");
-  std::array<bool, posture::worker_joint_count> seen{};
+  std::array<bool, worker::worker_joint_count> seen{};
   for (const auto& j : m.strength) {
-    if (j.joint < 0 || j.joint >= posture::worker_joint_count)
+    if (j.joint < 0 || j.joint >= worker::worker_joint_count)
       throw InvalidArgument("a JointStrength has joint " + std::to_string(j.joint) + "; expected 0.." +
-                            std::to_string(posture::worker_joint_count - 1));
-    const std::string name = posture::worker_joint_names()[j.joint];
+                            std::to_string(worker::worker_joint_count - 1));
+    const std::string name = worker::worker_joint_names()[j.joint];
     if (seen[j.joint]) throw InvalidArgument("the joint " + name + " has two strength entries; give one");
     seen[j.joint] = true;
-    if (j.segment < 0 || j.segment >= posture::worker_segment_count || j.reference < -1 ||
-        j.reference >= posture::worker_segment_count)
+    if (j.segment < 0 || j.segment >= worker::worker_segment_count || j.reference < -1 ||
+        j.reference >= worker::worker_segment_count)
       throw InvalidArgument("the strength of " + name + " names segment " + std::to_string(j.segment) + " and reference " +
                             std::to_string(j.reference) + "; expected a segment 0.." +
-                            std::to_string(posture::worker_segment_count - 1) + " and a reference -1 (the floor) or a segment");
+                            std::to_string(worker::worker_segment_count - 1) + " and a reference -1 (the floor) or a segment");
     check_finite(j.angle_scale, name + " angle_scale");
     check_finite(j.angle_offset, name + " angle_offset");
     check_finite(j.heel_raise_scale, name + " heel_raise_scale");
@@ -40,11 +40,11 @@ void check_assessment_model(const PostureAssessmentModel& m) {
   }
 }
 
-PostureAssessment assess_posture(const posture::WorkerModel& worker, const posture::WorkerStatics& s,
+PostureAssessment assess_posture(const worker::WorkerModel& worker, const worker::WorkerStatics& s,
                                  const Eigen::Ref<const Eigen::VectorXd>& theta, double heel_raise,
                                  const PostureAssessmentModel& m) {
   check_assessment_model(m);
-  check_shape(theta, posture::worker_segment_count, 1, "theta");
+  check_shape(theta, worker::worker_segment_count, 1, "theta");
   check_finite(heel_raise, "heel_raise");
   PostureAssessment a;
   const LowBackLoad back = low_back_load(worker, s, m.low_back);
@@ -63,7 +63,7 @@ PostureAssessment assess_posture(const posture::WorkerModel& worker, const postu
     a.percent_capable[j.joint] = percent_capable(a.strength[j.joint], a.strength_sd[j.joint], moment);
     if (!(a.percent_capable[j.joint] >= a.population_percent_capable)) {  // NaN at first
       a.population_percent_capable = a.percent_capable[j.joint];
-      a.limiting_joint = posture::worker_joint_names()[j.joint];
+      a.limiting_joint = worker::worker_joint_names()[j.joint];
     }
   }
   char buf[200];

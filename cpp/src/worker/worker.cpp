@@ -1,4 +1,4 @@
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include "manikin/core/math.hpp"
 #include "manikin/dynamics/statics_derivatives.hpp"
 
-namespace manikin::posture {
+namespace manikin::worker {
 namespace {
 
 Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
@@ -73,12 +73,7 @@ WorkerStatics::WorkerStatics(const WorkerModel& model)
     : upper(model.upper_body()), leg{dynamics::InverseDynamicsData(model.leg()), dynamics::InverseDynamicsData(model.leg())},
       zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())), zero_leg(Eigen::VectorXd::Zero(2)),
       theta_upper(model.upper_body().size()), theta_leg(2), upper_loads(2),
-      leg_loads{std::vector<dynamics::ExternalLoad>(1), std::vector<dynamics::ExternalLoad>(1)} {
-  force.setZero();
-  moment.setZero();
-  proximal.setZero();
-  distal.setZero();
-}
+      leg_loads{std::vector<dynamics::ExternalLoad>(1), std::vector<dynamics::ExternalLoad>(1)} {}
 
 void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
                     const Eigen::Vector2d& right_ankle, const WorkerLoads& loads) {
@@ -303,4 +298,4 @@ void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s
   d.com /= model.total_mass();
 }
 
-}  // namespace manikin::posture
+}  // namespace manikin::worker

@@ -1,6 +1,9 @@
 """The two-sided sagittal worker of Dendamrongvit (2002): statics of a posture, and posture prediction.
 
-- :func:`statics`: the statics of one posture by the general Newton–Euler pass (``posture/worker.hpp``).
+- :func:`statics`, :class:`WorkerBody`, :class:`WorkerStatics`: the worker's (:mod:`manikin.worker`, ``worker/worker.hpp``),
+  re-exported here.
+- :func:`max_acceptable_load`: the largest acceptable load of a task, the posture re-predicted and assessed
+  at each load (it moved here from :mod:`manikin.ergonomics`, which the posture room stands on).
 - :func:`predict`: the posture a worker takes for a :class:`Task` (hand positions and loads), minimising
   the :mod:`~manikin.posture.criteria` under the :class:`Constraints`, with NLopt (``posture/
   predict_posture.hpp``).
@@ -14,8 +17,16 @@ the vector from each segment's anatomically proximal to its distal joint, rad (d
 so). Joint loads act on the anatomically distal segment, counter-clockwise positive.
 """
 
-from . import criteria, ranges, thesis, volume
-from ._worker import JOINTS, SEGMENTS, WorkerBody, WorkerStatics, statics, thesis_body
+from ..worker import (  # the worker's, re-exported
+    JOINTS,
+    SEGMENTS,
+    WorkerBody,
+    WorkerStatics,
+    statics,
+    thesis_body,
+)
+from . import acceptable_load, criteria, ranges, thesis, volume
+from .acceptable_load import AcceptableLoad, max_acceptable_load
 from .criteria import (
     Balance,
     Criteria,
@@ -44,6 +55,9 @@ from .ranges import JointCoupling, MeasuredRanges, joint_range_table
 from .volume import BodyShape
 
 __all__ = [
+    "AcceptableLoad",
+    "acceptable_load",
+    "max_acceptable_load",
     "JOINTS",
     "JointCoupling",
     "MeasuredRanges",

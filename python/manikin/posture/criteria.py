@@ -16,7 +16,9 @@ from typing import Callable, Optional
 import numpy as np
 
 from .._validation import by_name, real_number
-from ._worker import JOINTS
+from ..constants import GRAVITY
+from ..ergonomics.strength import Strength, _joint_strengths
+from ..worker import JOINTS
 
 __all__ = [
     "Balance",
@@ -254,8 +256,6 @@ def _apply(criteria, native, split_index, extra_names, body=None):
             c.total_torque = w
             c.torque_smoothing = real_number(t.smoothing, "TotalTorque.smoothing")
         elif isinstance(t, PercentStrength):
-            from ..ergonomics import Strength, _joint_strengths
-
             if t.strength is not None and not isinstance(t.strength, Mapping):
                 raise TypeError(f"PercentStrength.strength must be a mapping of joint to N·m or (ccw, cw), not "
                                 f"{type(t.strength).__name__}")
@@ -285,7 +285,7 @@ def _apply(criteria, native, split_index, extra_names, body=None):
             if t.model is not None:
                 if body is None:
                     raise ValueError("PercentStrength(model=) needs the body (its weight × height scales the curves)")
-                wh = body._native().total_mass * 9.81 * body.standing_height
+                wh = body._native().total_mass * GRAVITY * body.standing_height
                 curves = _joint_strengths(t.model, wh)
                 both = [JOINTS[k.joint] for k in curves if pos[k.joint] > 0 or neg[k.joint] > 0]
                 if both:

@@ -14,10 +14,12 @@ from typing import Callable, Optional, Union
 import numpy as np
 
 from .. import _core
-from .._native_view import NativeView
+from .._native_view import NativeView, ValueResult
 from .._validation import by_name, check_finite, choice, flag, float_array, integer, pair, real_number
+from ..constants import GRAVITY
 from ..ergonomics import Assessment
-from ._worker import JOINTS, SEGMENTS, WorkerBody, check_body, hand_loads, thesis_body
+from ..plot import posture as _plot_posture
+from ..worker import JOINTS, SEGMENTS, HeldPosture, WorkerBody, check_body, hand_loads, thesis_body
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 from .ranges import JOINT_ANGLE_DEFS, JointCoupling, MeasuredRanges
 from .volume import BodyShape
@@ -420,9 +422,10 @@ class PostureResult(NativeView):
 
     def plot(self, ax=None, **line):
         """Stick figure of the posture (both sides, feet, hands, COM and COP). Returns the axes."""
-        from ..plot import posture as plot_posture
+        return _plot_posture(self, ax=ax, **line)
 
-        return plot_posture(self, ax=ax, **line)
+
+HeldPosture.register(PostureResult)  # what the ergonomics room assesses (manikin.worker.HeldPosture)
 
 
 def results_table(results, groups=(), *, task=True) -> dict:
@@ -525,7 +528,7 @@ def predict(
     algorithm: str = "slsqp",
     max_evaluations: int = 3000,
     max_time: float = 30.0,
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
     project_starts: bool = True,
     tie_arms: bool = True,
     defer_ranges: bool = True,
@@ -652,8 +655,8 @@ ADAPTIVE_STARTS = (200, 20, 5)
 
 
 def _prepare(*, body=None, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=None,
-             stop_at_best=None, seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0, gravity=9.81,
-             project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2, assessment=None):
+             stop_at_best=None, seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0,
+             gravity=GRAVITY, project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2, assessment=None):
     """The native options and solver options of :func:`predict`'s keywords (validated), and the names of
     the extra variables; also the path of studies, which solve the same way. ``body`` (default the
     thesis's) sizes the body shape's spheres and eye."""
@@ -720,8 +723,8 @@ def results_dataframe(results, groups=()):
     return pd.DataFrame(results_table(results, groups))
 
 
-@dataclass(frozen=True)
-class PostureEvaluation:
+@dataclass(frozen=True, eq=False)
+class PostureEvaluation(ValueResult):
     """Objective and constraints of a given posture (no solve): ``objective``, ``terms`` (dict),
     ``max_violation`` (m, rad, or the units of a Python constraint) and ``worst_constraint``;
     ``equalities`` / ``inequalities``: dicts of constraint name → value (= 0 / ≤ 0 when met)."""
@@ -732,6 +735,18 @@ class PostureEvaluation:
     worst_constraint: str
     equalities: dict
     inequalities: dict
+
+    def to_dataframe(self):
+        """A row per constraint row: ``constraint``, ``kind`` (equality: = 0 when met, inequality: ≤ 0), ``value``;
+        ``attrs``: ``objective``, ``max_violation``, ``worst_constraint`` and ``terms``."""
+        import pandas as pd
+
+        rows = [(k, "equality", v) for k, v in self.equalities.items()]
+        rows += [(k, "inequality", v) for k, v in self.inequalities.items()]
+        df = pd.DataFrame(rows, columns=["constraint", "kind", "value"])
+        df.attrs.update(objective=self.objective, max_violation=self.max_violation,
+                        worst_constraint=self.worst_constraint, terms=dict(self.terms))
+        return df
 
 
 def evaluate(
@@ -744,7 +759,7 @@ def evaluate(
     split: float = 0.5,
     optimize_split: bool = False,
     extra_variables: Sequence[ExtraVariable] = (),
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
 ) -> PostureEvaluation:
     """Scores a posture under the same options as :func:`predict`: ``x`` is a mapping segment → engine angle
     (rad, every segment) or the variable vector (rad; the ten angles, the split if optimised, the extras);

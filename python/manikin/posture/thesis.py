@@ -14,7 +14,7 @@ from importlib import resources
 
 import numpy as np
 
-from ._worker import SEGMENTS
+from ..worker import SEGMENTS
 from .predict import Task
 
 __all__ = ["APPENDIX_D_COLUMNS", "appendix_d", "appendix_d_tasks", "from_thesis_angles", "to_thesis_angles"]

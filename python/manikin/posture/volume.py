@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 from .. import _core, anthropometry
 from .._validation import choice
-from ._worker import SEGMENTS, WorkerBody
+from ..worker import SEGMENTS, WorkerBody
 
 __all__ = ["CONTACTS", "SPHERES", "BodyShape"]
 

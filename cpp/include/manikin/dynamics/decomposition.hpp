@@ -38,7 +38,7 @@ struct ForceTerms {
 /// Runs inverse_dynamics (filling data) and splits its forces into terms. Allocates nothing.
 void relative_motion(const PlanarTree& model, InverseDynamicsData& data, ForceTerms& terms,
                      const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
-                     const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = 9.81,
+                     const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = default_gravity,
                      const kinematics::BaseMotion& base = {}, const std::vector<ExternalLoad>& loads = {});
 
 /// Over T frames: the totals as trajectory_inverse_dynamics, and each term as a T × 2N matrix.

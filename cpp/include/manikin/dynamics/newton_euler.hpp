@@ -46,12 +46,12 @@ struct InverseDynamicsData {
 /// is accepted only while its angular acceleration is zero (its I α term vanishes). Allocates nothing.
 void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
                       const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
-                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = 9.81,
+                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = default_gravity,
                       const kinematics::BaseMotion& base = {}, const std::vector<ExternalLoad>& loads = {});
 
 /// Statics: inverse_dynamics with zero velocities and accelerations (allocates the two zero vectors).
 void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
-             double gravity = 9.81, const std::vector<ExternalLoad>& loads = {});
+             double gravity = default_gravity, const std::vector<ExternalLoad>& loads = {});
 
 using manikin::RowMatrixXd;
 

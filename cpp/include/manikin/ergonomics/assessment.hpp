@@ -6,7 +6,7 @@
 /// population's) and its joint. posture::PostureResult carries these fields (predict_posture computes
 /// them when PostureOptions::assessment is set); assess_posture computes them for any posture.
 ///
-/// Frame and signs as the worker's (posture/worker.hpp): x forward, y up, m, N, rad; moments on the distal
+/// Frame and signs as the worker's (worker/worker.hpp): x forward, y up, m, N, rad; moments on the distal
 /// segment, counter-clockwise positive.
 
 #include <Eigen/Core>
@@ -15,7 +15,7 @@
 
 #include "manikin/ergonomics/low_back.hpp"
 #include "manikin/ergonomics/strength.hpp"
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 
 namespace manikin::ergonomics {
 
@@ -24,7 +24,7 @@ namespace manikin::ergonomics {
 ///   angle = angle_scale · (θ[segment] − θ[reference]) + angle_offset + heel_raise_scale · heel_raise  (rad),
 /// with θ the absolute segment angles and θ[−1] = 0 (the floor).
 struct JointStrength {
-  int joint = -1;                ///< posture::WorkerJoint
+  int joint = -1;                ///< worker::WorkerJoint
   StrengthCurve positive, negative;
   int segment = 0, reference = -1;
   double angle_scale = 1.0, angle_offset = 0.0, heel_raise_scale = 0.0;
@@ -51,12 +51,12 @@ struct PostureAssessment {
   double l5s1_muscle_force = NAN;   ///< the single equivalent muscle's pull, N
   double l5s1_compression = NAN;    ///< along the trunk, N
   double l5s1_shear = NAN;          ///< across the trunk (forward +), N
-  Eigen::Matrix<double, posture::worker_joint_count, 1> strength =
-      Eigen::Matrix<double, posture::worker_joint_count, 1>::Constant(NAN);  ///< mean, in the moment's direction, N·m
-  Eigen::Matrix<double, posture::worker_joint_count, 1> strength_sd =
-      Eigen::Matrix<double, posture::worker_joint_count, 1>::Constant(NAN);  ///< its SD across the population, N·m
-  Eigen::Matrix<double, posture::worker_joint_count, 1> percent_capable =
-      Eigen::Matrix<double, posture::worker_joint_count, 1>::Constant(NAN);  ///< % strong enough
+  Eigen::Matrix<double, worker::worker_joint_count, 1> strength =
+      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< mean, in the moment's direction, N·m
+  Eigen::Matrix<double, worker::worker_joint_count, 1> strength_sd =
+      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< its SD across the population, N·m
+  Eigen::Matrix<double, worker::worker_joint_count, 1> percent_capable =
+      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< % strong enough
   double population_percent_capable = NAN;  ///< the smallest share over the measured joints, %
   std::string limiting_joint;               ///< its joint
   /// "acceptable" (compression within action_limit, every measured joint within the strength of
@@ -72,7 +72,7 @@ struct PostureAssessment {
 template <class Visit>
 void for_each_posture_assessment_field(Visit&& visit) {
   using A = PostureAssessment;
-  using L = posture::FieldLayout;
+  using L = FieldLayout;
   visit("l5s1", &A::l5s1, L::point, "assessment", "(2,) the L5/S1 point, m");
   visit("l5s1_moment", &A::l5s1_moment, L::value, "assessment", "moment on the upper body at L5/S1, N·m (> 0: extensor)");
   visit("l5s1_muscle_force", &A::l5s1_muscle_force, L::value, "assessment", "the single equivalent muscle's pull, N");
@@ -93,9 +93,9 @@ void for_each_posture_assessment_field(Visit&& visit) {
 /// Checks a model (finite, in range, one entry per joint at most); throws InvalidArgument naming the bad value.
 void check_assessment_model(const PostureAssessmentModel& model);
 
-/// The assessment of the posture `statics` holds (posture::worker_statics on `worker` at the absolute
+/// The assessment of the posture `statics` holds (worker::worker_statics on `worker` at the absolute
 /// angles `theta`, rad, with the heels raised by `heel_raise`, rad). Throws InvalidArgument for a bad model.
-PostureAssessment assess_posture(const posture::WorkerModel& worker, const posture::WorkerStatics& statics,
+PostureAssessment assess_posture(const worker::WorkerModel& worker, const worker::WorkerStatics& statics,
                                  const Eigen::Ref<const Eigen::VectorXd>& theta, double heel_raise,
                                  const PostureAssessmentModel& model);
 

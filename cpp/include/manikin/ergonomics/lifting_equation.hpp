@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "manikin/core/fields.hpp"
+
 namespace manikin::ergonomics {
 
 enum class Coupling { good, fair, poor };
@@ -48,6 +50,40 @@ struct LiftingResult {
   std::string outside;       ///< the variables outside the equation's range (a multiplier of 0), "" if none
 };
 
+/// Every field of LiftingTask, once, with its meaning (units): the binding's attributes, pickling and repr
+/// read this list (an input: its layout is a value each).
+template <class Visit>
+void for_each_lifting_task_field(Visit&& visit) {
+  using T = LiftingTask;
+  using L = FieldLayout;
+  visit("load", &T::load, L::value, "task", "the object's mass, kg");
+  visit("horizontal", &T::horizontal, L::value, "task", "H: the hands from the midpoint between the ankles, m");
+  visit("vertical", &T::vertical, L::value, "task", "V: the hands above the floor, m");
+  visit("travel", &T::travel, L::value, "task", "D: the vertical travel of the lift, m");
+  visit("asymmetry", &T::asymmetry, L::value, "task", "A: the asymmetry angle, rad");
+  visit("lifts_per_minute", &T::lifts_per_minute, L::value, "task", "F: the frequency, lifts/min");
+  visit("duration", &T::duration, L::value, "task", "the work duration (short, moderate, long)");
+  visit("coupling", &T::coupling, L::value, "task", "the hand-to-object coupling (good, fair, poor)");
+}
+
+/// Every field of LiftingResult, once, with its layout, group and meaning (units): the binding's attributes,
+/// pickling and table read this list.
+template <class Visit>
+void for_each_lifting_result_field(Visit&& visit) {
+  using R = LiftingResult;
+  using L = FieldLayout;
+  visit("hm", &R::hm, L::value, "multipliers", "the horizontal multiplier");
+  visit("vm", &R::vm, L::value, "multipliers", "the vertical multiplier");
+  visit("dm", &R::dm, L::value, "multipliers", "the distance multiplier");
+  visit("am", &R::am, L::value, "multipliers", "the asymmetric multiplier");
+  visit("fm", &R::fm, L::value, "multipliers", "the frequency multiplier");
+  visit("cm", &R::cm, L::value, "multipliers", "the coupling multiplier");
+  visit("firwl", &R::firwl, L::value, "result", "the frequency-independent RWL (FM = 1), kg");
+  visit("rwl", &R::rwl, L::value, "result", "the recommended weight limit, kg");
+  visit("li", &R::li, L::value, "result", "the lifting index, load / RWL");
+  visit("outside", &R::outside, L::value, "result", "the variables outside the equation's range, '' if none");
+}
+
 /// The frequency multiplier of the manual's Table 5 for `lifts_per_minute`, a duration and whether the
 /// hands are low (V below 75 cm / 30 in). Between the table's frequencies it takes the next higher one
 /// (the smaller multiplier), unless `interpolate`, which interpolates linearly between the two.
@@ -67,6 +103,20 @@ struct CompositeLifting {
   std::vector<int> order;                        ///< the tasks by decreasing STLI (the CLI's order)
   double cli = 0;                                ///< CLI = STLI₁ + Σ_k FILI_k (1/FM_{1..k} − 1/FM_{1..k−1})
 };
+
+/// Every field of CompositeLifting, once, with its meaning (units): the binding's attributes and pickling read
+/// this list (the per-task vectors are arrays; its table has a row per task).
+template <class Visit>
+void for_each_composite_lifting_field(Visit&& visit) {
+  using R = CompositeLifting;
+  using L = FieldLayout;
+  visit("firwl", &R::firwl, L::array, "tasks", "per task, the frequency-independent RWL, kg");
+  visit("strwl", &R::strwl, L::array, "tasks", "per task, the single-task RWL, kg");
+  visit("fili", &R::fili, L::array, "tasks", "per task, the frequency-independent lifting index");
+  visit("stli", &R::stli, L::array, "tasks", "per task, the single-task lifting index");
+  visit("order", &R::order, L::array, "tasks", "the tasks by decreasing STLI");
+  visit("cli", &R::cli, L::value, "result", "the composite lifting index");
+}
 
 /// The composite lifting index of tasks done in one job (each task's load, geometry, frequency, coupling;
 /// every task of one duration). Each task at its significant end is the caller's (give that end's geometry).

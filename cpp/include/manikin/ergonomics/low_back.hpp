@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The load on the low back at L5/S1 of a static posture of the two-sided worker (posture/worker.hpp), by
+/// The load on the low back at L5/S1 of a static posture of the two-sided worker (worker/worker.hpp), by
 /// the sagittal single-equivalent-muscle model: the upper body is cut at L5/S1, the moment there is held by
 /// one muscle at `muscle_arm` (m) from the disc, behind it for an extensor moment and in front for a flexor
 /// one, and the disc carries that muscle's pull plus the upper body's force along the trunk (compression)
@@ -14,7 +14,8 @@
 
 #include <Eigen/Core>
 
-#include "manikin/posture/worker.hpp"
+#include "manikin/core/fields.hpp"
+#include "manikin/worker/worker.hpp"
 
 namespace manikin::ergonomics {
 
@@ -41,10 +42,24 @@ struct LowBackLoad {
   double shear = 0.0;         ///< across the trunk (forward +), N
 };
 
-/// The low-back load of the posture `statics` holds (posture::worker_statics on `model`). Throws
+/// Every field of LowBackLoad, once, with its layout, group and meaning (units): the binding's attributes,
+/// pickling and table read this list.
+template <class Visit>
+void for_each_low_back_load_field(Visit&& visit) {
+  using R = LowBackLoad;
+  using L = FieldLayout;
+  visit("l5s1", &R::l5s1, L::point, "low_back", "(2,) the L5/S1 point, m");
+  visit("force", &R::force, L::point, "low_back", "(2,) force on the upper body from below L5/S1, N");
+  visit("moment", &R::moment, L::value, "low_back", "moment on the upper body from below, N·m (> 0: extensor)");
+  visit("muscle_force", &R::muscle_force, L::value, "low_back", "the single equivalent muscle's pull, N");
+  visit("compression", &R::compression, L::value, "low_back", "disc compression along the trunk, N");
+  visit("shear", &R::shear, L::value, "low_back", "shear across the trunk (forward +), N");
+}
+
+/// The low-back load of the posture `statics` holds (worker::worker_statics on `model`). Throws
 /// InvalidArgument for a model outside the torso (l5s1, pelvis_com not in [0, torso length]), a negative
 /// mass or a non-positive arm.
-LowBackLoad low_back_load(const posture::WorkerModel& model, const posture::WorkerStatics& statics,
+LowBackLoad low_back_load(const worker::WorkerModel& model, const worker::WorkerStatics& statics,
                           const LowBackModel& low_back);
 
 }  // namespace manikin::ergonomics

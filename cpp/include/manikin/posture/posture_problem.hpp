@@ -25,9 +25,13 @@
 #include "manikin/core/error.hpp"
 #include "manikin/core/math.hpp"
 #include "manikin/ergonomics/assessment.hpp"
-#include "manikin/posture/worker.hpp"
+#include "manikin/worker/worker.hpp"
 
 namespace manikin::posture {
+
+// The posture room is written over the worker's vocabulary (its body, model, statics, segment and joint
+// indices, worker/worker.hpp), which lives one layer below it: ergonomics and the posture room both stand on it.
+using namespace manikin::worker;
 
 /// Where the hands are and what they hold.
 struct PostureTask {
@@ -199,7 +203,7 @@ struct PostureOptions {
   std::vector<ExtraVariable> extra_variables;
   double split = 0.5;           ///< right leg's share of the upper-body load (the thesis: 0.5)
   bool optimize_split = false;  ///< make the split a variable in [0, 1] (the thesis's §5.1 limitation)
-  double gravity = 9.81;
+  double gravity = default_gravity;
   /// The ergonomic assessment predict_posture adds to its result (ergonomics/assessment.hpp); none when
   /// empty (the result's assessment fields stay NaN).
   std::optional<ergonomics::PostureAssessmentModel> assessment;

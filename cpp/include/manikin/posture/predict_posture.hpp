@@ -106,7 +106,7 @@ struct PostureResult : ergonomics::PostureAssessment {
   double solve_time_s = 0.0;
 };
 
-/// Every field of PostureResult, once, with its layout (FieldLayout, posture/worker.hpp), its group (which outputs of a study hold it:
+/// Every field of PostureResult, once, with its layout (FieldLayout, core/fields.hpp), its group (which outputs of a study hold it:
 /// "result", "angles", "moments", "balance", "points", "solver"; "timing", the one field that differs from
 /// run to run, is in no study) and its meaning (units). The Python
 /// binding (the result's attributes and their docs), the result tables of Python and of studies all read

@@ -20,9 +20,11 @@
 #include <Eigen/Core>
 #include <array>
 
+#include "manikin/core/fields.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
 
-namespace manikin::posture {
+namespace manikin::worker {
 
 using Eigen::Index;
 
@@ -75,30 +77,26 @@ struct WorkerLoads {
   Eigen::Vector2d hand_r = Eigen::Vector2d::Zero();  ///< force on the right hand, N
   Eigen::Vector2d hand_l = Eigen::Vector2d::Zero();  ///< force on the left hand, N
   double split = 0.5;                                ///< share of the upper-body load on the right leg
-  double gravity = 9.81;
-};
-
-/// How a result field of the posture room is tabulated (one row per result; see
-/// for_each_worker_statics_field and for_each_posture_result_field).
-enum class FieldLayout {
-  value,         ///< bool, int, double or string: one column, the field's name
-  point,         ///< (2,) position or force: columns <name>_x, <name>_y
-  per_joint,     ///< (12,) by joint (worker_joint_names): columns <joint>_<name>
-  segment_angle, ///< (10,) absolute segment angles, rad: columns <segment>_deg, in degrees
-  per_term,      ///< the objective terms' values: columns term_<name> (names from term_names)
-  array          ///< other arrays (x, term_names, force, proximal, distal, heel_ball): not tabulated
+  double gravity = default_gravity;  ///< m/s²
 };
 
 /// Results (N, N·m, m); also the scratch space of the evaluation (allocated once per model).
 struct WorkerStatics {
+  /// The results and the scratch space for `model` (whose sizes depend only on the worker's segments, the
+  /// same for every worker): what worker_statics fills.
   explicit WorkerStatics(const WorkerModel& model);
-  Eigen::Matrix<double, 2, worker_joint_count> force;  ///< on the distal segment of each joint
-  Eigen::Matrix<double, worker_joint_count, 1> moment;
-  Eigen::Matrix<double, 2, worker_segment_count + 1> proximal, distal;  ///< joint points; column 10: unused
-  Eigen::Vector2d hip, hand_r, hand_l, ankle_r, ankle_l;
-  Eigen::Vector2d reaction_r, reaction_l;  ///< ground reaction on each foot
-  Eigen::Vector2d cop_r, cop_l, cop;       ///< centres of pressure (on the floor) of each foot and of both
-  Eigen::Vector2d com;                     ///< whole-body COM (feet included)
+  Eigen::Matrix<double, 2, worker_joint_count> force =
+      Eigen::Matrix<double, 2, worker_joint_count>::Zero();  ///< on the distal segment of each joint
+  Eigen::Matrix<double, worker_joint_count, 1> moment = Eigen::Matrix<double, worker_joint_count, 1>::Zero();
+  /// joint points; column 10: unused
+  Eigen::Matrix<double, 2, worker_segment_count + 1> proximal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero(),
+                                                     distal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero();
+  Eigen::Vector2d hip = Eigen::Vector2d::Zero(), hand_r = Eigen::Vector2d::Zero(), hand_l = Eigen::Vector2d::Zero(),
+                  ankle_r = Eigen::Vector2d::Zero(), ankle_l = Eigen::Vector2d::Zero();
+  Eigen::Vector2d reaction_r = Eigen::Vector2d::Zero(), reaction_l = Eigen::Vector2d::Zero();  ///< ground reaction on each foot
+  /// centres of pressure (on the floor) of each foot and of both
+  Eigen::Vector2d cop_r = Eigen::Vector2d::Zero(), cop_l = Eigen::Vector2d::Zero(), cop = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com = Eigen::Vector2d::Zero();  ///< whole-body COM (feet included)
   /// Kerk's moments about the heel and ball of each foot: the moment, about that point, of all loads on
   /// the foot but the ground's (so the ground must supply its opposite there).
   double heel_moment_r = 0, ball_moment_r = 0, heel_moment_l = 0, ball_moment_l = 0;
@@ -108,11 +106,11 @@ struct WorkerStatics {
   Eigen::VectorXd zero_upper, zero_leg, theta_upper, theta_leg;
   std::vector<dynamics::ExternalLoad> upper_loads;
   std::array<std::vector<dynamics::ExternalLoad>, 2> leg_loads;
-  double gravity = 9.81, split = 0.5;
+  double gravity = default_gravity, split = 0.5;
 };
 
 /// Every result field of WorkerStatics, once, with its layout, group ("moments", "balance", "points",
-/// "loads") and meaning (units): the Python binding (manikin.posture.WorkerStatics's attributes) and its
+/// "loads") and meaning (units): the Python binding (manikin.worker.WorkerStatics's attributes) and its
 /// table (to_dataframe()) read this list. The proximal and distal points hold an eleventh, unused column
 /// that the binding leaves out.
 template <class Visit>
@@ -171,4 +169,4 @@ void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s
 void worker_point_jacobian(const WorkerModel& model, const WorkerStatics& s, int segment, double fraction,
                            Eigen::Ref<WorkerPointJacobian> jacobian);
 
-}  // namespace manikin::posture
+}  // namespace manikin::worker

@@ -1,5 +1,6 @@
-"""The two-sided sagittal worker of Dendamrongvit (2002): its statics, derived by the general Newton–Euler
-pass (``cpp/include/manikin/posture/worker.hpp``). Posture prediction (the NLopt problem) builds on this.
+"""The worker: the two-sided sagittal body of Dendamrongvit (2002) and its statics, derived by the general
+Newton–Euler pass (``cpp/include/manikin/worker/worker.hpp``). The layer that the ergonomics room (which
+assesses a held posture) and the posture room (which predicts one) both stand on; it knows neither.
 
 Frame: x forward (the direction the worker faces), y up, m; angles absolute, counter-clockwise from +x, of
 the vector from each segment's anatomically proximal to its distal joint, rad. Joint loads are those on the
@@ -10,6 +11,7 @@ neck), counter-clockwise positive.
 
 from __future__ import annotations
 
+import abc
 import functools
 import math
 from collections.abc import Mapping
@@ -18,12 +20,14 @@ from typing import Union
 
 import numpy as np
 
-from .. import _core, anthropometry
-from .._native_view import NativeView
-from .._validation import check_finite, float_array, real_number
-from ..body import Segment
+from . import _core, anthropometry
+from ._native_view import NativeView
+from ._validation import check_finite, float_array, real_number
+from .body import Segment
+from .constants import GRAVITY
+from .plot import posture as _plot_posture
 
-__all__ = ["JOINTS", "SEGMENTS", "WorkerBody", "WorkerStatics", "statics"]
+__all__ = ["JOINTS", "SEGMENTS", "HeldPosture", "WorkerBody", "WorkerStatics", "statics", "statics_of", "thesis_body"]
 
 #: The ten segments, in the engine's order.
 SEGMENTS = tuple(_core.worker_segment_names)
@@ -257,9 +261,7 @@ class WorkerStatics(NativeView):
 
     def plot(self, ax=None, **line):
         """Stick figure of the posture (both sides, COM and COP). Returns the axes."""
-        from ..plot import posture as plot_posture
-
-        return plot_posture(self, ax=ax, **line)
+        return _plot_posture(self, ax=ax, **line)
 
 
 def _vector(value, name, n):
@@ -302,16 +304,15 @@ def check_body(body, function: str) -> WorkerBody:
     to migrate a call written for the keyword ``body=``."""
     if isinstance(body, WorkerBody):
         return body
-    from .predict import Task  # only on the error path (predict imports this module)
-
     first = body[0] if isinstance(body, (list, tuple)) and body else body
-    if isinstance(first, Task) or isinstance(body, (Mapping, np.ndarray)):
+    # a task first (manikin.posture.Task, a layer above: recognised by its name) is a call of the old form
+    if type(first).__name__ == "Task" or isinstance(body, (Mapping, np.ndarray)):
         raise TypeError(
             f"{function}() takes the body first: {function}(body, ...), got {type(body).__name__}. Migration: "
             f"{function}(task, ..., body=b) is now {function}(b, task, ...); the thesis's worker is "
             "manikin.posture.thesis_body()"
         )
-    raise TypeError(f"body must be a manikin.posture.WorkerBody, not {type(body).__name__}")
+    raise TypeError(f"body must be a manikin.worker.WorkerBody, not {type(body).__name__}")
 
 
 def statics(
@@ -321,7 +322,7 @@ def statics(
     right_ankle=None,
     load=(0.0, 0.0),
     split: float = 0.5,
-    gravity: float = 9.81,
+    gravity: float = GRAVITY,
 ) -> WorkerStatics:
     """Statics of the worker in one posture.
 
@@ -351,3 +352,28 @@ def statics(
         model, q, ankle, np.array(load_r), np.array(load_l), real_number(split, "split"), real_number(gravity, "gravity")
     )
     return WorkerStatics(native, q)
+
+
+class HeldPosture(abc.ABC):  # noqa: B024 (an interface by registration: its members come from native fields)
+    """A posture that a worker holds, as the layers above the worker read it: the interface that lets the
+    ergonomics room assess a posture without knowing where it came from. :class:`manikin.posture.PostureResult`
+    is one (registered as a virtual subclass: its fields come from the native result).
+
+    Its members: ``success`` and ``reason`` (a posture that was not found is not held), ``theta`` ((10,) rad),
+    ``split`` (the right leg's share), ``task`` (with ``load_r`` and ``load_l``, (2,) N on each hand, and
+    ``heel_raise_deg``), ``joint_moments`` and ``joint_angles_deg`` (by joint), ``hand_r``, ``hand_l``,
+    ``ankle_l`` ((2,) m) and ``distal`` (by segment), and ``_native``, the native result whose assessment
+    fields (``percent_capable``, ``strength``, …; ``manikin._core.PostureAssessment.fields``) it carries."""
+
+
+def statics_of(body, posture) -> WorkerStatics:
+    """The :class:`WorkerStatics` of a posture of ``body``: a :class:`HeldPosture`'s (its angles, split and the
+    task's hand loads), or a WorkerStatics as given; TypeError for anything else."""
+    if not isinstance(body, WorkerBody):
+        raise TypeError(f"body must be a manikin.worker.WorkerBody, not {type(body).__name__}")
+    if isinstance(posture, HeldPosture):
+        t = posture.task
+        return statics(body, posture.theta, load=(t.load_r, t.load_l), split=posture.split)
+    if not isinstance(posture, WorkerStatics):
+        raise TypeError(f"posture must be a PostureResult or WorkerStatics, not {type(posture).__name__}")
+    return posture

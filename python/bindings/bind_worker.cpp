@@ -1,0 +1,69 @@
+// The worker (worker/worker.hpp): the two-sided sagittal body of Dendamrongvit (2002), its model and the
+// statics of a posture, bound from the statics' one field list. Ergonomics and posture stand on it.
+#include "manikin/worker/worker.hpp"
+#include "pybind.hpp"
+#include "result_fields.hpp"
+
+namespace manikin::python {
+
+void bind_worker(py::module_& m) {
+  using namespace manikin::worker;
+  py::class_<Foot>(m, "Foot")
+      .def(py::init<>())
+      .def_readwrite("heel_x", &Foot::heel_x)
+      .def_readwrite("ball_x", &Foot::ball_x)
+      .def_readwrite("toe_x", &Foot::toe_x)
+      .def_readwrite("sole_y", &Foot::sole_y)
+      .def_readwrite("com_x", &Foot::com_x)
+      .def_readwrite("com_y", &Foot::com_y)
+      .def_readwrite("mass", &Foot::mass);
+  py::class_<WorkerModel>(m, "WorkerModel")
+      .def(py::init([](body::Segment shank, body::Segment thigh, body::Segment torso, body::Segment upper_arm,
+                       body::Segment forearm, body::Segment neck_head, Foot foot, double shoulder_attach,
+                       double neck_attach) {
+             return WorkerModel(WorkerBody{std::move(shank), std::move(thigh), std::move(torso), std::move(upper_arm),
+                                           std::move(forearm), std::move(neck_head), foot, shoulder_attach,
+                                           neck_attach});
+           }),
+           py::arg("shank"), py::arg("thigh"), py::arg("torso"), py::arg("upper_arm"), py::arg("forearm"),
+           py::arg("neck_head"), py::arg("foot"), py::arg("shoulder_attach"), py::arg("neck_attach"))
+      .def_property_readonly("total_mass", &WorkerModel::total_mass)
+      .def_property_readonly("foot", [](const WorkerModel& w) { return w.body().foot; });
+  m.attr("worker_segment_names") =
+      py::cast(std::vector<std::string>(worker_segment_names().begin(), worker_segment_names().end()));
+  m.attr("worker_joint_names") =
+      py::cast(std::vector<std::string>(worker_joint_names().begin(), worker_joint_names().end()));
+  // The statics: the native struct itself, its result fields declared once (for_each_worker_statics_field)
+  // and bound from that list (arrays as read-only views that keep it alive; the 2 × n points and forces as n
+  // rows of (x, y), the joint points without their unused eleventh column).
+  py::class_<WorkerStatics> statics(m, "WorkerStatics", "The native statics of one posture (manikin.worker.WorkerStatics wraps it).");
+  // Unpickled into a statics whose scratch space is sized by any worker model (its sizes depend only on the
+  // segments, the same for every worker): a model of unit segments.
+  bind_result_fields(
+      statics, [](auto&& f) { for_each_worker_statics_field(f); },
+      [] {
+        static const WorkerModel sizes = [] {
+          const body::Segment unit{"unit", 1.0, 1.0, 0.5, 0.3};
+          return WorkerModel(WorkerBody{unit, unit, unit, unit, unit, unit, Foot{}, 1.0, 1.0});
+        }();
+        return WorkerStatics(sizes);
+      });
+  m.def(
+      "worker_statics",
+      [](const WorkerModel& model, const Eigen::VectorXd& theta, const Eigen::Vector2d& right_ankle,
+         const Eigen::Vector2d& hand_r, const Eigen::Vector2d& hand_l, double split, double gravity) {
+        WorkerStatics s(model);
+        worker_statics(model, s, theta, right_ankle, WorkerLoads{hand_r, hand_l, split, gravity});
+        return s;
+      },
+      py::arg("model"), py::arg("theta"), py::arg("right_ankle"), py::arg("hand_r"), py::arg("hand_l"),
+      py::arg("split"), py::arg("gravity"));
+  m.def(
+      "worker_statics_table",
+      [](const py::sequence& statics, const std::vector<std::string>& groups) {
+        return result_table<WorkerStatics>(statics, groups, [](auto&& visit) { for_each_worker_statics_field(visit); });
+      },
+      py::arg("statics"), py::arg("groups") = std::vector<std::string>{});
+}
+
+}  // namespace manikin::python

@@ -1,0 +1,261 @@
+#pragma once
+// Results bound from their one field list (for_each_worker_statics_field, for_each_posture_assessment_field,
+// for_each_posture_result_field): the attributes, their docs, the `fields` tuple, pickling, equality and the
+// tables with one row per result. A field added to a struct and to its list appears in each of them.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "manikin/core/error.hpp"
+#include "manikin/core/math.hpp"
+#include "manikin/reach/predict_reach.hpp"
+#include "manikin/worker/worker.hpp"
+#include "pybind.hpp"
+
+namespace manikin::python {
+
+inline const char* layout_name(FieldLayout layout) {
+  using L = FieldLayout;
+  switch (layout) {
+    case L::value: return "value";
+    case L::point: return "point";
+    case L::per_joint: return "per_joint";
+    case L::segment_angle: return "segment_angle";
+    case L::per_term: return "per_term";
+    case L::array: return "array";
+  }
+  return "array";
+}
+
+inline const char* layout_name(reach::ReachFieldLayout layout) {
+  using L = reach::ReachFieldLayout;
+  switch (layout) {
+    case L::value: return "value";
+    case L::vector3: return "vector3";
+    case L::per_dof: return "per_dof";
+    case L::per_point: return "per_point";
+    case L::per_step: return "per_step";
+    case L::step_angle: return "step_angle";
+    case L::per_trunk_equation: return "per_trunk_equation";
+  }
+  return "value";
+}
+
+template <class R, class = void>
+constexpr bool has_term_names = false;
+template <class R>
+constexpr bool has_term_names<R, std::void_t<decltype(std::declval<R>().term_names)>> = true;
+
+/// The columns of a table with one row per result, laid out by the result's field list (for_each): values by
+/// name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as term_<name>, segment angles as
+/// <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
+/// empty). Runs with the GIL (it builds Python objects); the results are not copied.
+template <class Result, class ForEach>
+py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std::string>& groups, ForEach for_each) {
+  using L = FieldLayout;
+  const auto n = static_cast<py::ssize_t>(rs.size());
+  py::dict cols;
+  auto column = [&](const std::string& name, auto value) {  // value(r) → double, int or bool
+    using T = decltype(value(*rs.front()));
+    py::array_t<T> a(n);
+    auto out = a.template mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < n; ++i) out(i) = value(*rs[static_cast<std::size_t>(i)]);
+    cols[py::str(name)] = a;
+  };
+  if (rs.empty()) return cols;
+  for_each([&](const char* name, auto member, L layout, const char* group, const char*) {
+    if (!groups.empty() && std::find(groups.begin(), groups.end(), group) == groups.end()) return;
+    using T = std::decay_t<decltype(std::declval<Result>().*member)>;
+    if constexpr (std::is_same_v<T, std::string>) {
+      py::list l;
+      for (const auto* r : rs) l.append(r->*member);
+      cols[name] = l;
+    } else if constexpr (std::is_arithmetic_v<T>) {
+      column(name, [member](const Result& r) { return r.*member; });
+    } else if constexpr (is_eigen<T>) {
+      // NaN where a result lacks the entry (no solve): a column is never silently shifted
+      auto entry = [member](const Result& r, Eigen::Index i) {
+        const auto& v = r.*member;
+        return i < v.size() ? static_cast<double>(v.data()[i]) : std::numeric_limits<double>::quiet_NaN();
+      };
+      const std::string base = name;
+      if (layout == L::point) {
+        column(base + "_x", [&](const Result& r) { return entry(r, 0); });
+        column(base + "_y", [&](const Result& r) { return entry(r, 1); });
+      } else if (layout == L::per_joint) {
+        for (Eigen::Index j = 0; j < worker::worker_joint_count; ++j)
+          column(std::string(worker::worker_joint_names()[j]) + "_" + base, [&](const Result& r) { return entry(r, j); });
+      } else if (layout == L::segment_angle) {
+        for (Eigen::Index k = 0; k < worker::worker_segment_count; ++k)
+          column(std::string(worker::worker_segment_names()[k]) + "_deg",
+                 [&](const Result& r) { return entry(r, k) / deg; });
+      } else if (layout == L::per_term) {
+        if constexpr (has_term_names<Result>) {  // only a result with named terms has them
+          std::vector<std::string> names;  // every result's term names, in order of first appearance
+          for (const auto* r : rs)
+            for (const auto& t : r->term_names)
+              if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
+          for (const auto& t : names)
+            column("term_" + t, [&](const Result& r) {
+              const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
+              return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
+                                              : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
+            });
+        }
+      }
+    }
+  });
+  return cols;
+}
+
+/// Two values of a result field are the same: equal, NaN where the other is NaN (a result whose percent
+/// capable is NaN for a joint without strength data equals its copy), the same shape for arrays.
+template <class T>
+bool same_field_value(const T& a, const T& b) {
+  if constexpr (std::is_floating_point_v<T>) {
+    return a == b || (std::isnan(a) && std::isnan(b));
+  } else if constexpr (is_eigen<T>) {
+    if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
+    return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();
+  } else {
+    return a == b;
+  }
+}
+
+/// Pickling (and so copy and deepcopy) and equality of a class from its field list (for_each); `make()` gives
+/// the empty object that unpickling fills:
+/// - the state is a dict of every listed field by name (the whole member, copied); a state that lacks a field
+///   or has one the list does not know is refused (ValueError), naming it;
+/// - `==` / `!=`: every listed field the same (NaN equal to NaN; arrays of the same shape). The objects are
+///   compared by value, so they are not hashable.
+template <class Result, class ForEach, class Make>
+void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) {
+  const std::string type = py::str(cls.attr("__name__"));
+  cls.def(py::pickle(
+      [for_each](const Result& r) {
+        py::dict state;
+        for_each([&](const char* name, auto member, auto, const char*, const char*) {
+          using T = std::decay_t<decltype(std::declval<Result>().*member)>;
+          state[name] = py::cast(T(r.*member));
+        });
+        return state;
+      },
+      [for_each, make, type](const py::dict& state) {
+        Result r = make();
+        std::size_t used = 0;
+        for_each([&](const char* name, auto member, auto, const char*, const char*) {
+          using T = std::decay_t<decltype(std::declval<Result>().*member)>;
+          if (!state.contains(name))
+            throw InvalidArgument("the pickled " + type + " has no field '" + name +
+                                  "': it was written by another version of manikin");
+          r.*member = state[name].template cast<T>();
+          ++used;
+        });
+        if (used != py::len(state)) {
+          std::string unknown;
+          for (const auto& item : state) {
+            bool known = false;
+            const auto key = py::str(item.first).cast<std::string>();
+            for_each([&](const char* name, auto, auto, const char*, const char*) { known = known || key == name; });
+            if (!known) unknown += (unknown.empty() ? "'" : ", '") + key + "'";
+          }
+          throw InvalidArgument("the pickled " + type + " has fields this version does not know (" + unknown +
+                                "): it was written by another version of manikin");
+        }
+        return r;
+      }));
+  auto same = [for_each](const Result& a, const Result& b) {
+    bool equal = true;
+    for_each([&](const char*, auto member, auto, const char*, const char*) {
+      equal = equal && same_field_value(a.*member, b.*member);
+    });
+    return equal;
+  };
+  cls.def("__eq__", same, py::is_operator());
+  cls.def("__ne__", [same](const Result& a, const Result& b) { return !same(a, b); }, py::is_operator());
+  cls.attr("__hash__") = py::none();
+}
+
+/// Binds every field of a result class from its one field list (for_each); `make()` gives the empty result
+/// that unpickling fills (default: `Result()`):
+/// - the attributes: arrays as read-only views that keep the result alive (a 2 × n matrix as n rows of (x, y),
+///   one per joint or segment; the statics' 2 × 11 joint points without their unused eleventh column), the rest
+///   read-only; the class's `fields` lists them (name, layout, group, meaning);
+/// - pickling, copies and equality (bind_value_semantics);
+/// - `to_dataframe()`: one row, the result's tabulated fields laid out by the list (field_table), unless
+///   `Table` is false (a result that tabulates otherwise defines its own).
+template <bool Table = true, class Result, class ForEach, class Make>
+void bind_result_fields(py::class_<Result>& cls, ForEach for_each, Make make) {
+  py::list fields;
+  for_each([&](const char* name, auto member, auto layout, const char* group, const char* doc) {
+    using T = std::decay_t<decltype(std::declval<Result>().*member)>;
+    if constexpr (is_eigen<T>) {
+      cls.def_property_readonly(
+          name,
+          [member](py::object self) {
+            const T& v = self.cast<const Result&>().*member;
+            if constexpr (T::RowsAtCompileTime == 2 && T::ColsAtCompileTime == worker::worker_segment_count + 1)
+              return readonly_view(Eigen::Map<const Eigen::Matrix<double, 2, worker::worker_segment_count>>(v.data()),
+                                   self, true);
+            else
+              return readonly_view(v, self, T::RowsAtCompileTime == 2);
+          },
+          doc);
+    } else {
+      cls.def_readonly(name, member, doc);
+    }
+    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+  });
+  cls.attr("fields") = py::tuple(fields);
+  bind_value_semantics(cls, for_each, make);
+  if constexpr (Table)
+    cls.def(
+        "to_dataframe",
+        [for_each](const Result& r) {
+          return py::module_::import("pandas").attr("DataFrame")(field_table<Result>({&r}, {}, for_each));
+        },
+        "One row: every tabulated field, laid out by the field list (a pandas.DataFrame).");
+}
+
+template <bool Table = true, class Result, class ForEach>
+void bind_result_fields(py::class_<Result>& cls, ForEach for_each) {
+  bind_result_fields<Table>(cls, for_each, [] { return Result(); });
+}
+
+/// Binds every field of an options or input struct (default-constructible) from its one field list: read-write
+/// attributes with their docs, `fields`, pickling, copies and equality (bind_value_semantics), and a repr that
+/// shows every field.
+template <class Options, class ForEach>
+void bind_option_fields(py::class_<Options>& cls, ForEach for_each) {
+  py::list fields;
+  for_each([&](const char* name, auto member, auto layout, const char* group, const char* doc) {
+    cls.def_readwrite(name, member, doc);
+    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+  });
+  cls.attr("fields") = py::tuple(fields);
+  bind_value_semantics(cls, for_each, [] { return Options(); });
+  const std::string type = py::str(cls.attr("__name__"));
+  cls.def("__repr__", [for_each, type](py::object self) {
+    std::string out = type + "(";
+    bool first = true;
+    for_each([&](const char* name, auto, auto, const char*, const char*) {
+      out += (first ? "" : ", ") + std::string(name) + "=" + py::repr(self.attr(name)).cast<std::string>();
+      first = false;
+    });
+    return out + ")";
+  });
+}
+
+/// The table of a Python sequence of results (`results`, each of class Result) laid out by their field list.
+template <class Result, class ForEach>
+py::dict result_table(const py::sequence& results, const std::vector<std::string>& groups, ForEach for_each) {
+  std::vector<const Result*> rs;
+  rs.reserve(py::len(results));
+  for (const auto& h : results) rs.push_back(&h.cast<const Result&>());
+  return field_table(rs, groups, for_each);
+}
+
+}  // namespace manikin::python

@@ -1,0 +1,120 @@
+"""The ergonomic assessment of a held posture, with a verdict (``cpp/include/manikin/ergonomics/
+assessment.hpp``), and the share of a population strong enough at each joint."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import _core
+from .._validation import real_number
+from ..constants import GRAVITY
+from ..worker import JOINTS, HeldPosture, statics_of
+from .low_back import NIOSH_ACTION_LIMIT, NIOSH_MAXIMUM_PERMISSIBLE_LIMIT, LowBack
+from .strength import Strength, _anderson_angle_deg, _direction_names, _joint_strengths
+
+
+@dataclass(frozen=True)
+class Assessment:
+    """How :func:`manikin.posture.predict` and :func:`assess` assess a posture: the low back (:class:`LowBack`),
+    whose strength (:class:`Strength`), and ``design_percent``: the share of that population (%) that must be
+    strong enough at every measured joint for the verdict "acceptable". 50 % (the median worker) is
+    manikin's default, a design choice and not a published limit: set the share your design standard asks
+    for. The compression limits (N) are NIOSH's (1981) by default: above ``action_limit`` (3400 N) "caution",
+    above ``maximum_limit`` (6400 N) "unacceptable"; give another population's limits where you have them
+    (manikin ships no other: none with its source was found)."""
+
+    low_back: LowBack = LowBack()
+    strength: Strength = Strength()
+    design_percent: float = 50.0
+    action_limit: float = NIOSH_ACTION_LIMIT
+    maximum_limit: float = NIOSH_MAXIMUM_PERMISSIBLE_LIMIT
+
+    def __post_init__(self):
+        if not isinstance(self.low_back, LowBack):
+            raise TypeError(f"Assessment.low_back must be a LowBack, not {type(self.low_back).__name__}")
+        if not isinstance(self.strength, Strength):
+            raise TypeError(f"Assessment.strength must be a Strength, not {type(self.strength).__name__}")
+        p = real_number(self.design_percent, "Assessment.design_percent")
+        if not 0.0 < p < 100.0:
+            raise ValueError(f"Assessment.design_percent is {p}; it must lie in (0, 100)")
+        al = real_number(self.action_limit, "Assessment.action_limit")
+        mpl = real_number(self.maximum_limit, "Assessment.maximum_limit")
+        if not (math.isfinite(al) and math.isfinite(mpl) and 0 < al <= mpl):
+            raise ValueError(f"Assessment.action_limit and maximum_limit are {al} N and {mpl} N; expected "
+                             "0 < action_limit <= maximum_limit, finite")
+
+    def model(self, body) -> _core.PostureAssessmentModel:
+        """The native model for a :class:`manikin.posture.WorkerBody`."""
+        m = _core.PostureAssessmentModel()
+        m.low_back = self.low_back.model(body)
+        m.weight_height = body._native().total_mass * GRAVITY * body.standing_height
+        m.strength = _joint_strengths(self.strength, m.weight_height)
+        m.design_percent = float(self.design_percent)
+        m.action_limit, m.maximum_limit = float(self.action_limit), float(self.maximum_limit)
+        return m
+
+
+def assess(body, posture, *, assessment: Assessment = Assessment()):
+    """The ergonomic assessment (:class:`manikin._core.PostureAssessment`: ``l5s1`` (2,) m, ``l5s1_moment``
+    N·m, ``l5s1_muscle_force``, ``l5s1_compression``, ``l5s1_shear`` N; per joint (12,) ``strength``,
+    ``strength_sd`` N·m and ``percent_capable`` %, NaN where there is no strength data;
+    ``population_percent_capable``, ``limiting_joint``, ``verdict``, ``verdict_reason``) of ``posture``: a
+    :class:`manikin.posture.PostureResult` or :class:`manikin.posture.WorkerStatics` of ``body``. A predicted
+    posture carries the same fields already (``predict(assessment=...)``); this assesses any posture, or
+    one posture under another :class:`Assessment`."""
+    if not isinstance(assessment, Assessment):
+        raise TypeError(f"assessment must be a manikin.ergonomics.Assessment, not {type(assessment).__name__}")
+    if isinstance(posture, HeldPosture) and posture.task.heel_raise_deg:
+        raise ValueError(f"assess() takes a posture with the feet flat; this one stands on heels raised "
+                         f"{posture.task.heel_raise_deg} degrees: read the result's own assessment "
+                         "(predict(assessment=...))")
+    s = statics_of(body, posture)
+    return _core.assess_posture(body._native(), s._native, s.theta, 0.0, assessment.model(body))
+
+
+def strength_capability(body, posture, *, model: Strength = Strength()):
+    """Per joint of a predicted posture, the share of the population (``model``: sex, age group) strong
+    enough for its moment: a DataFrame with ``joint``, ``moment`` (N·m, on the distal segment), ``direction``
+    (extension / flexion, the moment's; positive / negative for the user's table's joints), ``angle_deg``
+    (Anderson et al.'s convention; the joint angle for the user's table's joints), ``strength`` and
+    ``strength_sd`` (N·m, the isometric strength's mean and SD at that angle for the body's weight × height)
+    and ``percent_capable`` (100 Φ((strength − |moment|) / SD)): the native assessment's fields
+    (:func:`assess`) by joint. The ankles, knees and hips have Anderson et al.'s (2007) curves, and
+    ``Strength(table=)`` the user's joints; the others say ``"no strength data"`` with NaN (none is
+    invented). The hip is the thigh against the torso (the worker's torso carries the pelvis, so a pelvic
+    tilt is not separated). ``df.attrs["percent_capable"]``
+    and ``["limiting_joint"]``: the smallest share and its joint."""
+    import pandas as pd
+
+    if not isinstance(posture, HeldPosture):
+        raise TypeError(f"posture must be a manikin.posture.PostureResult, not {type(posture).__name__}")
+    if not isinstance(model, Strength):
+        raise TypeError(f"model must be a manikin.ergonomics.Strength, not {type(model).__name__}")
+    if posture.task.heel_raise_deg == 0 or model != Strength():
+        a = assess(body, posture, assessment=Assessment(strength=model))
+    else:  # predict assessed it on the raised foot with the default strength
+        a = posture._native
+    angles, moments = posture.joint_angles_deg, posture.joint_moments
+    user = {j for j, _, _, _ in (model.table or ())}
+    rows = []
+    for i, joint in enumerate(JOINTS):
+        m = moments[joint]
+        if math.isnan(a.percent_capable[i]):
+            rows.append(dict(joint=joint, moment=m, direction="no strength data", angle_deg=np.nan,
+                             strength=np.nan, strength_sd=np.nan, percent_capable=np.nan))
+            continue
+        positive, negative = _direction_names(joint) if joint not in user else ("positive", "negative")
+        # the curve's angle: Anderson et al.'s for their joints, the joint angle (JOINT_ANGLES) for the user's
+        angle = (angles.get(joint, np.nan) if joint in user
+                 else _anderson_angle_deg(joint, angles, posture.task.heel_raise_deg))
+        rows.append(dict(joint=joint, moment=m, direction=positive if m >= 0 else negative, angle_deg=angle,
+                         strength=float(a.strength[i]), strength_sd=float(a.strength_sd[i]),
+                         percent_capable=float(a.percent_capable[i])))
+    df = pd.DataFrame(rows)
+    df.attrs["percent_capable"] = float(a.population_percent_capable)
+    df.attrs["limiting_joint"] = str(a.limiting_joint)
+    return df
+

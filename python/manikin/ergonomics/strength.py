@@ -1,0 +1,192 @@
+"""Joint strength: Anderson et al.'s (2007) curves and the user's tables, mapped onto the worker's joints
+(``cpp/include/manikin/ergonomics/strength.hpp``)."""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from importlib import resources
+
+from .. import _core
+from .._validation import choice, real_number
+from ..worker import JOINTS
+
+
+@functools.lru_cache(maxsize=1)
+def _strength_rows():
+    import pandas as pd
+
+    with (resources.files("manikin") / "data" / "strength" / "anderson2007.csv").open("r", encoding="utf-8") as f:
+        return pd.read_csv(f)
+
+
+@functools.cache
+def _anderson_curve(joint: str, direction: str, sex: str, age: str) -> tuple:
+    """(c1, c1_sd, c2, c3) of Anderson et al.'s Table 3 (looked up once per curve: the assessment of every
+    prediction reads them)."""
+    t = _strength_rows()
+    r = t[(t.joint == joint) & (t.direction == direction) & (t.sex == sex) & (t.age == age)].iloc[0]
+    return float(r.c1), float(r.c1_sd), float(r.c2), float(r.c3)
+
+
+def strength_table():
+    """Anderson, Madigan & Nussbaum (2007, J Biomech 40:3105), Table 3: the lower limb's strength curves by
+    joint (hip, knee, ankle), direction (extension, flexion), sex and age group (18-25, 55-65, 65+): c1-c6
+    (active), b1, k1, b2, k2 (passive) and their standard deviations (``<name>_sd``). From the zlib-licensed
+    transcription in RBDL (``scripts/derive_anderson2007_strength.py``; docs/validation.md)."""
+    return _strength_rows().copy()
+
+
+@dataclass(frozen=True)
+class Strength:
+    """Whose strength: ``sex`` (``"male"``, ``"female"``) and ``age`` (``"18-25"``, ``"55-65"``, ``"65+"``)
+    of Anderson et al.'s groups for the ankles, knees and hips, and ``table``: the user's strength for any
+    joint (it replaces Anderson et al.'s where both give one), a DataFrame or a CSV file with the columns
+
+    - ``joint``: a worker joint (:data:`manikin.posture.JOINTS`);
+    - ``direction``: ``"positive"`` or ``"negative"``, the sign of the moment on the joint's distal segment
+      (counter-clockwise positive, as ``joint_moments``) that the row resists;
+    - either ``mean`` and ``sd`` (N·m, the population's strength, the same at every angle), or ``c1``,
+      ``c1_sd``, ``c2``, ``c3`` (Anderson et al.'s form, S = c1 · m g h · cos(c2 (φ − c3)) with φ the joint's
+      relative angle of :data:`manikin.posture.JOINT_ANGLES`, rad; the lumbar joint has none, so only the
+      first form).
+
+    Joints in neither say "no strength data"; no strength is invented."""
+
+    sex: str = "male"
+    age: str = "18-25"
+    table: object = None
+
+    def __post_init__(self):
+        choice(self.sex, "Strength.sex", ("male", "female"))
+        choice(self.age, "Strength.age", ("18-25", "55-65", "65+"))
+        if self.table is not None and not isinstance(self.table, tuple):
+            object.__setattr__(self, "table", _user_strength(self.table))
+
+    def curve(self, joint: str, direction: str) -> _core.StrengthCurve:
+        """The native curve of ``joint`` (``"hip"``, ``"knee"``, ``"ankle"``) in ``direction``."""
+        choice(joint, "joint", ("hip", "knee", "ankle"))
+        choice(direction, "direction", ("extension", "flexion"))
+        return _core.StrengthCurve(*_anderson_curve(joint, direction, self.sex, self.age))
+
+
+def _user_strength(table) -> tuple:
+    """A user's strength table as validated rows (joint, direction, form, values): hashable, so a Strength
+    stays a value."""
+    import pandas as pd
+
+    if isinstance(table, (str, bytes)) or hasattr(table, "__fspath__"):
+        df = pd.read_csv(table)
+    elif isinstance(table, pd.DataFrame):
+        df = table
+    else:
+        raise TypeError(f"Strength.table must be a DataFrame or a CSV path, not {type(table).__name__}")
+    for col in ("joint", "direction"):
+        if col not in df.columns:
+            raise ValueError(f"Strength.table has no {col!r} column; its columns are {list(df.columns)}")
+    curve_cols, constant_cols = ("c1", "c1_sd", "c2", "c3"), ("mean", "sd")
+    rows, seen = [], set()
+    for i, r in enumerate(df.itertuples(index=False)):
+        joint, direction = r.joint, r.direction
+        if joint not in JOINTS:
+            raise ValueError(f"Strength.table row {i} has the joint {joint!r}; the joints are {list(JOINTS)}")
+        if direction not in ("positive", "negative"):
+            raise ValueError(f"Strength.table row {i} has the direction {direction!r}; expected 'positive' or 'negative'")
+        if (joint, direction) in seen:
+            raise ValueError(f"Strength.table gives {joint} {direction} twice (row {i}); give one row")
+        seen.add((joint, direction))
+
+        def has(cols, r=r):
+            return all(c in df.columns and not pd.isna(getattr(r, c)) for c in cols)
+
+        if has(constant_cols):
+            values = tuple(real_number(getattr(r, c), f"Strength.table row {i} {c}") for c in constant_cols)
+            form = "constant"
+        elif has(curve_cols):
+            if joint == "lumbar":
+                raise ValueError(f"Strength.table row {i}: the lumbar joint has no joint angle; give mean and sd")
+            values = tuple(real_number(getattr(r, c), f"Strength.table row {i} {c}") for c in curve_cols)
+            form = "curve"
+        else:
+            raise ValueError(f"Strength.table row {i} ({joint} {direction}) needs mean and sd, or c1, c1_sd, c2, c3")
+        if not all(math.isfinite(v) for v in values) or min(values[:2]) < 0 or (form == "curve" and values[2] <= 0):
+            given = dict(zip(constant_cols if form == "constant" else curve_cols, values))
+            raise ValueError(f"Strength.table row {i} ({joint} {direction}) has {given}; strengths and SDs must be "
+                             "finite and >= 0 (c2 > 0)")
+        rows.append((joint, direction, form, values))
+    for joint in {j for j, _, _, _ in rows}:
+        if {d for j, d, _, _ in rows if j == joint} != {"positive", "negative"}:
+            raise ValueError(f"Strength.table gives {joint} in one direction only; give both (positive and negative)")
+    return tuple(rows)
+
+
+# The worker's joints that Anderson et al. measured: worker joint → (their joint, the direction of a positive
+# (counter-clockwise) moment on the worker's distal segment). Their angles: hip and knee flexion from full
+# extension, ankle dorsiflexion from the foot at right angles to the shank (flexion +); their "ankle
+# extension" is plantarflexion.
+_MEASURED = {
+    "ankle_r": ("ankle", "flexion"), "ankle_l": ("ankle", "flexion"),
+    "knee_r": ("knee", "extension"), "knee_l": ("knee", "extension"),
+    "hip_r": ("hip", "flexion"), "hip_l": ("hip", "flexion"),
+}
+_OTHER = {"extension": "flexion", "flexion": "extension"}
+# Anderson et al.'s angle from the thesis's relative joint angle φ (manikin.posture.JOINT_ANGLES) and the heel
+# raise β (rad): (scale, offset, heel-raise scale) of angle = scale · φ + offset + heel-raise scale · β. The
+# knee is 0 straight, flexion + (as theirs); the thesis's hip is < 0 flexed (the torso against the thigh); the
+# thesis's ankle is the shank's inclination from the floor, so dorsiflexion = 90° − φ − β.
+_ANGLE_MAP = {"knee": (1.0, 0.0, 0.0), "hip": (-1.0, 0.0, 0.0), "ankle": (-1.0, math.pi / 2, -1.0)}
+
+
+def _direction_names(joint: str) -> tuple:
+    """The names of a positive and a negative moment on the joint's distal segment: Anderson et al.'s
+    (extension, flexion) for the joints they measured, else the sign."""
+    if joint in _MEASURED:
+        positive = _MEASURED[joint][1]
+        return positive, _OTHER[positive]
+    return "positive", "negative"
+
+
+def _anderson_angle_deg(joint: str, angles: dict, heel_raise_deg: float) -> float:
+    """The worker's relative joint angle (the thesis's, :data:`manikin.posture.JOINT_ANGLES`) in Anderson
+    et al.'s convention, degrees."""
+    scale, offset, heel = _ANGLE_MAP[joint[:-2]]
+    return scale * angles[joint] + math.degrees(offset) + heel * heel_raise_deg
+
+
+def _joint_strengths(model: Strength, weight_height: float):
+    """The native per-joint strength of ``model`` on the worker: Anderson et al.'s measured joints, then the
+    user's table (which replaces them where both give a joint)."""
+    ranges = {r.name: r for r in _core.thesis_joint_ranges()}
+    out = {}
+    for joint, (kind, positive) in _MEASURED.items():
+        r = ranges[joint]
+        scale, offset, heel = _ANGLE_MAP[kind]
+        j = _core.JointStrength()
+        j.joint = JOINTS.index(joint)
+        j.positive = model.curve(kind, positive)
+        j.negative = model.curve(kind, _OTHER[positive])
+        j.segment, j.reference = r.segment, r.reference
+        # angle = scale · (θs − θr + range offset) + offset + heel · β
+        j.angle_scale, j.angle_offset, j.heel_raise_scale = scale, scale * r.offset + offset, heel
+        out[joint] = j
+    for joint in dict.fromkeys(j for j, _, _, _ in (model.table or ())):
+        j = _core.JointStrength()
+        j.joint = JOINTS.index(joint)
+        for joint_, direction, form, values in model.table:
+            if joint_ != joint:
+                continue
+            if form == "constant":  # a curve flat to 1e-24 over any angle: c2 tiny, the mean and SD as c1
+                mean, sd = values
+                curve = _core.StrengthCurve(mean / weight_height, sd / weight_height, 1e-12, 0.0)
+            else:
+                curve = _core.StrengthCurve(*values)
+            setattr(j, direction, curve)
+        if joint in ranges:
+            r = ranges[joint]
+            j.segment, j.reference, j.angle_scale, j.angle_offset = r.segment, r.reference, 1.0, r.offset
+        else:  # the lumbar joint: angle-free strength only
+            j.segment, j.reference = 4, -1
+        out[joint] = j
+    return [out[k] for k in JOINTS if k in out]
+

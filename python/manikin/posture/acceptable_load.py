@@ -1,0 +1,127 @@
+"""The largest acceptable load of a task: the posture re-predicted at each load (:func:`~manikin.posture.predict`)
+and assessed (:class:`manikin.ergonomics.Assessment`) until the task stops being acceptable."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .._native_view import ValueResult
+from .._validation import integer, real_number
+from ..constants import GRAVITY
+from ..ergonomics import Assessment
+from ..ergonomics.hand_force import _direction_deg
+from .predict import Task, predict
+
+
+@dataclass(frozen=True, eq=False)
+class AcceptableLoad(ValueResult):
+    """The largest acceptable load of a task (:func:`max_acceptable_load`): ``load`` (N on each hand, in the
+    task's direction), ``mass`` (kg: both hands' load held against gravity, 2 · load / g, for a downward
+    load; NaN otherwise), ``result`` (the predicted posture at ``load``, assessed), ``limit`` (what makes the
+    next load unacceptable: ``"infeasible: <reason>"``, ``"L5/S1 compression <N> N above <limit> N"`` or
+    ``"strength: <joint> <p> % capable, below <design> %"``; ``"none up to max_load"``), ``bracket``
+    ((acceptable, unacceptable) loads, N: the answer lies between, within ``tolerance``), ``predictions``
+    (posture predictions made)."""
+
+    load: float
+    mass: float
+    result: object
+    limit: str
+    bracket: tuple
+    predictions: int
+
+    def to_dataframe(self):
+        """One row: ``load`` (N per hand), ``mass`` (kg), ``limit``, ``bracket_acceptable`` and
+        ``bracket_unacceptable`` (N), ``predictions``, then the assessed posture at ``load``
+        (:meth:`PostureResult.to_dataframe`'s columns)."""
+        import pandas as pd
+
+        head = pd.DataFrame([{"load": self.load, "mass": self.mass, "limit": self.limit,
+                              "bracket_acceptable": self.bracket[0], "bracket_unacceptable": self.bracket[1],
+                              "predictions": self.predictions}])
+        posture = self.result.to_dataframe()
+        return pd.concat([head, posture.drop(columns=[c for c in head.columns if c in posture.columns])], axis=1)
+
+
+def _unacceptable(result, compression_limit, design_percent):
+    """Why a predicted, assessed posture is unacceptable ("" when it is acceptable)."""
+    if not result.success:
+        return f"infeasible: {result.reason}"
+    if result.l5s1_compression > compression_limit:
+        return f"L5/S1 compression {result.l5s1_compression:.0f} N above {compression_limit:.0f} N"
+    if result.population_percent_capable < design_percent:
+        return (f"strength: {result.limiting_joint} {result.population_percent_capable:.1f} % capable, below "
+                f"{design_percent:g} %")
+    return ""
+
+
+def max_acceptable_load(body, hand_height, *, direction_deg=270.0, hand_distance=None,
+                        assessment: Assessment = Assessment(), compression_limit=None, max_load=2000.0,
+                        tolerance=1.0, grid=8, **predict_options) -> AcceptableLoad:
+    """The largest load on each hand (N, in ``direction_deg``: 270 a weight held, 0 a push on the hands,
+    90 a pull up) that keeps the task acceptable, the posture re-predicted at each load
+    (:func:`manikin.posture.predict` with ``predict_options``): a posture is found, the L5/S1 compression
+    is within ``compression_limit`` (default the assessment's action limit, NIOSH's 3400 N) and every
+    measured joint is strong enough for ``assessment.design_percent`` % of the population
+    (:class:`Assessment`).
+
+    The search is nested: a scan of ``grid`` loads from 0 to ``max_load`` finds the first unacceptable one,
+    then bisection between it and the acceptable load before it narrows the answer to ``tolerance`` N. The
+    re-predicted posture can change its strategy (stoop, squat) with the load, so acceptability need not
+    fall monotonically; the scan makes the answer the first crossing at its resolution, and a crossing
+    narrower than ``max_load / grid`` may be missed. ``max_load`` is at most 1e5 N and ``tolerance`` at least
+    max_load · 1e-9, so that the search ends within 30 bisections. Returns an :class:`AcceptableLoad` (its ``load`` is
+    the acceptable end of the final bracket); a task unacceptable without load gives 0 N and says why."""
+    if not isinstance(assessment, Assessment):
+        raise TypeError(f"assessment must be a manikin.ergonomics.Assessment, not {type(assessment).__name__}")
+    limit = assessment.action_limit if compression_limit is None else real_number(compression_limit, "compression_limit")
+    if not (math.isfinite(limit) and limit > 0):
+        raise ValueError(f"compression_limit is {limit} N; it must be a finite force > 0")
+    top = real_number(max_load, "max_load")
+    tol = real_number(tolerance, "tolerance")
+    # bounded so that the search ends promptly: at most log2(1e9) = 30 bisections after the scan
+    if not (math.isfinite(top) and 0 < top <= 1e5):
+        raise ValueError(f"max_load is {top} N; it must be a force in (0, 1e5] N per hand")
+    if not (math.isfinite(tol) and top * 1e-9 <= tol < top):
+        raise ValueError(f"tolerance is {tol} N; it must lie in [max_load · 1e-9, max_load)")
+    grid = integer(grid, "grid", 1, 1000)
+    d = _direction_deg(direction_deg)
+    u = (math.cos(math.radians(d)), math.sin(math.radians(d)))
+    count = 0
+
+    def at(load):
+        nonlocal count
+        count += 1
+        task = Task(hand_height, (load * u[0], load * u[1]), hand_distance=hand_distance)
+        r = predict(body, task, assessment=assessment, **predict_options)
+        return r, _unacceptable(r, limit, assessment.design_percent)
+
+    def answer(load, result, why, bracket):
+        mass = 2 * load * -u[1] / GRAVITY if u[1] < -1e-12 else math.nan
+        return AcceptableLoad(float(load), float(mass), result, why, tuple(map(float, bracket)), count)
+
+    r0, why0 = at(0.0)
+    if why0:
+        return answer(0.0, r0, why0, (0.0, 0.0))
+    good, good_r = 0.0, r0
+    bad = bad_why = None
+    for load in np.linspace(top / grid, top, grid):
+        r, why = at(float(load))
+        if why:
+            bad, bad_why = float(load), why
+            break
+        good, good_r = float(load), r
+    if bad is None:
+        return answer(good, good_r, "none up to max_load", (good, math.inf))
+    while bad - good > tol:
+        mid = 0.5 * (good + bad)
+        r, why = at(mid)
+        if why:
+            bad, bad_why = mid, why
+        else:
+            good, good_r = mid, r
+    return answer(good, good_r, bad_why, (good, bad))
+
