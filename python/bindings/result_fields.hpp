@@ -129,8 +129,9 @@ bool same_field_value(const T& a, const T& b) {
 /// the empty object that unpickling fills:
 /// - the state is a dict of every listed field by name (the whole member, copied); a state that lacks a field
 ///   or has one the list does not know is refused (ValueError), naming it;
-/// - `==` / `!=`: every listed field the same (NaN equal to NaN; arrays of the same shape). The objects are
-///   compared by value, so they are not hashable.
+/// - `==` / `!=`: every listed field the same (NaN equal to NaN; arrays of the same shape) but those of the
+///   group "timing" (the wall time of a solve, which differs from run to run). The objects are compared by
+///   value, so they are not hashable.
 template <class Result, class ForEach, class Make>
 void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) {
   const std::string type = py::str(cls.attr("__name__"));
@@ -169,8 +170,9 @@ void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) 
       }));
   auto same = [for_each](const Result& a, const Result& b) {
     bool equal = true;
-    for_each([&](const char*, auto member, auto, const char*, const char*) {
-      equal = equal && same_field_value(a.*member, b.*member);
+    for_each([&](const char*, auto member, auto, const char* group, const char*) {
+      // the "timing" fields (wall time) differ from run to run: the same answer is equal whatever it took
+      equal = equal && (std::string(group) == "timing" || same_field_value(a.*member, b.*member));
     });
     return equal;
   };

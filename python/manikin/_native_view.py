@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import operator
+
 import numpy as np
 
 
@@ -52,22 +54,35 @@ class NativeView:
     and compares equal to a view of the same class whose slots are the same (the native objects field by
     field, NaN equal to NaN), so that ``pickle.loads(pickle.dumps(r)) == r``; it is not hashable.
 
-    A subclass keeps the native object in the slot ``_native`` and sets ``_native_fields`` (a frozenset)."""
+    A subclass keeps the native object in the slot ``_native``, names the native class in ``_native_type`` and
+    the fields it reads through in ``_native_fields`` (a frozenset): each becomes a read-only property with the
+    field's meaning and units as its doc (from ``_native_type.fields``, the list declared once in C++), so that
+    ``help()`` and ``dir()`` show them; the class body declares their types (a block that
+    ``scripts/generate_result_annotations.py`` writes from the same list) for editors and type checkers."""
 
     __slots__ = ()
     _native_fields: frozenset = frozenset()
+    _native_type = None
     __hash__ = None
 
+    def __init_subclass__(cls, **kwargs):
+        super().__init_subclass__(**kwargs)
+        native = cls.__dict__.get("_native_type")
+        if native is None:
+            return
+        docs = {f[0]: f[3] for f in native.fields}
+        unknown = sorted(set(cls._native_fields) - set(docs))
+        if unknown:
+            raise TypeError(f"{cls.__name__} reads the fields {unknown}, which {native.__name__} does not declare")
+        for name in sorted(cls._native_fields):
+            if name not in cls.__dict__:
+                setattr(cls, name, property(operator.attrgetter(f"_native.{name}"), doc=docs[name]))
+
     def __getattr__(self, name):  # only reached for names the class does not define
-        if name in self._native_fields:
-            return getattr(self._native, name)
         raise AttributeError(f"{type(self).__name__} has no attribute {name!r}")
 
     def __setattr__(self, name, value):
         raise AttributeError(f"{type(self).__name__} is immutable")
-
-    def __dir__(self):
-        return sorted(set(super().__dir__()) | self._native_fields)
 
     @classmethod
     def _slots(cls) -> tuple:
