@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+import manikin
 import manikin.study as ms
 
 POSTURE_TOML = """
@@ -139,17 +140,17 @@ def test_interrupted_run_resumes_losing_nothing_and_computing_nothing_twice(post
     before = {p.name for p in out.glob("part-*") if ".tmp" not in p.name}
     assert 3 <= len(before) < 24, "the run was not interrupted midway"
     calls = []
-    original = ms._chunk
+    original = ms.compute._chunk
 
     def counting(study, subject, tasks, threads=1):
         calls.append((subject.id, int(tasks["task"].iloc[0])))
         return original(study, subject, tasks, threads)
 
-    ms._chunk = counting
+    ms.compute._chunk = counting
     try:
         resumed = ms.run(cfg, output=out, progress=False)
     finally:
-        ms._chunk = original
+        ms.compute._chunk = original
     assert len(calls) == 24 - len(before)  # only what was missing
     full = ms.run(cfg, progress=False)
     pd.testing.assert_frame_equal(resumed, full)  # nothing lost, nothing twice
@@ -295,7 +296,7 @@ def test_cli_and_plots(tmp_path):
 
 
 def test_csv_parts_without_pyarrow(posture_study, tmp_path, monkeypatch):
-    monkeypatch.setattr(ms, "_parquet", lambda: False)
+    monkeypatch.setattr(ms.store, "_parquet", lambda: False)
     out = tmp_path / "csv"
     first = ms.run(posture_study, output=out, progress=False)
     assert list(out.glob("part-*.csv")) and not list(out.glob("part-*.parquet"))
@@ -329,8 +330,8 @@ def test_csv_and_parquet_give_the_same_frame_bit_for_bit(tmp_path, monkeypatch):
     study = ms.load(write(tmp_path, SUBJECTS_TOML))
     memory = ms.run(study, progress=False)
     assert list(memory["subject"].unique()) == ["007", "1e3"]
-    parquet = ms.run(study, output=tmp_path / "pq", progress=False) if ms._parquet() else memory
-    monkeypatch.setattr(ms, "_parquet", lambda: False)
+    parquet = ms.run(study, output=tmp_path / "pq", progress=False) if ms.store._parquet() else memory
+    monkeypatch.setattr(ms.store, "_parquet", lambda: False)
     csv = ms.run(study, output=tmp_path / "csv", progress=False)
     resumed = ms.run(study, output=tmp_path / "csv", progress=False)  # read back from the parts alone
     for df in (parquet, csv, resumed):
@@ -512,7 +513,7 @@ def test_a_manifest_without_results_does_not_hold_the_directory(tmp_path):
     # A run that failed before its first part leaves a manifest and nothing else: a corrected study may
     # take the directory over (there is nothing to lose); one with results may not.
     out = tmp_path / "out"
-    ms._Output(out, "a study that failed before any part").close()
+    ms.store._Output(out, "a study that failed before any part").close()
     study = ms.load(write(tmp_path, SUBJECTS_TOML))
     full = ms.run(study, output=out, progress=False)
     other = dataclasses.replace(study, seed=9)
@@ -556,8 +557,8 @@ def test_a_population_of_real_survey_subjects_and_the_assessment_summary(tmp_pat
     study = ms.load(write(tmp_path, ANSUR_TOML))
     subjects = study.population.draw(study.seed)
     assert subjects == study.population.draw(study.seed) != study.population.draw(study.seed + 1)
-    table = pd.read_csv(os.path.join(os.path.dirname(ms.__file__), "data", "population", "ansur2_subjects.csv"),
-                        dtype={"subject_id": str}).set_index("subject_id")
+    data = os.path.join(os.path.dirname(manikin.__file__), "data", "population", "ansur2_subjects.csv")
+    table = pd.read_csv(data, dtype={"subject_id": str}).set_index("subject_id")
     assert len(subjects) == 6 and len({s.id for s in subjects}) == 6
     for s in subjects:
         row = table.loc[s.id.removeprefix("ansur2-")]

@@ -1,0 +1,81 @@
+"""Computing one chunk of a study: a subject's bodies (cached) and their posture or reach rows."""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from .. import ergonomics as me
+from .. import posture as mp
+from .. import reach as mr
+from ._common import _DEFAULT_OUTPUTS
+from .config import Study, _posture_options, _posture_task
+from .population import Subject
+
+
+@functools.lru_cache(maxsize=64)
+def _worker_body(table, mass, stature):
+    """A subject's body, built once for all its chunks (the body is immutable; building it reads the table)."""
+
+    return mp.WorkerBody.from_anthropometry(table, mass=mass, stature=stature, foot="scaled")
+
+
+@functools.lru_cache(maxsize=64)
+def _reach_body(table, stature):
+    """A subject's seated body, built once for all its chunks."""
+
+    return mr.ReachBody.from_anthropometry(table, stature=stature)
+
+
+def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
+    """Solves one subject's block of posture tasks with the public :func:`manikin.posture.predict` (every option
+    honoured, every task a validated :class:`~manikin.posture.Task`, the native batch on ``threads``) and
+    tabulates the results with :func:`manikin.posture.results_table` (the columns of ``to_dataframe()``)."""
+
+    body = _worker_body(subject.table, subject.mass, subject.stature)
+    # each subject assessed as one of their sex: the L5/S1 of their survey, the strength of young adults
+    assessment = me.Assessment(low_back=me.LowBack(sex=subject.sex), strength=me.Strength(sex=subject.sex))
+    options = _posture_options(study)
+    # and predicted as one: their sex's body volume and eye (ANSUR II) and ranges of motion (the CDC study's,
+    # ages 20-44), unless the study gives its own constraints
+    options.setdefault("constraints", mp.Constraints(shape=mp.BodyShape(sex=subject.sex),
+                                                     measured_ranges=mp.MeasuredRanges(sex=subject.sex)))
+    results = mp.predict(body, [_posture_task(t) for t in tasks.itertuples()], threads=int(threads),
+                         assessment=assessment, **options)
+    # without the task's columns: the grid's own axes describe the task
+    return mp.results_table(results, ("result", *(study.outputs or _DEFAULT_OUTPUTS["posture"])), task=False)
+
+
+def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
+    body = _reach_body(subject.table, subject.stature)
+    hand = study.options.get("hand", "right")
+    side = -1.0 if hand == "left" else 1.0
+    shoulder_x = side * body.clavicle
+    targets = []
+    for t in tasks.itertuples():
+        d = float(t.distance) if hasattr(t, "distance") else float(t.distance_arm) * body.arm_length
+        a = math.radians(float(getattr(t, "azimuth_deg", 0.0)))
+        targets.append((shoulder_x + side * d * math.sin(a), d * math.cos(a), float(t.height)))
+    results = mr.predict(body, np.array(targets), threads=threads, **study.options)
+    # the columns of the last step, laid out by the native field list (as ReachResult.to_dataframe)
+    groups = ("result", *(study.outputs or _DEFAULT_OUTPUTS["reach"]))
+    return [mr._columns(r, groups, last=True) for r in results]
+
+
+def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
+    """The rows of one chunk (one subject, a block of the task table): a pure function of its arguments."""
+    import pandas as pd
+
+    compute = _posture_rows if study.kind == "posture" else _reach_rows
+    rows = compute(study, subject, tasks, threads)  # column → values (posture) or a list of row dicts (reach)
+    out = tasks.reset_index(drop=True).copy()
+    out.insert(0, "subject", subject.id)
+    out.insert(1, "sex", subject.sex)
+    out.insert(2, "stature", subject.stature)
+    out.insert(3, "mass", subject.mass)
+    out.insert(4, "table", subject.table)
+    return pd.concat([out, pd.DataFrame(rows)], axis=1)
+
+
