@@ -7,8 +7,8 @@
 #include "manikin/dynamics/newton_euler.hpp"
 
 #ifdef MANIKIN_BENCH_PINOCCHIO
-#include <pinocchio/multibody.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
+#include <pinocchio/multibody.hpp>
 #endif
 
 using namespace manikin;
@@ -65,7 +65,8 @@ void BM_PinocchioRnea(benchmark::State& state) {
     const auto& s = segs[i];
     parent = model.addJoint(parent, pinocchio::JointModelRZ(), placement, "j" + std::to_string(i));
     Eigen::Matrix3d inertia = Eigen::Vector3d(1e-3, 1e-3, s.inertia()).asDiagonal();
-    model.appendBodyToJoint(parent, pinocchio::Inertia(s.mass, Eigen::Vector3d(s.com * s.length, 0, 0), inertia));
+    model.appendBodyToJoint(parent,
+                            pinocchio::Inertia(s.mass, Eigen::Vector3d(s.com * s.length, 0, 0), inertia));
     placement = pinocchio::SE3(Eigen::Matrix3d::Identity(), Eigen::Vector3d(s.length, 0, 0));
   }
   pinocchio::Data data(model);

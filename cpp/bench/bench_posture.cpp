@@ -101,8 +101,10 @@ void BM_PostureStudy(benchmark::State& state) {
   so.project_starts = state.range(1) != 0;
   int ok = 0;
   for (auto _ : state) {
-    const auto results = predict_postures(model(), tasks, PostureOptions{}, so, static_cast<int>(state.range(0)));
-    ok = static_cast<int>(std::count_if(results.begin(), results.end(), [](const auto& r) { return r.success; }));
+    const auto results =
+        predict_postures(model(), tasks, PostureOptions{}, so, static_cast<int>(state.range(0)));
+    ok = static_cast<int>(
+        std::count_if(results.begin(), results.end(), [](const auto& r) { return r.success; }));
   }
   state.counters["tasks_feasible"] = ok;
 }

@@ -8,17 +8,21 @@
 #include "test_util.hpp"
 
 using manikin::InvalidArgument;
-using manikin::test::error_of;
 using manikin::ParseError;
+using manikin::test::error_of;
 using namespace manikin::body;
 
 namespace {
 
 const std::string kDataDir = MANIKIN_TEST_DATA_DIR;
 
-AnthropometricTable shipped(const std::string& name) { return load_table_csv(kDataDir + "/" + name + ".csv"); }
+AnthropometricTable shipped(const std::string& name) {
+  return load_table_csv(kDataDir + "/" + name + ".csv");
+}
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 const char* kSmall =
     "# name: small\n"
@@ -58,11 +62,14 @@ TEST(Anthropometry, ParseErrorsNameFileLineAndField) {
                        "segment 'a' appears twice"));
   EXPECT_TRUE(contains(error_of([] { parse_table_csv("segment,mass,com\n", "t.csv"); }),
                        "t.csv:1: unknown column 'mass'"));
-  EXPECT_TRUE(contains(error_of([] { parse_table_csv("segment,com\n", "t.csv"); }), "no 'mass_fraction' column"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_table_csv("segment,com\n", "t.csv"); }), "no 'mass_fraction' column"));
   EXPECT_TRUE(contains(error_of([] { parse_table_csv("", "t.csv"); }), "no header row"));
-  EXPECT_TRUE(contains(error_of([] { parse_table_csv("segment,mass_fraction,com\n", "t.csv"); }), "has no rows"));
-  EXPECT_TRUE(contains(error_of([] { parse_table_csv("segment,count,mass_fraction,com\na,3,0.5,0.5\n", "t.csv"); }),
-                       "count is '3'"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_table_csv("segment,mass_fraction,com\n", "t.csv"); }), "has no rows"));
+  EXPECT_TRUE(
+      contains(error_of([] { parse_table_csv("segment,count,mass_fraction,com\na,3,0.5,0.5\n", "t.csv"); }),
+               "count is '3'"));
   EXPECT_TRUE(contains(error_of([] { parse_table_csv("segment,mass_fraction,com\n\"a,0.5,0.5\n", "t.csv"); }),
                        "unterminated quoted field"));
   EXPECT_TRUE(contains(error_of([] { load_table_csv("/nonexistent/table.csv"); }), "cannot open"));
@@ -71,7 +78,8 @@ TEST(Anthropometry, ParseErrorsNameFileLineAndField) {
 }
 
 TEST(Anthropometry, AcceptsCrlfQuotesAndByteOrderMark) {
-  const auto t = parse_table_csv("\xEF\xBB\xBFsegment,endpoints,mass_fraction,com\r\n\"a b\",\"X-Y, left\",1,0.5\r\n");
+  const auto t =
+      parse_table_csv("\xEF\xBB\xBFsegment,endpoints,mass_fraction,com\r\n\"a b\",\"X-Y, left\",1,0.5\r\n");
   EXPECT_EQ(t.rows.at(0).segment, "a b");
   EXPECT_EQ(t.rows.at(0).endpoints, "X-Y, left");
 }

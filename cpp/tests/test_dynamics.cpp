@@ -4,14 +4,14 @@
 #include <random>
 
 #include "manikin/core/error.hpp"
-#include "test_util.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
 #include "manikin/dynamics/statics_derivatives.hpp"
+#include "test_util.hpp"
 
 using namespace manikin::dynamics;
 using manikin::InvalidArgument;
-using manikin::test::error_of;
 using manikin::body::Segment;
+using manikin::test::error_of;
 
 namespace {
 double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
@@ -29,7 +29,8 @@ TEST(Dynamics, SinglePendulumByHand) {
                      Eigen::VectorXd::Constant(1, a), g);
     const double I_O = 3.0 * (0.24 * 0.24 + r * r);
     EXPECT_NEAR(data.moment[0], I_O * a + 3.0 * g * r * std::cos(th), 1e-12);
-    const Eigen::Vector2d ac(r * (-a * std::sin(th) - w * w * std::cos(th)), r * (a * std::cos(th) - w * w * std::sin(th)));
+    const Eigen::Vector2d ac(r * (-a * std::sin(th) - w * w * std::cos(th)),
+                             r * (a * std::cos(th) - w * w * std::sin(th)));
     EXPECT_NEAR(data.force(0, 0), 3.0 * ac.x(), 1e-12);
     EXPECT_NEAR(data.force(1, 0), 3.0 * ac.y() + 3.0 * g, 1e-12);
   }
@@ -38,9 +39,10 @@ TEST(Dynamics, SinglePendulumByHand) {
 TEST(Dynamics, StaticsMatchesMomentsOfAllLoadsAboutEachJoint) {
   // A three-link arm holding a load: the moment at each joint is the moment, about that joint, of the
   // weights of the segments beyond it and of the load (simple statics, written out independently).
-  const auto model = PlanarTree::chain({Segment{"upper", 0.3, 2.0, 0.45, {}}, Segment{"fore", 0.27, 1.3, 0.43, {}},
-                                        Segment{"hand", 0.09, 0.5, 0.5, {}}},
-                                       Eigen::Vector2d(0.0, 1.4));
+  const auto model =
+      PlanarTree::chain({Segment{"upper", 0.3, 2.0, 0.45, {}}, Segment{"fore", 0.27, 1.3, 0.43, {}},
+                         Segment{"hand", 0.09, 0.5, 0.5, {}}},
+                        Eigen::Vector2d(0.0, 1.4));
   InverseDynamicsData data(model);
   const Eigen::Vector3d theta(-1.2, 0.1, 0.3);
   ExternalLoad load{2, Eigen::Vector2d::Zero(), Eigen::Vector2d(10.0, -50.0), 0.7};
@@ -103,7 +105,8 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
   InverseDynamicsData data(model);
   for (Eigen::Index t = 0; t < T; ++t) {
     ExternalLoad l{1, load.point.row(t).transpose(), load.force.row(t).transpose(), load.moment[t]};
-    inverse_dynamics(model, data, q.row(t).transpose(), w.row(t).transpose(), a.row(t).transpose(), 9.81, {}, {l});
+    inverse_dynamics(model, data, q.row(t).transpose(), w.row(t).transpose(), a.row(t).transpose(), 9.81, {},
+                     {l});
     EXPECT_EQ(out.moment(t, 0), data.moment[0]);
     EXPECT_EQ(out.force(t, 3), data.force(1, 1));
   }
@@ -111,7 +114,9 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
   bad.segment = 4;
   EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, 9.81, none, none, {bad}); }),
             "loads[0].segment is 4; the tree has segments 0..1");
-  EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, none, {}); }),
+  EXPECT_EQ(error_of([&] {
+              trajectory_inverse_dynamics(model, q, w, RowMatrixXd::Zero(4, 2), 9.81, none, none, {});
+            }),
             "alpha has shape (4, 2), expected (5, 2)");
   EXPECT_EQ(error_of([&] { trajectory_inverse_dynamics(model, q, w, a, -1.0, none, none, {}); }),
             "gravity is -1; it must be >= 0 (it acts along -y)");
@@ -128,9 +133,10 @@ TEST(Dynamics, TrajectoryMatchesFrameByFrameAndChecksInput) {
 #include "manikin/dynamics/decomposition.hpp"
 
 TEST(Decomposition, TermsSumToTheTotalsAndOwnTermsAreThePendulumsByHand) {
-  const auto model = PlanarTree({Segment{"torso", 0.5, 30.0, 0.4, 0.3}, Segment{"arm", 0.3, 2.0, 0.45, 0.3},
-                                 Segment{"forearm", 0.25, 1.5, 0.43, 0.3}, Segment{"head", 0.25, 5.0, 0.5, 0.3}},
-                                {-1, 0, 1, 0}, Eigen::Vector2d(0.0, 1.0), {1.0, 0.9, 1.0, 1.0});
+  const auto model =
+      PlanarTree({Segment{"torso", 0.5, 30.0, 0.4, 0.3}, Segment{"arm", 0.3, 2.0, 0.45, 0.3},
+                  Segment{"forearm", 0.25, 1.5, 0.43, 0.3}, Segment{"head", 0.25, 5.0, 0.5, 0.3}},
+                 {-1, 0, 1, 0}, Eigen::Vector2d(0.0, 1.0), {1.0, 0.9, 1.0, 1.0});
   InverseDynamicsData data(model);
   ForceTerms terms(model);
   std::mt19937 rng(9);
@@ -166,7 +172,7 @@ TEST(StaticsDerivatives, MatchFiniteDifferencesOnATreeWithLoads) {
   for (int i = 0; i < 5; ++i)
     segs.push_back(manikin::body::Segment{"s" + std::to_string(i), 0.3 + 0.1 * i, 1.0 + i, 0.4, {}});
   const manikin::kinematics::PlanarTree tree(segs, {-1, 0, 0, 2, 1}, Eigen::Vector2d(0.2, 1.0),
-                                              {1.0, 0.7, 1.0, 1.0, 0.5});
+                                             {1.0, 0.7, 1.0, 1.0, 0.5});
   manikin::dynamics::InverseDynamicsData data(tree), dp(tree), dm(tree);
   Eigen::VectorXd q(5);
   q << 0.3, 1.2, -0.4, 2.0, -1.1;
@@ -207,10 +213,12 @@ TEST(StaticsDerivatives, MatchFiniteDifferencesOnATreeWithLoads) {
 TEST(Segmentwise, EqualsTheRigidChainOnItsOwnMotionAndChecksInput) {
   // A rigid chain's joints, COM accelerations and α, handed to the segment-wise pass, give the chain's own
   // inverse dynamics (the two recursions are written independently).
-  const auto model = PlanarTree::chain({Segment{"a", 0.45, 7.0, 0.43, 0.32}, Segment{"b", 0.4, 3.0, 0.43, 0.3}});
+  const auto model =
+      PlanarTree::chain({Segment{"a", 0.45, 7.0, 0.43, 0.32}, Segment{"b", 0.4, 3.0, 0.43, 0.3}});
   const Eigen::Index T = 6;
   RowMatrixXd q = RowMatrixXd::Random(T, 2), w = RowMatrixXd::Random(T, 2), a = RowMatrixXd::Random(T, 2);
-  TrajectoryLoad load{1, RowMatrixXd::Random(T, 2), RowMatrixXd::Random(T, 2) * 50.0, Eigen::VectorXd::Random(T)};
+  TrajectoryLoad load{1, RowMatrixXd::Random(T, 2), RowMatrixXd::Random(T, 2) * 50.0,
+                      Eigen::VectorXd::Random(T)};
   const RowMatrixXd none(0, 2);
   const auto rigid = trajectory_inverse_dynamics(model, q, w, a, 9.81, none, none, {load});
   const auto k = manikin::kinematics::trajectory_kinematics(model, q, w, a, none, none);
@@ -220,18 +228,26 @@ TEST(Segmentwise, EqualsTheRigidChainOnItsOwnMotionAndChecksInput) {
   mass << 7.0, 3.0;
   com << 0.43, 0.43;
   inertia << 7.0 * std::pow(0.32 * 0.45, 2), 3.0 * std::pow(0.3 * 0.4, 2);
-  const auto seg = segmentwise_inverse_dynamics(joints, k.com_acceleration, a, mass, com, inertia, 9.81, {load});
+  const auto seg =
+      segmentwise_inverse_dynamics(joints, k.com_acceleration, a, mass, com, inertia, 9.81, {load});
   EXPECT_LT((seg.force - rigid.force).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((seg.moment - rigid.moment).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((seg.com_total - rigid.com_total).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_EQ(error_of([&] { segmentwise_inverse_dynamics(joints.leftCols(4), k.com_acceleration, a, mass, com, inertia, 9.81, {}); }),
+  EXPECT_EQ(error_of([&] {
+              segmentwise_inverse_dynamics(joints.leftCols(4), k.com_acceleration, a, mass, com, inertia,
+                                           9.81, {});
+            }),
             "joints has shape (6, 4), expected (any, 6)");
   Eigen::VectorXd light = mass;
   light[1] = 0.0;
-  EXPECT_EQ(error_of([&] { segmentwise_inverse_dynamics(joints, k.com_acceleration, a, light, com, inertia, 9.81, {}); }),
+  EXPECT_EQ(error_of([&] {
+              segmentwise_inverse_dynamics(joints, k.com_acceleration, a, light, com, inertia, 9.81, {});
+            }),
             "mass[1] is 0 kg; it must be > 0");
   TrajectoryLoad bad = load;
   bad.segment = 2;
-  EXPECT_EQ(error_of([&] { segmentwise_inverse_dynamics(joints, k.com_acceleration, a, mass, com, inertia, 9.81, {bad}); }),
+  EXPECT_EQ(error_of([&] {
+              segmentwise_inverse_dynamics(joints, k.com_acceleration, a, mass, com, inertia, 9.81, {bad});
+            }),
             "loads[0].segment is 2; the chain has segments 0..1");
 }

@@ -8,8 +8,8 @@
 #include "test_util.hpp"
 
 using namespace manikin::posture;
-using manikin::ergonomics::LowBackModel;
 using manikin::ergonomics::low_back_load;
+using manikin::ergonomics::LowBackModel;
 using manikin::test::thesis_worker_body;
 
 TEST(LowBack, ByHandUprightAndLeaning) {
@@ -39,8 +39,8 @@ TEST(LowBack, ByHandUprightAndLeaning) {
   const double torso_above = b.torso.mass - 13.0;
   const double torso_above_x = (b.torso.mass * b.torso.com * L - 13.0 * 0.11) / torso_above - 0.12;
   const double shoulders = L - 0.12, head = L - 0.12 + b.neck_head.com * b.neck_head.length;
-  const double moment = g * (torso_above * torso_above_x + 2 * (b.upper_arm.mass + b.forearm.mass) * shoulders +
-                             b.neck_head.mass * head);
+  const double moment = g * (torso_above * torso_above_x +
+                             2 * (b.upper_arm.mass + b.forearm.mass) * shoulders + b.neck_head.mass * head);
   EXPECT_NEAR(h.moment, moment, 1e-9);  // an extensor moment (counter-clockwise on the upper body)
   EXPECT_NEAR(h.compression, moment / 0.05, 1e-6);  // the weight is across the trunk: no axial part
   EXPECT_THROW(low_back_load(model, s, LowBackModel{1.0, 13.0, 0.11, 0.05}), manikin::InvalidArgument);
@@ -54,11 +54,11 @@ TEST(Strength, AndersonCurveAndPercentCapable) {
   using namespace manikin::ergonomics;
   const StrengthCurve knee{0.163, 0.04, 1.258, 1.133};  // Anderson et al. 2007: young men's knee extension
   const double wh = 75.0 * 9.81 * 1.75;
-  EXPECT_NEAR(isometric_strength(knee, 1.133, wh), 0.163 * wh, 1e-9);           // the peak, c1 m g h
+  EXPECT_NEAR(isometric_strength(knee, 1.133, wh), 0.163 * wh, 1e-9);  // the peak, c1 m g h
   EXPECT_NEAR(isometric_strength(knee, 1.133 + 0.5, wh), 0.163 * wh * std::cos(1.258 * 0.5), 1e-9);
-  EXPECT_EQ(isometric_strength(knee, 1.133 + 1.3, wh), 0.0);                    // past the active range
+  EXPECT_EQ(isometric_strength(knee, 1.133 + 1.3, wh), 0.0);  // past the active range
   EXPECT_NEAR(isometric_strength_sd(knee, 1.133, wh), 0.04 * wh, 1e-9);
-  EXPECT_NEAR(percent_capable(200.0, 40.0, -200.0), 50.0, 1e-12);              // the mean: half
+  EXPECT_NEAR(percent_capable(200.0, 40.0, -200.0), 50.0, 1e-12);                      // the mean: half
   EXPECT_NEAR(percent_capable(200.0, 40.0, 120.0), 100.0 * 0.9772498680518208, 1e-9);  // 2 SD: Φ(2)
   EXPECT_THROW(isometric_strength(StrengthCurve{0.1, 0.0, 0.0, 0.0}, 0.0, wh), manikin::InvalidArgument);
   EXPECT_THROW(percent_capable(1.0, -1.0, 0.0), manikin::InvalidArgument);
@@ -71,7 +71,8 @@ TEST(Assessment, CombinesTheLowBackAndEachJointsStrength) {
   const double up = 3.14159265358979323846 / 2;
   Eigen::VectorXd theta(worker_segment_count);
   theta << -up - 0.3, -up - 0.3, -up + 0.4, -up + 0.4, up - 0.5, -up, -up, -up, -up, up;  // a squat, leaning
-  worker_statics(model, s, theta, Eigen::Vector2d(0.0, 0.07), WorkerLoads{{0.0, -80.0}, {0.0, -80.0}, 0.5, 9.81});
+  worker_statics(model, s, theta, Eigen::Vector2d(0.0, 0.07),
+                 WorkerLoads{{0.0, -80.0}, {0.0, -80.0}, 0.5, 9.81});
   PostureAssessmentModel m;
   m.low_back.l5s1 = 0.12;
   m.low_back.pelvis_mass = 13.0;
@@ -90,7 +91,8 @@ TEST(Assessment, CombinesTheLowBackAndEachJointsStrength) {
   EXPECT_DOUBLE_EQ(a.l5s1_moment, back.moment);
   const StrengthCurve& c = s.moment[knee_r] >= 0 ? knee.positive : knee.negative;
   const double angle = theta[thigh_r] - theta[shank_r];
-  const double mean = isometric_strength(c, angle, m.weight_height), sd = isometric_strength_sd(c, angle, m.weight_height);
+  const double mean = isometric_strength(c, angle, m.weight_height),
+               sd = isometric_strength_sd(c, angle, m.weight_height);
   EXPECT_DOUBLE_EQ(a.strength[knee_r], mean);
   EXPECT_DOUBLE_EQ(a.percent_capable[knee_r], percent_capable(mean, sd, s.moment[knee_r]));
   EXPECT_TRUE(std::isnan(a.percent_capable[hip_r]));
@@ -117,7 +119,8 @@ TEST(LiftingEquation, MultipliersRangeAndCompositeIndex) {
   t.duration = LiftingDuration::moderate_duration;
   t.coupling = Coupling::fair;
   const auto r = lifting_equation(t);
-  const double by_hand = 23 * (25.0 / 40) * (1 - 0.003 * 45) * (0.82 + 4.5 / 50) * (1 - 0.0032 * 30) * 0.79 * 0.95;
+  const double by_hand =
+      23 * (25.0 / 40) * (1 - 0.003 * 45) * (0.82 + 4.5 / 50) * (1 - 0.0032 * 30) * 0.79 * 0.95;
   EXPECT_NEAR(r.rwl, by_hand, 1e-12);
   EXPECT_NEAR(r.li, 12.0 / by_hand, 1e-12);
   EXPECT_TRUE(r.outside.empty());

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "manikin/signal/filter.hpp"
 #include "manikin/kinematics/markers.hpp"
+#include "manikin/signal/filter.hpp"
 #include "test_util.hpp"
 
 using namespace manikin::signal;
@@ -19,8 +19,8 @@ TEST(Filter, ButterworthMatchesScipyDesign) {
     EXPECT_NEAR(f2.a[i], a2[i], 1e-14);
   }
   const auto f4 = butterworth_lowpass(4, 0.1 * 500.0, 1000.0);
-  const double b4[] = {0.00041659920440659937, 0.0016663968176263975, 0.002499595226439596, 0.0016663968176263975,
-                       0.00041659920440659937};
+  const double b4[] = {0.00041659920440659937, 0.0016663968176263975, 0.002499595226439596,
+                       0.0016663968176263975, 0.00041659920440659937};
   const double a4[] = {1.0, -3.180638548874719, 3.8611943489942133, -2.112155355110969, 0.43826514226197977};
   for (int i = 0; i < 5; ++i) {
     EXPECT_NEAR(f4.b[i], b4[i], 1e-16);
@@ -59,18 +59,20 @@ TEST(Filter, DifferentiationIsExactForLowOrderPolynomials) {
     EXPECT_NEAR(d1(t, 0), 3.0 - 8.0 * t * dt, 1e-12);
     EXPECT_NEAR(d2(t, 0), 6.0 * t * dt, 1e-10);
   }
-  EXPECT_NE(error_of([&] { differentiate(x.topRows(3), dt, 2); }).find("needs at least 4"), std::string::npos);
+  EXPECT_NE(error_of([&] { differentiate(x.topRows(3), dt, 2); }).find("needs at least 4"),
+            std::string::npos);
 }
 
 TEST(Markers, AnglesAndLengthsFromJointsAreUnwrapped) {
   using manikin::kinematics::chain_from_joints;
   RowMatrixXd joints(3, 6);
-  joints << 0, 0, -1, 0.01, -1, 1.01,   //
-      0, 0, -1, -0.01, -1, 0.99,        //
-      0, 0, 1, 0, 1, 2;                 //
+  joints << 0, 0, -1, 0.01, -1, 1.01,  //
+      0, 0, -1, -0.01, -1, 0.99,       //
+      0, 0, 1, 0, 1, 2;                //
   const auto c = chain_from_joints(joints);
   EXPECT_NEAR(c.theta(0, 0), M_PI - 0.01, 1e-4);
   EXPECT_NEAR(c.theta(1, 0), M_PI + 0.01, 1e-4);  // continues past π instead of jumping to −π
   EXPECT_NEAR(c.length(2, 1), 2.0, 1e-15);
-  EXPECT_NE(error_of([&] { chain_from_joints(RowMatrixXd::Zero(2, 4)); }).find("coincide"), std::string::npos);
+  EXPECT_NE(error_of([&] { chain_from_joints(RowMatrixXd::Zero(2, 4)); }).find("coincide"),
+            std::string::npos);
 }

@@ -5,22 +5,22 @@
 #include <random>
 
 #include "manikin/core/error.hpp"
-#include "test_util.hpp"
 #include "manikin/kinematics/forward_kinematics.hpp"
 #include "manikin/kinematics/jacobian.hpp"
 #include "manikin/kinematics/trajectory.hpp"
+#include "test_util.hpp"
 
 using namespace manikin::kinematics;
 using manikin::InvalidArgument;
-using manikin::test::error_of;
 using manikin::body::Segment;
+using manikin::test::error_of;
 
 namespace {
 
 PlanarTree three_link_chain() {
-  return PlanarTree::chain({Segment{"a", 1.0, 2.0, 0.5, 0.3}, Segment{"b", 0.5, 1.0, 0.25, 0.3},
-                            Segment{"c", 0.3, 0.5, 0.4, 0.3}},
-                           Eigen::Vector2d(0.1, -0.2));
+  return PlanarTree::chain(
+      {Segment{"a", 1.0, 2.0, 0.5, 0.3}, Segment{"b", 0.5, 1.0, 0.25, 0.3}, Segment{"c", 0.3, 0.5, 0.4, 0.3}},
+      Eigen::Vector2d(0.1, -0.2));
 }
 
 /// A torso on the base with two arms at 0.9 of its length and a head at its top.
@@ -96,8 +96,9 @@ TEST(Kinematics, AStaticPostureAfterAMovingOneHasNoStaleMotion) {
   forward_kinematics(model, fresh, q);
   EXPECT_EQ(data.distal, fresh.distal);
   EXPECT_EQ(data.com_total, fresh.com_total);
-  for (const Eigen::Matrix2Xd* m : {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity,
-                                    &data.proximal_acceleration, &data.distal_acceleration, &data.com_acceleration})
+  for (const Eigen::Matrix2Xd* m :
+       {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity, &data.proximal_acceleration,
+        &data.distal_acceleration, &data.com_acceleration})
     EXPECT_TRUE(m->isZero(0.0));
   EXPECT_TRUE(data.com_total_velocity.isZero(0.0) && data.com_total_acceleration.isZero(0.0));
   // A moving base alone is motion: it is not skipped.
@@ -136,14 +137,16 @@ TEST(Kinematics, VelocitiesAndAccelerationsMatchFiniteDifferences) {
       at(-h, minus);
       EXPECT_LT(((plus.distal - minus.distal) / (2 * h) - data.distal_velocity).cwiseAbs().maxCoeff(), 1e-8);
       EXPECT_LT(((plus.com - minus.com) / (2 * h) - data.com_velocity).cwiseAbs().maxCoeff(), 1e-8);
-      EXPECT_LT(((plus.com_total - minus.com_total) / (2 * h) - data.com_total_velocity).cwiseAbs().maxCoeff(),
-                1e-8);
+      EXPECT_LT(
+          ((plus.com_total - minus.com_total) / (2 * h) - data.com_total_velocity).cwiseAbs().maxCoeff(),
+          1e-8);
       EXPECT_LT(((plus.distal_velocity - minus.distal_velocity) / (2 * h) - data.distal_acceleration)
                     .cwiseAbs()
                     .maxCoeff(),
                 1e-6);
-      EXPECT_LT(((plus.com_velocity - minus.com_velocity) / (2 * h) - data.com_acceleration).cwiseAbs().maxCoeff(),
-                1e-6);
+      EXPECT_LT(
+          ((plus.com_velocity - minus.com_velocity) / (2 * h) - data.com_acceleration).cwiseAbs().maxCoeff(),
+          1e-6);
       EXPECT_LT(((plus.com_total_velocity - minus.com_total_velocity) / (2 * h) - data.com_total_acceleration)
                     .cwiseAbs()
                     .maxCoeff(),
@@ -199,7 +202,8 @@ TEST(Kinematics, TrajectoryMatchesFrameByFrame) {
   for (Eigen::Index t = 0; t < frames; ++t) {
     BaseMotion b;
     b.acceleration = base_acc.row(t).transpose();
-    forward_kinematics(model, data, theta.row(t).transpose(), omega.row(t).transpose(), alpha.row(t).transpose(), b);
+    forward_kinematics(model, data, theta.row(t).transpose(), omega.row(t).transpose(),
+                       alpha.row(t).transpose(), b);
     for (Eigen::Index i = 0; i < n; ++i) {
       EXPECT_EQ(k.distal(t, 2 * i), data.distal(0, i));
       EXPECT_EQ(k.distal(t, 2 * i + 1), data.distal(1, i));
@@ -217,21 +221,27 @@ TEST(Kinematics, BadInputIsAnErrorNamingTheValue) {
   EXPECT_EQ(error_of([&] { forward_kinematics(model, data, Eigen::Vector2d(0, 0)); }),
             "theta has 2 entries; the tree has 3 segments");
   EXPECT_EQ(error_of([&] {
-              forward_kinematics(model, data, Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0));
+              forward_kinematics(model, data,
+                                 Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0));
             }),
             "theta[1] is nan; it must be finite");
   EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}}, {0}); }),
             "parents[0] is 0; it must be -1 (the base) or the index of an earlier segment (0..-1)");
   EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"a", 1, 1, 0.5, {}}}, {-1, 0}); }),
             "segment name 'a' appears twice; names must be unique");
-  EXPECT_EQ(error_of([] { PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"b", 1, 1, 0.5, {}}}, {-1, 0}, {0, 0}, {1, 1.5}); }),
+  EXPECT_EQ(error_of([] {
+              PlanarTree({Segment{"a", 1, 1, 0.5, {}}, Segment{"b", 1, 1, 0.5, {}}}, {-1, 0}, {0, 0},
+                         {1, 1.5});
+            }),
             "attach[1] is 1.5; it must be in [0, 1]");
-  EXPECT_EQ(error_of([] { PlanarTree::chain({}); }), "segments is empty; a planar tree needs at least one segment");
+  EXPECT_EQ(error_of([] { PlanarTree::chain({}); }),
+            "segments is empty; a planar tree needs at least one segment");
   EXPECT_EQ(error_of([] { PlanarTree::chain({Segment{"a", -1, 1, 0.5, {}}}); }),
             "segment 'a': length is -1; it must be > 0");
   RowMatrixXd theta = RowMatrixXd::Zero(4, 3);
   theta(2, 1) = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(error_of([&] { trajectory_kinematics(model, theta); }), "theta[2, 1] is inf; every entry must be finite");
+  EXPECT_EQ(error_of([&] { trajectory_kinematics(model, theta); }),
+            "theta[2, 1] is inf; every entry must be finite");
   EXPECT_EQ(error_of([&] { trajectory_kinematics(model, RowMatrixXd::Zero(4, 2)); }),
             "theta has shape (4, 2), expected (4, 3)");
   EXPECT_EQ(error_of([&] { trajectory_point_jacobian(model, RowMatrixXd::Zero(1, 3), 5, 1.0); }),

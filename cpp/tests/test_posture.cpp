@@ -7,8 +7,8 @@
 #include "test_util.hpp"
 
 using namespace manikin::posture;
-using manikin::test::thesis_worker_body;
 using manikin::test::task;
+using manikin::test::thesis_worker_body;
 
 TEST(PostureProblem, GradientsMatchFiniteDifferences) {
   const WorkerModel model(thesis_worker_body());
@@ -49,42 +49,49 @@ TEST(PostureProblem, GradientsMatchFiniteDifferences) {
   o.constraints.eye_fraction = 0.64;
   o.constraints.eye_forward = 0.1;
   // body volume: a ball on each of five segments, four contacts (values and Jacobians in m)
-  o.constraints.spheres = {{"thigh_r", thigh_r, 0.37, 0.085}, {"shank_r", shank_r, 0.37, 0.06},
-                           {"torso", torso, 0.38, 0.12}, {"neck_head", neck_head, 0.47, 0.1},
+  o.constraints.spheres = {{"thigh_r", thigh_r, 0.37, 0.085},
+                           {"shank_r", shank_r, 0.37, 0.06},
+                           {"torso", torso, 0.38, 0.12},
+                           {"neck_head", neck_head, 0.47, 0.1},
                            {"forearm_l", forearm_l, 0.39, 0.05}};
   o.constraints.contacts = {{0, 1}, {2, 0}, {3, 1}, {4, 2}};
   // a two-joint range: the right ankle (against the floor) with the knee, and one of three angles
-  o.constraints.couplings = {{"ankle_knee_r", {{shank_r, -1, M_PI, -1.0}, {thigh_r, shank_r, 0.0, -0.65}}, -1.13},
-                             {"three", {{torso, thigh_l, -M_PI, 0.5}, {neck_head, torso, 0.0, 2.0}, {upper_arm_r, torso, 0.1, -1.0}}, 0.7}};
+  o.constraints.couplings = {
+      {"ankle_knee_r", {{shank_r, -1, M_PI, -1.0}, {thigh_r, shank_r, 0.0, -0.65}}, -1.13},
+      {"three",
+       {{torso, thigh_l, -M_PI, 0.5}, {neck_head, torso, 0.0, 2.0}, {upper_arm_r, torso, 0.1, -1.0}},
+       0.7}};
   PostureTask t = task(1.1, 20.0, -35.0);
   t.hand_distance = 0.4;
   t.left_hand_offset << 0.02, -0.03;
   for (const double heel_raise : {0.0, 0.35}) {  // feet flat, then on the balls of the feet
-  t.heel_raise = heel_raise;
-  PostureProblem p(model, t, o), q(model, t, o);
-  ASSERT_NE(p.constraint_block("contact"), nullptr);
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int trial = 0; trial < 20; ++trial) {
-    Eigen::VectorXd x(p.size());
-    for (int i = 0; i < p.size(); ++i) x[i] = p.lower()[i] + (p.upper()[i] - p.lower()[i]) * u(rng);
-    p.evaluate(x);
-    const double h = 1e-6;
-    for (int i = 0; i < p.size(); ++i) {
-      Eigen::VectorXd xp = x, xm = x;
-      xp[i] += h;
-      xm[i] -= h;
-      q.evaluate(xp);
-      const double fp = q.objective();
-      const Eigen::VectorXd cp = q.inequalities(), hp = q.equalities();
-      q.evaluate(xm);
-      const double fd = (fp - q.objective()) / (2 * h);
-      EXPECT_NEAR(fd, p.gradient()[i], 1e-6 * (1.0 + std::abs(fd))) << "objective, variable " << i;
-      const Eigen::VectorXd dc = (cp - q.inequalities()) / (2 * h), dh = (hp - q.equalities()) / (2 * h);
-      EXPECT_LT((dc - p.inequality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6) << "inequalities, variable " << i;
-      EXPECT_LT((dh - p.equality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6) << "equalities, variable " << i;
+    t.heel_raise = heel_raise;
+    PostureProblem p(model, t, o), q(model, t, o);
+    ASSERT_NE(p.constraint_block("contact"), nullptr);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::VectorXd x(p.size());
+      for (int i = 0; i < p.size(); ++i) x[i] = p.lower()[i] + (p.upper()[i] - p.lower()[i]) * u(rng);
+      p.evaluate(x);
+      const double h = 1e-6;
+      for (int i = 0; i < p.size(); ++i) {
+        Eigen::VectorXd xp = x, xm = x;
+        xp[i] += h;
+        xm[i] -= h;
+        q.evaluate(xp);
+        const double fp = q.objective();
+        const Eigen::VectorXd cp = q.inequalities(), hp = q.equalities();
+        q.evaluate(xm);
+        const double fd = (fp - q.objective()) / (2 * h);
+        EXPECT_NEAR(fd, p.gradient()[i], 1e-6 * (1.0 + std::abs(fd))) << "objective, variable " << i;
+        const Eigen::VectorXd dc = (cp - q.inequalities()) / (2 * h), dh = (hp - q.equalities()) / (2 * h);
+        EXPECT_LT((dc - p.inequality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6)
+            << "inequalities, variable " << i;
+        EXPECT_LT((dh - p.equality_jacobian().col(i)).cwiseAbs().maxCoeff(), 1e-6)
+            << "equalities, variable " << i;
+      }
     }
-  }
   }
 }
 
@@ -92,7 +99,8 @@ TEST(PostureProblem, JointCouplingIsOneLinearRowThatTurnsWithTheHeels) {
   const WorkerModel model(thesis_worker_body());
   PostureOptions o;
   // dorsiflexion (π/2 − ankle) ≤ 0.4 + 0.65 · knee, written −ankle − 0.65 knee ≤ 0.4 − π/2
-  o.constraints.couplings = {{"ankle_knee_r", {{shank_r, -1, M_PI, -1.0}, {thigh_r, shank_r, 0.0, -0.65}}, 0.4 - M_PI / 2}};
+  o.constraints.couplings = {
+      {"ankle_knee_r", {{shank_r, -1, M_PI, -1.0}, {thigh_r, shank_r, 0.0, -0.65}}, 0.4 - M_PI / 2}};
   for (const double heel_raise : {0.0, 0.3}) {
     PostureTask t = task(0.8, 0.0, -40.0);
     t.heel_raise = heel_raise;
@@ -130,7 +138,8 @@ TEST(PostureProblem, RaisedHeelsStandOnTheForefoot) {
   const double b = 0.4;
   const WorkerModel raised = heel_raised(model, b);
   const Foot& r = raised.body().foot;
-  // The ball on the floor: the ankle at ball_x sin b − sole_y cos b; the support from the ball to the toe tip.
+  // The ball on the floor: the ankle at ball_x sin b − sole_y cos b; the support from the ball to the toe
+  // tip.
   EXPECT_NEAR(-r.sole_y, f.ball_x * std::sin(b) - f.sole_y * std::cos(b), 1e-12);
   EXPECT_NEAR(r.heel_x, f.ball_x * std::cos(b) + f.sole_y * std::sin(b), 1e-12);
   EXPECT_NEAR(r.ball_x - r.heel_x, f.toe_x - f.ball_x, 1e-12);
@@ -169,11 +178,12 @@ TEST(PostureProblem, RowsAndNamesComeFromTheBlockTable) {
   const WorkerModel model(thesis_worker_body());
   PostureOptions o;
   o.constraints.line_of_sight = false;
-  CustomConstraint reach{"reach", 2, false, true,
-                         [](const PostureState& s, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
-                           v << s.x[0] - 10.0, s.x[1] + 2.0;  // the second row is violated when x[1] > −2
-                           if (J.size()) J.setZero(), J(0, 0) = 1.0, J(1, 1) = 1.0;
-                         }};
+  CustomConstraint reach{
+      "reach", 2, false, true,
+      [](const PostureState& s, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+        v << s.x[0] - 10.0, s.x[1] + 2.0;  // the second row is violated when x[1] > −2
+        if (J.size()) J.setZero(), J(0, 0) = 1.0, J(1, 1) = 1.0;
+      }};
   o.custom_constraints.push_back(reach);
   PostureTask t = task(1.0, 30.0, -20.0);
   t.hand_distance = 0.4;
@@ -186,16 +196,19 @@ TEST(PostureProblem, RowsAndNamesComeFromTheBlockTable) {
     names.push_back(b.name);
     const auto& rows = b.equality ? p.equality_names() : p.inequality_names();
     for (int r = b.first; r < b.first + b.rows; ++r)
-      EXPECT_TRUE(rows[static_cast<std::size_t>(r)].rfind(b.name, 0) == 0 || b.name == "hands") << rows[static_cast<std::size_t>(r)];
+      EXPECT_TRUE(rows[static_cast<std::size_t>(r)].rfind(b.name, 0) == 0 || b.name == "hands")
+          << rows[static_cast<std::size_t>(r)];
   }
   EXPECT_EQ(eq, p.equality_count());
   EXPECT_EQ(ineq, p.inequality_count());
-  EXPECT_EQ(names, (std::vector<std::string>{"feet_on_floor", "hands", "range_of_motion", "stability", "reach"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"feet_on_floor", "hands", "range_of_motion", "stability", "reach"}));
   EXPECT_EQ(p.constraint_block("line_of_sight"), nullptr);  // a family switched off has no block
   EXPECT_EQ(p.constraint_block("hands")->rows, 4);          // with hand_distance
   EXPECT_TRUE(p.constraint_block("range_of_motion")->linear);
   EXPECT_EQ(p.equality_row("left_hand_y"), 3);
-  EXPECT_EQ(p.term_names(), (std::vector<std::string>{"squared_moments", "balance", "total_torque", "strength"}));
+  EXPECT_EQ(p.term_names(),
+            (std::vector<std::string>{"squared_moments", "balance", "total_torque", "strength"}));
   // The reason names every violated family, the physical causes first, each with its worst row.
   Eigen::VectorXd x = p.initial();
   p.evaluate(x);
@@ -366,8 +379,8 @@ TEST(PredictPosture, TinyEvaluationBudgetsEndWithAnAnswer) {
 TEST(PostureProblem, ContactRowsAreTheGapsBetweenTheBalls) {
   const WorkerModel model(thesis_worker_body());
   PostureOptions o;
-  o.constraints.spheres = {{"thigh_r", thigh_r, 0.37, 0.085}, {"shank_r", shank_r, 0.37, 0.06},
-                           {"torso", torso, 0.38, 0.12}};
+  o.constraints.spheres = {
+      {"thigh_r", thigh_r, 0.37, 0.085}, {"shank_r", shank_r, 0.37, 0.06}, {"torso", torso, 0.38, 0.12}};
   o.constraints.contacts = {{0, 1}, {2, 0}};
   PostureProblem p(model, task(0.5, 0.0, -50.0), o);
   const ConstraintBlock* b = p.constraint_block("contact");
@@ -377,9 +390,13 @@ TEST(PostureProblem, ContactRowsAreTheGapsBetweenTheBalls) {
   EXPECT_EQ(p.inequality_names()[static_cast<std::size_t>(b->first + 1)], "contact.torso.thigh_r");
   p.evaluate(p.initial());
   const auto& s = p.statics();
-  auto centre = [&](int seg, double f) -> Eigen::Vector2d { return s.proximal.col(seg) + f * (s.distal.col(seg) - s.proximal.col(seg)); };
-  EXPECT_NEAR(p.inequalities()[b->first], 0.145 - (centre(thigh_r, 0.37) - centre(shank_r, 0.37)).norm(), 1e-12);
-  EXPECT_NEAR(p.inequalities()[b->first + 1], 0.205 - (centre(torso, 0.38) - centre(thigh_r, 0.37)).norm(), 1e-12);
+  auto centre = [&](int seg, double f) -> Eigen::Vector2d {
+    return s.proximal.col(seg) + f * (s.distal.col(seg) - s.proximal.col(seg));
+  };
+  EXPECT_NEAR(p.inequalities()[b->first], 0.145 - (centre(thigh_r, 0.37) - centre(shank_r, 0.37)).norm(),
+              1e-12);
+  EXPECT_NEAR(p.inequalities()[b->first + 1], 0.205 - (centre(torso, 0.38) - centre(thigh_r, 0.37)).norm(),
+              1e-12);
   // bad spheres and contacts are named
   PostureOptions bad = o;
   bad.constraints.spheres[1].radius = -0.1;

@@ -61,7 +61,8 @@ TEST(ReachKinematics, HandComputedPoses) {
   q[PF] = 30 * deg;
   q[PB] = 20 * deg;
   reach_kinematics(m, q, k);
-  const Eigen::Vector3d u(std::sin(20 * deg), std::sin(30 * deg) * std::cos(20 * deg), std::cos(30 * deg) * std::cos(20 * deg));
+  const Eigen::Vector3d u(std::sin(20 * deg), std::sin(30 * deg) * std::cos(20 * deg),
+                          std::cos(30 * deg) * std::cos(20 * deg));
   EXPECT_NEAR((k.points.col(l5s1) - 0.12 * u).norm(), 0, 1e-12);
   const Eigen::Vector2d t = trunk_angles(k.points.col(l5s1));
   EXPECT_NEAR(t[0], 30 * deg, 1e-12);  // eqs (4)-(5) give back PF and PB
@@ -95,7 +96,8 @@ TEST(ReachKinematics, JacobiansMatchFiniteDifferences) {
       qm[i] -= 1e-6;
       reach_kinematics(m, qp, kp);
       reach_kinematics(m, qm, km);
-      const Eigen::Vector2d fd = (trunk_residuals(m, qp, kp).head<2>() - trunk_residuals(m, qm, km).head<2>()) / 2e-6;
+      const Eigen::Vector2d fd =
+          (trunk_residuals(m, qp, kp).head<2>() - trunk_residuals(m, qm, km).head<2>()) / 2e-6;
       EXPECT_NEAR((fd - jr.col(i)).norm(), 0, 1e-6) << "joint " << i;
     }
   }
@@ -122,9 +124,10 @@ TEST(PredictReach, ReachesWithTheTrunkRelationsHeld) {
   reach_kinematics(m, reach_start_posture(m), k);
   const Eigen::Vector3d sh = k.points.col(shoulder);
   const double arm = body().arm_length();
-  for (const Eigen::Vector3d& target : {Eigen::Vector3d(sh + Eigen::Vector3d(0, 1.0 * arm, 0)),
-                                        Eigen::Vector3d(sh + Eigen::Vector3d(0, 1.3 * arm * std::cos(0.0), -0.25)),
-                                        Eigen::Vector3d(sh + 1.3 * arm * Eigen::Vector3d(std::sin(pi / 4), std::cos(pi / 4), 0))}) {
+  for (const Eigen::Vector3d& target :
+       {Eigen::Vector3d(sh + Eigen::Vector3d(0, 1.0 * arm, 0)),
+        Eigen::Vector3d(sh + Eigen::Vector3d(0, 1.3 * arm * std::cos(0.0), -0.25)),
+        Eigen::Vector3d(sh + 1.3 * arm * Eigen::Vector3d(std::sin(pi / 4), std::cos(pi / 4), 0))}) {
     const ReachResult r = predict_reach(m, target);
     ASSERT_TRUE(r.success) << r.reason;
     EXPECT_LE(r.final_error, 1e-3);
@@ -153,9 +156,10 @@ TEST(PredictReach, NullSpaceStepLeavesTheHandStill) {
     const ReachVector q = random_posture(rng) * 0.5;
     ReachKinematics k, kp;
     reach_kinematics(m, q, k);
-    const Eigen::Matrix<double, 10, 3> jp = k.hand_jacobian.transpose() *
-                                            (k.hand_jacobian * k.hand_jacobian.transpose()).inverse();
-    const Eigen::Matrix<double, 10, 10> null = Eigen::Matrix<double, 10, 10>::Identity() - jp * k.hand_jacobian;
+    const Eigen::Matrix<double, 10, 3> jp =
+        k.hand_jacobian.transpose() * (k.hand_jacobian * k.hand_jacobian.transpose()).inverse();
+    const Eigen::Matrix<double, 10, 10> null =
+        Eigen::Matrix<double, 10, 10>::Identity() - jp * k.hand_jacobian;
     const ReachVector d = null * random_posture(rng);
     for (double h : {1e-2, 1e-3}) {
       reach_kinematics(m, q + h * d.normalized(), kp, false);
@@ -186,14 +190,17 @@ TEST(PredictReach, BadInputIsNamed) {
   const ReachModel m(body());
   ReachOptions o;
   o.steps = 0;
-  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(0.3, 0.5, 0.5), o); }).find("steps"), std::string::npos);
-  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(NAN, 0.5, 0.5)); }).find("target"), std::string::npos);
+  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(0.3, 0.5, 0.5), o); }).find("steps"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(NAN, 0.5, 0.5)); }).find("target"),
+            std::string::npos);
   ReachBody b = body();
   b.forearm = -0.1;
   EXPECT_NE(error_of([&] { ReachModel bad(b); }).find("forearm"), std::string::npos);
   o = ReachOptions{};
   o.ranges.weight[SF] = -1;
-  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(0.3, 0.5, 0.5), o); }).find("weight[SF]"), std::string::npos);
+  EXPECT_NE(error_of([&] { predict_reach(m, Eigen::Vector3d(0.3, 0.5, 0.5), o); }).find("weight[SF]"),
+            std::string::npos);
 }
 
 TEST(ReachEnvelope, TrunkMotionExtendsTheReach) {
@@ -217,11 +224,13 @@ TEST(PredictReach, CountsAndLengthsAreBounded) {
   const ReachModel model(ReachBody{});
   ReachOptions o;
   o.steps = max_reach_steps + 1;
-  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("steps is"), std::string::npos);
+  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("steps is"),
+            std::string::npos);
   o.steps = 10;
   o.max_iterations = 1 << 29;  // 4 × max_iterations overflowed an int
-  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("max_iterations is"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o); }).find("max_iterations is"),
+      std::string::npos);
   o.max_iterations = max_reach_iterations;  // the largest allowed still runs (and reaches)
   EXPECT_TRUE(predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), o).success);
   ReachBody huge;
@@ -232,8 +241,9 @@ TEST(PredictReach, CountsAndLengthsAreBounded) {
   EXPECT_NE(error_of([&] { ReachModel m(tiny); }).find("hand length"), std::string::npos);
   ReachOptions c;
   c.ranges.centre[SF] = 1e200;
-  EXPECT_NE(error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), c); }).find("ranges.centre[SF]"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of([&] { predict_reach(model, Eigen::Vector3d(0.2, 0.5, 0.3), c); }).find("ranges.centre[SF]"),
+      std::string::npos);
 }
 
 TEST(ReachEnvelope, EveryLoopEnds) {

@@ -8,8 +8,8 @@
 #include "test_util.hpp"
 
 using manikin::InvalidArgument;
-using manikin::test::error_of;
 using manikin::body::Segment;
+using manikin::test::error_of;
 
 TEST(Segment, InertiaFromRadiusOfGyration) {
   const Segment s{"thigh", 0.4, 8.0, 0.43, 0.323};

@@ -7,8 +7,8 @@
 #include "test_util.hpp"
 
 using namespace manikin::worker;
-using manikin::test::thesis_worker_body;
 using manikin::test::error_of;
+using manikin::test::thesis_worker_body;
 
 namespace {
 
@@ -48,11 +48,13 @@ TEST(Worker, WholeBodyEquilibriumLegShareAndFootMoments) {
     worker_statics(model, s, q, Eigen::Vector2d(0.3 * u(rng), 0.0694), loads);
     const double g = 9.81, M = model.total_mass();
     // Newton: the ground reactions balance the weight and the hand loads.
-    const Eigen::Vector2d sum = s.reaction_r + s.reaction_l + loads.hand_r + loads.hand_l + Eigen::Vector2d(0, -M * g);
+    const Eigen::Vector2d sum =
+        s.reaction_r + s.reaction_l + loads.hand_r + loads.hand_l + Eigen::Vector2d(0, -M * g);
     EXPECT_LT(sum.norm(), 1e-9);
     // Euler about the origin, with the reactions at the centres of pressure and the weight at the COM.
-    const double moment = cross(s.cop_r, s.reaction_r) + cross(s.cop_l, s.reaction_l) + cross(s.hand_r, loads.hand_r) +
-                          cross(s.hand_l, loads.hand_l) + cross(s.com, Eigen::Vector2d(0, -M * g));
+    const double moment = cross(s.cop_r, s.reaction_r) + cross(s.cop_l, s.reaction_l) +
+                          cross(s.hand_r, loads.hand_r) + cross(s.hand_l, loads.hand_l) +
+                          cross(s.com, Eigen::Vector2d(0, -M * g));
     EXPECT_NEAR(moment, 0.0, 1e-8);
     // The legs share the lumbar load as asked.
     EXPECT_NEAR(s.moment[hip_r], -loads.split * s.moment[lumbar], 1e-10);
@@ -60,9 +62,11 @@ TEST(Worker, WholeBodyEquilibriumLegShareAndFootMoments) {
     // The knee balances what is below it: shank, foot and the ground reaction at the COP.
     const auto& b = model.body();
     const Eigen::Vector2d K = s.distal.col(thigh_r), A = s.ankle_r;
-    const Eigen::Vector2d Cs = K + b.shank.com * (A - K), Cf = A + Eigen::Vector2d(b.foot.com_x, b.foot.com_y);
+    const Eigen::Vector2d Cs = K + b.shank.com * (A - K),
+                          Cf = A + Eigen::Vector2d(b.foot.com_x, b.foot.com_y);
     const double below = cross(Cs - K, Eigen::Vector2d(0, -b.shank.mass * g)) +
-                         cross(Cf - K, Eigen::Vector2d(0, -b.foot.mass * g)) + cross(s.cop_r - K, s.reaction_r);
+                         cross(Cf - K, Eigen::Vector2d(0, -b.foot.mass * g)) +
+                         cross(s.cop_r - K, s.reaction_r);
     EXPECT_NEAR(s.moment[knee_r], -below, 1e-9);
     // The ground supplies the opposite of Kerk's heel and ball moments at those points.
     const Eigen::Vector2d heel = A + Eigen::Vector2d(b.foot.heel_x, b.foot.sole_y);
@@ -86,7 +90,8 @@ TEST(Worker, SymmetricPostureAndLoadsGiveSymmetricSides) {
   EXPECT_NEAR((s.ankle_r - s.ankle_l).norm(), 0.0, 1e-12);
   // The thesis's elbow formula (mirrored frame): m g c L cos θ − F_x L sin θ with F_x towards the body.
   const double L = 0.252619506, th = 0.2;
-  const double elbow = 14.06069426 * 0.39 * L * std::cos(th) + 10.0 * L * std::sin(th) + 50.0 * L * std::cos(th);
+  const double elbow =
+      14.06069426 * 0.39 * L * std::cos(th) + 10.0 * L * std::sin(th) + 50.0 * L * std::cos(th);
   EXPECT_NEAR(s.moment[elbow_r], elbow, 1e-10);
 }
 
@@ -103,7 +108,8 @@ TEST(Worker, BadInputIsAnError) {
             "split is 1.5; it must be in [0, 1]");
   WorkerBody bad = thesis_worker_body();
   bad.foot.heel_x = 0.3;
-  EXPECT_NE(error_of([&] { WorkerModel m(bad); }).find("the heel must be behind the ball"), std::string::npos);
+  EXPECT_NE(error_of([&] { WorkerModel m(bad); }).find("the heel must be behind the ball"),
+            std::string::npos);
 }
 
 TEST(Worker, AnalyticDerivativesMatchFiniteDifferences) {
@@ -154,7 +160,8 @@ TEST(Worker, AnalyticDerivativesMatchFiniteDifferences) {
             WorkerPointJacobian J;
             worker_point_jacobian(model, s, seg, fraction, J);
             auto point = [&](const WorkerStatics& w) {
-              return Eigen::Vector2d(w.proximal.col(seg) + fraction * (w.distal.col(seg) - w.proximal.col(seg)));
+              return Eigen::Vector2d(w.proximal.col(seg) +
+                                     fraction * (w.distal.col(seg) - w.proximal.col(seg)));
             };
             const Eigen::Vector2d fd = (point(sp) - point(sm)) / (2 * h);
             EXPECT_LT((fd - J.col(k)).cwiseAbs().maxCoeff(), 1e-8) << "segment " << seg << " variable " << k;

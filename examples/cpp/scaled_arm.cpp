@@ -8,8 +8,8 @@ int main() {
   using namespace manikin;
   const auto table = body::load_table_csv(std::string(MANIKIN_TABLE_DIR) + "/deleva_male.csv");
   body::ScaleOptions options;
-  options.mass = 80.0;      // kg
-  options.stature = 1.80;   // m
+  options.mass = 80.0;     // kg
+  options.stature = 1.80;  // m
   options.segments = {"upper_arm", "forearm", "hand"};
   const auto arm = kinematics::PlanarTree::chain(body::scale(table, options), Eigen::Vector2d(0.0, 1.45));
 

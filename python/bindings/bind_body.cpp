@@ -7,12 +7,14 @@ namespace manikin::python {
 void bind_body(py::module_& m) {
   using namespace manikin::body;
   py::class_<Segment>(m, "Segment")
-      .def(py::init([](std::string name, double length, double mass, double com, std::optional<double> gyration) {
-             Segment s{std::move(name), length, mass, com, gyration};
-             validate(s);
-             return s;
-           }),
-           py::arg("name"), py::arg("length"), py::arg("mass"), py::arg("com"), py::arg("gyration") = py::none())
+      .def(py::init(
+               [](std::string name, double length, double mass, double com, std::optional<double> gyration) {
+                 Segment s{std::move(name), length, mass, com, gyration};
+                 validate(s);
+                 return s;
+               }),
+           py::arg("name"), py::arg("length"), py::arg("mass"), py::arg("com"),
+           py::arg("gyration") = py::none())
       .def_readonly("name", &Segment::name)
       .def_readonly("length", &Segment::length)
       .def_readonly("mass", &Segment::mass)

@@ -16,13 +16,15 @@ void bind_dynamics(py::module_& m) {
   // frame) and the loads (copied into C++ objects above), and writes only its own outputs.
   m.def(
       "trajectory_inverse_dynamics",
-      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta, Eigen::Ref<const RowMatrixXd> omega,
-         Eigen::Ref<const RowMatrixXd> alpha, double gravity, Eigen::Ref<const RowMatrixXd> base_acceleration,
-         Eigen::Ref<const RowMatrixXd> base_position, const std::vector<TrajectoryLoad>& loads) {
+      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta,
+         Eigen::Ref<const RowMatrixXd> omega, Eigen::Ref<const RowMatrixXd> alpha, double gravity,
+         Eigen::Ref<const RowMatrixXd> base_acceleration, Eigen::Ref<const RowMatrixXd> base_position,
+         const std::vector<TrajectoryLoad>& loads) {
         TrajectoryDynamics out;
         {
           py::gil_scoped_release release;
-          out = trajectory_inverse_dynamics(tree, theta, omega, alpha, gravity, base_acceleration, base_position, loads);
+          out = trajectory_inverse_dynamics(tree, theta, omega, alpha, gravity, base_acceleration,
+                                            base_position, loads);
         }
         py::dict d;
         d["force"] = py::cast(std::move(out.force));
@@ -37,13 +39,14 @@ void bind_dynamics(py::module_& m) {
       "segmentwise_inverse_dynamics",
       [](Eigen::Ref<const RowMatrixXd> joints, Eigen::Ref<const RowMatrixXd> com_acceleration,
          Eigen::Ref<const RowMatrixXd> alpha, Eigen::Ref<const Eigen::VectorXd> mass,
-         Eigen::Ref<const Eigen::VectorXd> com_fraction, Eigen::Ref<const Eigen::VectorXd> inertia, double gravity,
-         const std::vector<TrajectoryLoad>& loads) {
+         Eigen::Ref<const Eigen::VectorXd> com_fraction, Eigen::Ref<const Eigen::VectorXd> inertia,
+         double gravity, const std::vector<TrajectoryLoad>& loads) {
         TrajectoryDynamics out;
         {
-          py::gil_scoped_release release;  // as trajectory_inverse_dynamics: the input buffers and the copied loads
-          out = segmentwise_inverse_dynamics(joints, com_acceleration, alpha, mass, com_fraction, inertia, gravity,
-                                             loads);
+          py::gil_scoped_release
+              release;  // as trajectory_inverse_dynamics: the input buffers and the copied loads
+          out = segmentwise_inverse_dynamics(joints, com_acceleration, alpha, mass, com_fraction, inertia,
+                                             gravity, loads);
         }
         py::dict d;
         d["force"] = py::cast(std::move(out.force));
@@ -51,31 +54,34 @@ void bind_dynamics(py::module_& m) {
         d["com_total"] = py::cast(std::move(out.com_total));
         return d;
       },
-      py::arg("joints"), py::arg("com_acceleration"), py::arg("alpha"), py::arg("mass"), py::arg("com_fraction"),
-      py::arg("inertia"), py::arg("gravity"), py::arg("loads"));
+      py::arg("joints"), py::arg("com_acceleration"), py::arg("alpha"), py::arg("mass"),
+      py::arg("com_fraction"), py::arg("inertia"), py::arg("gravity"), py::arg("loads"));
 
-  m.attr("force_term_names") = py::cast(std::vector<std::string>(force_term_names().begin(), force_term_names().end()));
+  m.attr("force_term_names") =
+      py::cast(std::vector<std::string>(force_term_names().begin(), force_term_names().end()));
   m.def(
       "trajectory_relative_motion",
-      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta, Eigen::Ref<const RowMatrixXd> omega,
-         Eigen::Ref<const RowMatrixXd> alpha, double gravity, Eigen::Ref<const RowMatrixXd> base_acceleration,
-         Eigen::Ref<const RowMatrixXd> base_position, const std::vector<TrajectoryLoad>& loads) {
+      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta,
+         Eigen::Ref<const RowMatrixXd> omega, Eigen::Ref<const RowMatrixXd> alpha, double gravity,
+         Eigen::Ref<const RowMatrixXd> base_acceleration, Eigen::Ref<const RowMatrixXd> base_position,
+         const std::vector<TrajectoryLoad>& loads) {
         TrajectoryForceTerms out;
         {
           py::gil_scoped_release release;  // as trajectory_inverse_dynamics
-          out = trajectory_relative_motion(tree, theta, omega, alpha, gravity, base_acceleration, base_position, loads);
+          out = trajectory_relative_motion(tree, theta, omega, alpha, gravity, base_acceleration,
+                                           base_position, loads);
         }
         py::dict d, terms;
         d["force"] = py::cast(std::move(out.totals.force));
         d["moment"] = py::cast(std::move(out.totals.moment));
         d["com_total"] = py::cast(std::move(out.totals.com_total));
-        for (std::size_t i = 0; i < force_term_count; ++i) terms[force_term_names()[i]] = py::cast(std::move(out.term[i]));
+        for (std::size_t i = 0; i < force_term_count; ++i)
+          terms[force_term_names()[i]] = py::cast(std::move(out.term[i]));
         d["terms"] = terms;
         return d;
       },
       py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
       py::arg("base_acceleration"), py::arg("base_position"), py::arg("loads"));
-
 }
 
 }  // namespace manikin::python

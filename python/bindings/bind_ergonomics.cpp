@@ -1,10 +1,11 @@
 // The ergonomics room: the low back's load of a worker's posture (ergonomics/low_back.hpp), joint strength
-// (strength.hpp), the assessment of a posture (assessment.hpp) and the lifting equation (lifting_equation.hpp).
+// (strength.hpp), the assessment of a posture (assessment.hpp) and the lifting equation
+// (lifting_equation.hpp).
+#include "manikin/core/check.hpp"
 #include "manikin/ergonomics/assessment.hpp"
 #include "manikin/ergonomics/lifting_equation.hpp"
 #include "manikin/ergonomics/low_back.hpp"
 #include "manikin/ergonomics/strength.hpp"
-#include "manikin/core/check.hpp"
 #include "pybind.hpp"
 #include "result_fields.hpp"
 
@@ -20,32 +21,40 @@ void bind_ergonomics(py::module_& m) {
       .def_readwrite("pelvis_mass", &LowBackModel::pelvis_mass)
       .def_readwrite("pelvis_com", &LowBackModel::pelvis_com)
       .def_readwrite("muscle_arm", &LowBackModel::muscle_arm);
-  py::class_<LowBackLoad> low_back(m, "LowBackLoad", "The low back's load in one posture (ergonomics/low_back.hpp).");
+  py::class_<LowBackLoad> low_back(m, "LowBackLoad",
+                                   "The low back's load in one posture (ergonomics/low_back.hpp).");
   bind_result_fields(low_back, [](auto&& visit) { for_each_low_back_load_field(visit); });
   m.def("low_back_load", &low_back_load, py::arg("model"), py::arg("statics"), py::arg("low_back"));
   py::class_<StrengthCurve>(m, "StrengthCurve")
-      .def(py::init([](double c1, double c1_sd, double c2, double c3) { return StrengthCurve{c1, c1_sd, c2, c3}; }),
+      .def(py::init([](double c1, double c1_sd, double c2, double c3) {
+             return StrengthCurve{c1, c1_sd, c2, c3};
+           }),
            py::arg("c1"), py::arg("c1_sd"), py::arg("c2"), py::arg("c3"))
       .def_readonly("c1", &StrengthCurve::c1)
       .def_readonly("c1_sd", &StrengthCurve::c1_sd)
       .def_readonly("c2", &StrengthCurve::c2)
       .def_readonly("c3", &StrengthCurve::c3);
-  m.def("isometric_strength", &isometric_strength, py::arg("curve"), py::arg("angle"), py::arg("weight_height"));
-  m.def("isometric_strength_sd", &isometric_strength_sd, py::arg("curve"), py::arg("angle"), py::arg("weight_height"));
+  m.def("isometric_strength", &isometric_strength, py::arg("curve"), py::arg("angle"),
+        py::arg("weight_height"));
+  m.def("isometric_strength_sd", &isometric_strength_sd, py::arg("curve"), py::arg("angle"),
+        py::arg("weight_height"));
   m.def("percent_capable", &percent_capable, py::arg("mean"), py::arg("sd"), py::arg("moment"));
   // The ergonomic assessment of a posture (ergonomics/assessment.hpp): its fields declared once in
   // for_each_posture_assessment_field (a posture::PostureResult carries them too).
-  py::class_<JointStrength>(m, "JointStrength", "One joint's strength curves and how their angle follows from the posture.")
+  py::class_<JointStrength>(m, "JointStrength",
+                            "One joint's strength curves and how their angle follows from the posture.")
       .def(py::init<>())
       .def_readwrite("joint", &JointStrength::joint)
-      .def_readwrite("positive", &JointStrength::positive, "the curve for a counter-clockwise moment on the distal segment")
+      .def_readwrite("positive", &JointStrength::positive,
+                     "the curve for a counter-clockwise moment on the distal segment")
       .def_readwrite("negative", &JointStrength::negative, "the curve for a clockwise one")
       .def_readwrite("segment", &JointStrength::segment)
       .def_readwrite("reference", &JointStrength::reference, "-1: the floor")
       .def_readwrite("angle_scale", &JointStrength::angle_scale)
       .def_readwrite("angle_offset", &JointStrength::angle_offset, "rad")
       .def_readwrite("heel_raise_scale", &JointStrength::heel_raise_scale);
-  py::class_<PostureAssessmentModel>(m, "PostureAssessmentModel", "What an ergonomic assessment needs besides the posture.")
+  py::class_<PostureAssessmentModel>(m, "PostureAssessmentModel",
+                                     "What an ergonomic assessment needs besides the posture.")
       .def(py::init<>())
       .def_readwrite("low_back", &PostureAssessmentModel::low_back)
       .def_readwrite("strength", &PostureAssessmentModel::strength)
@@ -53,7 +62,8 @@ void bind_ergonomics(py::module_& m) {
       .def_readwrite("design_percent", &PostureAssessmentModel::design_percent, "%")
       .def_readwrite("action_limit", &PostureAssessmentModel::action_limit, "N")
       .def_readwrite("maximum_limit", &PostureAssessmentModel::maximum_limit, "N");
-  py::class_<PostureAssessment> assessment(m, "PostureAssessment", "The ergonomic assessment of one posture.");
+  py::class_<PostureAssessment> assessment(m, "PostureAssessment",
+                                           "The ergonomic assessment of one posture.");
   bind_result_fields(assessment, [](auto&& visit) { for_each_posture_assessment_field(visit); });
   m.def("check_assessment_model", &check_assessment_model, py::arg("model"));
   m.def("assess_posture", &assess_posture, py::arg("model"), py::arg("statics"), py::arg("theta"),
@@ -61,26 +71,34 @@ void bind_ergonomics(py::module_& m) {
   m.def(
       "posture_assessment_table",
       [](const py::sequence& assessments) {
-        return result_table<PostureAssessment>(assessments, {},
-                                               [](auto&& visit) { for_each_posture_assessment_field(visit); });
+        return result_table<PostureAssessment>(
+            assessments, {}, [](auto&& visit) { for_each_posture_assessment_field(visit); });
       },
       py::arg("assessments"));
   // the revised NIOSH lifting equation (ergonomics/lifting_equation.hpp)
-  py::enum_<Coupling>(m, "Coupling").value("good", Coupling::good).value("fair", Coupling::fair).value("poor", Coupling::poor);
+  py::enum_<Coupling>(m, "Coupling")
+      .value("good", Coupling::good)
+      .value("fair", Coupling::fair)
+      .value("poor", Coupling::poor);
   py::enum_<LiftingDuration>(m, "LiftingDuration")
       .value("short", LiftingDuration::short_duration)
       .value("moderate", LiftingDuration::moderate_duration)
       .value("long", LiftingDuration::long_duration);
-  py::enum_<LiftingUnits>(m, "LiftingUnits").value("metric", LiftingUnits::metric).value("us", LiftingUnits::us);
-  py::class_<LiftingTask> lifting_task(m, "LiftingTask", "One lift at one end of a lifting task (SI: kg, m, rad).");
+  py::enum_<LiftingUnits>(m, "LiftingUnits")
+      .value("metric", LiftingUnits::metric)
+      .value("us", LiftingUnits::us);
+  py::class_<LiftingTask> lifting_task(m, "LiftingTask",
+                                       "One lift at one end of a lifting task (SI: kg, m, rad).");
   lifting_task.def(py::init<>());
   bind_option_fields(lifting_task, [](auto&& visit) { for_each_lifting_task_field(visit); });
-  py::class_<LiftingResult> lifting(m, "LiftingResult", "The revised NIOSH lifting equation's multipliers, RWL and LI.");
+  py::class_<LiftingResult> lifting(m, "LiftingResult",
+                                    "The revised NIOSH lifting equation's multipliers, RWL and LI.");
   bind_result_fields(lifting, [](auto&& visit) { for_each_lifting_result_field(visit); });
   lifting.def("__repr__", [](const LiftingResult& r) {
     return "LiftingResult(rwl=" + format_number(r.rwl) + " kg, li=" + format_number(r.li) + ")";
   });
-  py::class_<CompositeLifting> composite(m, "CompositeLifting", "A multi-task job's lifting indices (the manual's §2.4).");
+  py::class_<CompositeLifting> composite(m, "CompositeLifting",
+                                         "A multi-task job's lifting indices (the manual's §2.4).");
   bind_result_fields<false>(composite, [](auto&& visit) { for_each_composite_lifting_field(visit); });
   composite.def(
       "to_dataframe",
@@ -88,7 +106,8 @@ void bind_ergonomics(py::module_& m) {
         // a row per task, in the order given: its RWLs and lifting indices and its rank by STLI (0: the most
         // stressful); the CLI in the frame's attrs
         std::vector<int> rank(c.order.size());
-        for (std::size_t k = 0; k < c.order.size(); ++k) rank[static_cast<std::size_t>(c.order[k])] = static_cast<int>(k);
+        for (std::size_t k = 0; k < c.order.size(); ++k)
+          rank[static_cast<std::size_t>(c.order[k])] = static_cast<int>(k);
         py::dict cols;
         cols["firwl"] = c.firwl;
         cols["strwl"] = c.strwl;
@@ -100,13 +119,13 @@ void bind_ergonomics(py::module_& m) {
         return df;
       },
       "A row per task (firwl, strwl kg; fili, stli; stli_rank: 0 the most stressful); attrs['cli'].");
-  m.def("frequency_multiplier", &frequency_multiplier, py::arg("lifts_per_minute"), py::arg("duration"), py::arg("low"),
-        py::arg("interpolate") = false);
+  m.def("frequency_multiplier", &frequency_multiplier, py::arg("lifts_per_minute"), py::arg("duration"),
+        py::arg("low"), py::arg("interpolate") = false);
   m.def("coupling_multiplier", &coupling_multiplier, py::arg("coupling"), py::arg("low"));
   m.def("lifting_equation", &lifting_equation, py::arg("task"), py::arg("units") = LiftingUnits::metric,
         py::arg("interpolate_frequency") = false);
-  m.def("composite_lifting_index", &composite_lifting_index, py::arg("tasks"), py::arg("units") = LiftingUnits::metric,
-        py::arg("interpolate_frequency") = false);
+  m.def("composite_lifting_index", &composite_lifting_index, py::arg("tasks"),
+        py::arg("units") = LiftingUnits::metric, py::arg("interpolate_frequency") = false);
 }
 
 }  // namespace manikin::python

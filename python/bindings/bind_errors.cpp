@@ -29,7 +29,7 @@ std::string shape_of(const py::array& a) {
 }
 
 py::array_t<double> as_float_array(const py::handle& value, const std::string& what) {
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(value);
+  auto a = py::array_t < double, py::array::c_style | py::array::forcecast > ::ensure(value);
   if (!a) {
     PyErr_Clear();
     throw InvalidArgument(what + " is " + std::string(py::str(py::type::of(value).attr("__name__"))) +
@@ -49,18 +49,21 @@ void check_entries(const double* data, py::ssize_t n, const std::string& what) {
 Eigen::VectorXd callback_vector(const py::handle& value, Eigen::Index expected, const std::string& what) {
   const auto a = as_float_array(value, what);
   if (a.ndim() != 1 || a.shape(0) != expected)
-    throw InvalidArgument(what + " has shape " + shape_of(a) + "; expected (" + std::to_string(expected) + ",)");
+    throw InvalidArgument(what + " has shape " + shape_of(a) + "; expected (" + std::to_string(expected) +
+                          ",)");
   check_entries(a.data(), a.size(), what);
   return Eigen::Map<const Eigen::VectorXd>(a.data(), expected);
 }
 
-Eigen::MatrixXd callback_matrix(const py::handle& value, Eigen::Index rows, Eigen::Index cols, const std::string& what) {
+Eigen::MatrixXd callback_matrix(const py::handle& value, Eigen::Index rows, Eigen::Index cols,
+                                const std::string& what) {
   const auto a = as_float_array(value, what);
   if (a.ndim() != 2 || a.shape(0) != rows || a.shape(1) != cols)
     throw InvalidArgument(what + " has shape " + shape_of(a) + "; expected (" + std::to_string(rows) + ", " +
                           std::to_string(cols) + ")");
   check_entries(a.data(), a.size(), what);
-  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(a.data(), rows, cols);
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(a.data(),
+                                                                                                  rows, cols);
 }
 
 double callback_number(const py::handle& value, const std::string& what) {

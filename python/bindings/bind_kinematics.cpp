@@ -34,7 +34,8 @@ py::dict to_dict(kinematics::TrajectoryKinematics&& k) {
 void bind_kinematics(py::module_& m) {
   using kinematics::PlanarTree;
   py::class_<PlanarTree>(m, "PlanarTree")
-      .def(py::init<std::vector<body::Segment>, std::vector<int>, const Eigen::Vector2d&, std::vector<double>>(),
+      .def(py::init<std::vector<body::Segment>, std::vector<int>, const Eigen::Vector2d&,
+                    std::vector<double>>(),
            py::arg("segments"), py::arg("parents"), py::arg("base"), py::arg("attach"))
       .def_property_readonly("size", &PlanarTree::size)
       .def_property_readonly("is_chain", &PlanarTree::is_chain)
@@ -59,14 +60,15 @@ void bind_kinematics(py::module_& m) {
           else if (level == 1)
             k = kinematics::trajectory_kinematics(tree, theta, omega, base_velocity);
           else
-            k = kinematics::trajectory_kinematics(tree, theta, omega, alpha, base_velocity, base_acceleration);
+            k = kinematics::trajectory_kinematics(tree, theta, omega, alpha, base_velocity,
+                                                  base_acceleration);
         }
         return to_dict(std::move(k));
       },
       py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("base_velocity"),
       py::arg("base_acceleration"), py::arg("level"));
-  m.def("trajectory_point_jacobian", &kinematics::trajectory_point_jacobian, py::arg("tree"), py::arg("theta"),
-        py::arg("segment"), py::arg("fraction"), py::call_guard<py::gil_scoped_release>());
+  m.def("trajectory_point_jacobian", &kinematics::trajectory_point_jacobian, py::arg("tree"),
+        py::arg("theta"), py::arg("segment"), py::arg("fraction"), py::call_guard<py::gil_scoped_release>());
   m.def("trajectory_com_jacobian", &kinematics::trajectory_com_jacobian, py::arg("tree"), py::arg("theta"),
         py::call_guard<py::gil_scoped_release>());
   // markers → a chain's angles and lengths (kinematics/markers.hpp)

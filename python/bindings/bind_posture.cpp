@@ -26,9 +26,10 @@ py::dict state_dict(const PostureState& s) {
   out["dcom"] = Eigen::MatrixXd(d.com);
   out["proximal"] = Eigen::MatrixXd(w.proximal.leftCols(worker_segment_count).transpose());
   out["distal"] = Eigen::MatrixXd(w.distal.leftCols(worker_segment_count).transpose());
-  for (const auto& [name, v] : {std::pair{"hip", &w.hip}, std::pair{"hand_r", &w.hand_r}, std::pair{"hand_l", &w.hand_l},
-                                std::pair{"ankle_r", &w.ankle_r}, std::pair{"ankle_l", &w.ankle_l},
-                                std::pair{"cop", &w.cop}, std::pair{"com", &w.com}})
+  for (const auto& [name, v] :
+       {std::pair{"hip", &w.hip}, std::pair{"hand_r", &w.hand_r}, std::pair{"hand_l", &w.hand_l},
+        std::pair{"ankle_r", &w.ankle_r}, std::pair{"ankle_l", &w.ankle_l}, std::pair{"cop", &w.cop},
+        std::pair{"com", &w.com}})
     out[name] = Eigen::Vector2d(*v);
   out["split"] = w.split;
   return out;
@@ -48,17 +49,20 @@ void bind_posture(py::module_& m) {
       .def_readwrite("load_l", &PostureTask::load_l)
       .def_readwrite("heel_raise", &PostureTask::heel_raise);
   py::class_<JointRange>(m, "JointRange")
-      .def(py::init([](std::string name, int segment, int reference, double offset, double lower, double upper) {
-             return JointRange{std::move(name), segment, reference, offset, lower, upper};
-           }),
-           py::arg("name"), py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("lower"), py::arg("upper"))
+      .def(py::init(
+               [](std::string name, int segment, int reference, double offset, double lower, double upper) {
+                 return JointRange{std::move(name), segment, reference, offset, lower, upper};
+               }),
+           py::arg("name"), py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("lower"),
+           py::arg("upper"))
       .def_readonly("name", &JointRange::name)
       .def_readonly("segment", &JointRange::segment)
       .def_readonly("reference", &JointRange::reference)
       .def_readonly("offset", &JointRange::offset)
       .def_readonly("lower", &JointRange::lower)
       .def_readonly("upper", &JointRange::upper);
-  py::class_<CoupledAngle>(m, "CoupledAngle", "weight · (θ_segment − θ_reference + offset), rad (reference −1: the floor)")
+  py::class_<CoupledAngle>(m, "CoupledAngle",
+                           "weight · (θ_segment − θ_reference + offset), rad (reference −1: the floor)")
       .def(py::init([](int segment, int reference, double offset, double weight) {
              return CoupledAngle{segment, reference, offset, weight};
            }),
@@ -142,7 +146,8 @@ void bind_posture(py::module_& m) {
       .def_readwrite("split", &PostureOptions::split)
       .def_readwrite("optimize_split", &PostureOptions::optimize_split)
       .def_readwrite("gravity", &PostureOptions::gravity)
-      .def_readwrite("assessment", &PostureOptions::assessment, "the ergonomic assessment of the result (None: none)")
+      .def_readwrite("assessment", &PostureOptions::assessment,
+                     "the ergonomic assessment of the result (None: none)")
       .def("add_extra_variable",
            [](PostureOptions& o, std::string name, double lower, double upper, double initial) {
              o.extra_variables.push_back({std::move(name), lower, upper, initial});
@@ -153,14 +158,15 @@ void bind_posture(py::module_& m) {
       // held by a SharedCallable, whose copies touch no Python object.
       .def("add_custom_term",
            [](PostureOptions& o, std::string name, double weight, py::function fn, bool has_gradient) {
-             auto term = [fn = SharedCallable(std::move(fn)), name](const PostureState& s,
-                                                                    Eigen::Ref<Eigen::VectorXd> gradient) -> double {
+             auto term = [fn = SharedCallable(std::move(fn)), name](
+                             const PostureState& s, Eigen::Ref<Eigen::VectorXd> gradient) -> double {
                py::gil_scoped_acquire gil;
                const bool need = gradient.size() > 0;
                py::object r = fn(state_dict(s), need);
                if (!need) return callback_number(r, "PythonTerm '" + name + "' value");
                if (!py::isinstance<py::tuple>(r) || py::len(r) != 2)
-                 throw manikin::InvalidArgument("PythonTerm '" + name + "' must return (value, gradient) when asked for a gradient");
+                 throw manikin::InvalidArgument("PythonTerm '" + name +
+                                                "' must return (value, gradient) when asked for a gradient");
                auto pair = r.cast<py::tuple>();
                gradient = callback_vector(pair[1], gradient.size(), "PythonTerm '" + name + "' gradient");
                return callback_number(pair[0], "PythonTerm '" + name + "' value");
@@ -168,24 +174,26 @@ void bind_posture(py::module_& m) {
              o.criteria.custom.push_back({std::move(name), weight, std::move(term), has_gradient});
            })
       // A Python constraint block: fn(state, need_jacobian) -> values, or (values, jacobian) when asked.
-      .def("add_custom_constraint",
-           [](PostureOptions& o, std::string name, int size, bool equality, py::function fn, bool has_jacobian) {
-             // Held as in add_custom_term (copied and destroyed by worker threads without the GIL).
-             auto block = [fn = SharedCallable(std::move(fn)), name](const PostureState& s, Eigen::Ref<Eigen::VectorXd> values,
-                                                                     Eigen::Ref<Eigen::MatrixXd> jacobian) {
-               py::gil_scoped_acquire gil;
-               const bool need = jacobian.size() > 0;
-               py::object r = fn(state_dict(s), need);
-               if (need && (!py::isinstance<py::tuple>(r) || py::len(r) != 2))
-                 throw manikin::InvalidArgument("PythonConstraint '" + name + "' must return (values, jacobian) when asked for a Jacobian");
-               values = callback_vector(need ? py::object(r.cast<py::tuple>()[0]) : r, values.size(),
-                                        "PythonConstraint '" + name + "' values");
-               if (need)
-                 jacobian = callback_matrix(r.cast<py::tuple>()[1], jacobian.rows(), jacobian.cols(),
-                                            "PythonConstraint '" + name + "' jacobian");
-             };
-             o.custom_constraints.push_back({std::move(name), size, equality, has_jacobian, std::move(block)});
-           });
+      .def("add_custom_constraint", [](PostureOptions& o, std::string name, int size, bool equality,
+                                       py::function fn, bool has_jacobian) {
+        // Held as in add_custom_term (copied and destroyed by worker threads without the GIL).
+        auto block = [fn = SharedCallable(std::move(fn)), name](const PostureState& s,
+                                                                Eigen::Ref<Eigen::VectorXd> values,
+                                                                Eigen::Ref<Eigen::MatrixXd> jacobian) {
+          py::gil_scoped_acquire gil;
+          const bool need = jacobian.size() > 0;
+          py::object r = fn(state_dict(s), need);
+          if (need && (!py::isinstance<py::tuple>(r) || py::len(r) != 2))
+            throw manikin::InvalidArgument("PythonConstraint '" + name +
+                                           "' must return (values, jacobian) when asked for a Jacobian");
+          values = callback_vector(need ? py::object(r.cast<py::tuple>()[0]) : r, values.size(),
+                                   "PythonConstraint '" + name + "' values");
+          if (need)
+            jacobian = callback_matrix(r.cast<py::tuple>()[1], jacobian.rows(), jacobian.cols(),
+                                       "PythonConstraint '" + name + "' jacobian");
+        };
+        o.custom_constraints.push_back({std::move(name), size, equality, has_jacobian, std::move(block)});
+      });
   py::enum_<PostureAlgorithm>(m, "PostureAlgorithm")
       .value("slsqp", PostureAlgorithm::slsqp)
       .value("auglag_lbfgs", PostureAlgorithm::auglag_lbfgs);
@@ -211,9 +219,12 @@ void bind_posture(py::module_& m) {
       .def_readwrite("closure_steps", &SolverOptions::closure_steps);
   // the arrays as read-only views of the evaluation (which they keep alive)
   auto evaluation_view = [](auto member) {
-    return [member](py::object self) { return readonly_view(self.cast<const PostureEvaluation&>().*member, self); };
+    return [member](py::object self) {
+      return readonly_view(self.cast<const PostureEvaluation&>().*member, self);
+    };
   };
-  py::class_<PostureEvaluation>(m, "PostureEvaluation", "What PostureProblem.evaluate computed at one point (a copy).")
+  py::class_<PostureEvaluation>(m, "PostureEvaluation",
+                                "What PostureProblem.evaluate computed at one point (a copy).")
       .def_readonly("objective", &PostureEvaluation::objective)
       .def_property_readonly("gradient", evaluation_view(&PostureEvaluation::gradient))
       .def_property_readonly("inequalities", evaluation_view(&PostureEvaluation::inequalities))
@@ -228,7 +239,8 @@ void bind_posture(py::module_& m) {
       .def_readonly("equality", &ConstraintBlock::equality, "equalities (= 0), else inequalities (<= 0)")
       .def_readonly("first", &ConstraintBlock::first, "its first row among the rows of its kind")
       .def_readonly("rows", &ConstraintBlock::rows)
-      .def_readonly("linear", &ConstraintBlock::linear, "linear in x (rows in rad); the solver may defer them")
+      .def_readonly("linear", &ConstraintBlock::linear,
+                    "linear in x (rows in rad); the solver may defer them")
       .def("__repr__", [](const ConstraintBlock& b) {
         return "ConstraintBlock('" + b.name + "', " + (b.equality ? "equality" : "inequality") + ", rows " +
                std::to_string(b.first) + ".." + std::to_string(b.first + b.rows - 1) + ")";
@@ -253,17 +265,20 @@ void bind_posture(py::module_& m) {
           py::arg("x"));
   // The result: the native struct itself, its fields declared once (for_each_posture_result_field) and
   // bound from that list (arrays as read-only views that keep the result alive).
-  py::class_<PostureResult> result(m, "PostureResult", "The native answer for one task (manikin.posture.PostureResult wraps it).");
+  py::class_<PostureResult> result(
+      m, "PostureResult", "The native answer for one task (manikin.posture.PostureResult wraps it).");
   bind_result_fields(result, [](auto&& visit) { for_each_posture_result_field(visit); });
   m.def(
       "posture_result_table",
       [](const py::sequence& results, const std::vector<std::string>& groups) {
-        return result_table<PostureResult>(results, groups, [](auto&& visit) { for_each_posture_result_field(visit); });
+        return result_table<PostureResult>(results, groups,
+                                           [](auto&& visit) { for_each_posture_result_field(visit); });
       },
       py::arg("results"), py::arg("groups") = std::vector<std::string>{});
   m.def(
       "predict_posture",
-      [](const WorkerModel& model, const PostureTask& task, const PostureOptions& options, const SolverOptions& solver) {
+      [](const WorkerModel& model, const PostureTask& task, const PostureOptions& options,
+         const SolverOptions& solver) {
         // Safe without the GIL: the solve reads only C++ objects owned by the caller's frame; Python terms
         // re-acquire the GIL (SharedCallable), and Ctrl-C is polled with it.
         return without_gil([&] { return predict_posture(model, task, options, solver); });
@@ -275,7 +290,8 @@ void bind_posture(py::module_& m) {
          const SolverOptions& solver, int threads, bool warm_start, int block) {
         // Safe as above; each thread owns its problem and NLopt object, the model is shared read-only, and
         // the options' Python callables are SharedCallables (copied and destroyed without the GIL).
-        return without_gil([&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
+        return without_gil(
+            [&] { return predict_postures(model, tasks, options, solver, threads, warm_start, block); });
       },
       py::arg("model"), py::arg("tasks"), py::arg("options"), py::arg("solver"), py::arg("threads"),
       py::arg("warm_start"), py::arg("block"));

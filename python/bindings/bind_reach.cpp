@@ -9,8 +9,10 @@ namespace manikin::python {
 using namespace manikin::reach;
 
 void bind_reach(py::module_& m) {
-  m.attr("reach_joint_names") = std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
-  m.attr("reach_point_names") = std::vector<std::string>(reach_point_names().begin(), reach_point_names().end());
+  m.attr("reach_joint_names") =
+      std::vector<std::string>(reach_joint_names().begin(), reach_joint_names().end());
+  m.attr("reach_point_names") =
+      std::vector<std::string>(reach_point_names().begin(), reach_point_names().end());
   // The documented bounds (predict_reach.hpp, reach_model.hpp), read by the Python edge's checks.
   py::dict limits;
   limits["steps"] = max_reach_steps;
@@ -79,7 +81,8 @@ void bind_reach(py::module_& m) {
   m.def("trunk_angles", &trunk_angles, py::arg("sternum"));
   // The result: the native struct, its fields declared once (for_each_reach_result_field) and bound from that
   // list (arrays as read-only views that keep the result alive).
-  py::class_<ReachResult> result(m, "ReachResult", "The native answer for one reach (manikin.reach.ReachResult wraps it).");
+  py::class_<ReachResult> result(m, "ReachResult",
+                                 "The native answer for one reach (manikin.reach.ReachResult wraps it).");
   // its table is manikin.reach.ReachResult.to_dataframe (a row per step), not a one-row native one
   bind_result_fields<false>(result, [](auto&& visit) { for_each_reach_result_field(visit); });
   m.def(

@@ -21,9 +21,9 @@ void bind_worker(py::module_& m) {
       .def(py::init([](body::Segment shank, body::Segment thigh, body::Segment torso, body::Segment upper_arm,
                        body::Segment forearm, body::Segment neck_head, Foot foot, double shoulder_attach,
                        double neck_attach) {
-             return WorkerModel(WorkerBody{std::move(shank), std::move(thigh), std::move(torso), std::move(upper_arm),
-                                           std::move(forearm), std::move(neck_head), foot, shoulder_attach,
-                                           neck_attach});
+             return WorkerModel(WorkerBody{std::move(shank), std::move(thigh), std::move(torso),
+                                           std::move(upper_arm), std::move(forearm), std::move(neck_head),
+                                           foot, shoulder_attach, neck_attach});
            }),
            py::arg("shank"), py::arg("thigh"), py::arg("torso"), py::arg("upper_arm"), py::arg("forearm"),
            py::arg("neck_head"), py::arg("foot"), py::arg("shoulder_attach"), py::arg("neck_attach"))
@@ -36,7 +36,8 @@ void bind_worker(py::module_& m) {
   // The statics: the native struct itself, its result fields declared once (for_each_worker_statics_field)
   // and bound from that list (arrays as read-only views that keep it alive; the 2 × n points and forces as n
   // rows of (x, y), the joint points without their unused eleventh column).
-  py::class_<WorkerStatics> statics(m, "WorkerStatics", "The native statics of one posture (manikin.worker.WorkerStatics wraps it).");
+  py::class_<WorkerStatics> statics(
+      m, "WorkerStatics", "The native statics of one posture (manikin.worker.WorkerStatics wraps it).");
   // Unpickled into a statics whose scratch space is sized by any worker model (its sizes depend only on the
   // segments, the same for every worker): a model of unit segments.
   bind_result_fields(
@@ -61,7 +62,8 @@ void bind_worker(py::module_& m) {
   m.def(
       "worker_statics_table",
       [](const py::sequence& statics, const std::vector<std::string>& groups) {
-        return result_table<WorkerStatics>(statics, groups, [](auto&& visit) { for_each_worker_statics_field(visit); });
+        return result_table<WorkerStatics>(statics, groups,
+                                           [](auto&& visit) { for_each_worker_statics_field(visit); });
       },
       py::arg("statics"), py::arg("groups") = std::vector<std::string>{});
 }

@@ -6,8 +6,8 @@
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "manikin's native core (private; use the manikin package)";
-  m.attr("__version__") = manikin::version_string;  // the project version (CMakeLists.txt)
-  m.attr("max_threads") = manikin::max_threads;  // core/parallel.hpp
+  m.attr("__version__") = manikin::version_string;       // the project version (CMakeLists.txt)
+  m.attr("max_threads") = manikin::max_threads;          // core/parallel.hpp
   m.attr("default_gravity") = manikin::default_gravity;  // core/math.hpp, m/s²
   manikin::python::bind_errors(m);
   manikin::python::bind_body(m);

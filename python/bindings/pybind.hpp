@@ -89,7 +89,8 @@ py::array readonly_view(const M& m, py::handle owner, bool transposed = false) {
 /// InvalidArgument (ValueError) naming `what` otherwise.
 Eigen::VectorXd callback_vector(const py::handle& value, Eigen::Index expected, const std::string& what);
 /// Likewise a rows × cols matrix.
-Eigen::MatrixXd callback_matrix(const py::handle& value, Eigen::Index rows, Eigen::Index cols, const std::string& what);
+Eigen::MatrixXd callback_matrix(const py::handle& value, Eigen::Index rows, Eigen::Index cols,
+                                const std::string& what);
 /// A finite float from a callback's return value.
 double callback_number(const py::handle& value, const std::string& what);
 

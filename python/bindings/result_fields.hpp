@@ -20,12 +20,18 @@ namespace manikin::python {
 inline const char* layout_name(FieldLayout layout) {
   using L = FieldLayout;
   switch (layout) {
-    case L::value: return "value";
-    case L::point: return "point";
-    case L::per_joint: return "per_joint";
-    case L::segment_angle: return "segment_angle";
-    case L::per_term: return "per_term";
-    case L::array: return "array";
+    case L::value:
+      return "value";
+    case L::point:
+      return "point";
+    case L::per_joint:
+      return "per_joint";
+    case L::segment_angle:
+      return "segment_angle";
+    case L::per_term:
+      return "per_term";
+    case L::array:
+      return "array";
   }
   return "array";
 }
@@ -33,13 +39,20 @@ inline const char* layout_name(FieldLayout layout) {
 inline const char* layout_name(reach::ReachFieldLayout layout) {
   using L = reach::ReachFieldLayout;
   switch (layout) {
-    case L::value: return "value";
-    case L::vector3: return "vector3";
-    case L::per_dof: return "per_dof";
-    case L::per_point: return "per_point";
-    case L::per_step: return "per_step";
-    case L::step_angle: return "step_angle";
-    case L::per_trunk_equation: return "per_trunk_equation";
+    case L::value:
+      return "value";
+    case L::vector3:
+      return "vector3";
+    case L::per_dof:
+      return "per_dof";
+    case L::per_point:
+      return "per_point";
+    case L::per_step:
+      return "per_step";
+    case L::step_angle:
+      return "step_angle";
+    case L::per_trunk_equation:
+      return "per_trunk_equation";
   }
   return "value";
 }
@@ -50,11 +63,12 @@ template <class R>
 constexpr bool has_term_names<R, std::void_t<decltype(std::declval<R>().term_names)>> = true;
 
 /// The columns of a table with one row per result, laid out by the result's field list (for_each): values by
-/// name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as term_<name>, segment angles as
-/// <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all when
-/// empty). Runs with the GIL (it builds Python objects); the results are not copied.
+/// name, points as <name>_x/_y, per-joint vectors as <joint>_<name>, the terms as term_<name>, segment angles
+/// as <segment>_deg in degrees (the one place where they are converted). Only the fields of `groups` (all
+/// when empty). Runs with the GIL (it builds Python objects); the results are not copied.
 template <class Result, class ForEach>
-py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std::string>& groups, ForEach for_each) {
+py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std::string>& groups,
+                     ForEach for_each) {
   using L = FieldLayout;
   const auto n = static_cast<py::ssize_t>(rs.size());
   py::dict cols;
@@ -87,22 +101,24 @@ py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std
         column(base + "_y", [&](const Result& r) { return entry(r, 1); });
       } else if (layout == L::per_joint) {
         for (Eigen::Index j = 0; j < worker::worker_joint_count; ++j)
-          column(std::string(worker::worker_joint_names()[j]) + "_" + base, [&](const Result& r) { return entry(r, j); });
+          column(std::string(worker::worker_joint_names()[j]) + "_" + base,
+                 [&](const Result& r) { return entry(r, j); });
       } else if (layout == L::segment_angle) {
         for (Eigen::Index k = 0; k < worker::worker_segment_count; ++k)
           column(std::string(worker::worker_segment_names()[k]) + "_deg",
                  [&](const Result& r) { return entry(r, k) / deg; });
       } else if (layout == L::per_term) {
         if constexpr (has_term_names<Result>) {  // only a result with named terms has them
-          std::vector<std::string> names;  // every result's term names, in order of first appearance
+          std::vector<std::string> names;        // every result's term names, in order of first appearance
           for (const auto* r : rs)
             for (const auto& t : r->term_names)
               if (std::find(names.begin(), names.end(), t) == names.end()) names.push_back(t);
           for (const auto& t : names)
             column("term_" + t, [&](const Result& r) {
               const auto at = std::find(r.term_names.begin(), r.term_names.end(), t);
-              return at == r.term_names.end() ? std::numeric_limits<double>::quiet_NaN()
-                                              : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
+              return at == r.term_names.end()
+                         ? std::numeric_limits<double>::quiet_NaN()
+                         : entry(r, static_cast<Eigen::Index>(at - r.term_names.begin()));
             });
         }
       }
@@ -160,7 +176,9 @@ void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) 
           for (const auto& item : state) {
             bool known = false;
             const auto key = py::str(item.first).cast<std::string>();
-            for_each([&](const char* name, auto, auto, const char*, const char*) { known = known || key == name; });
+            for_each([&](const char* name, auto, auto, const char*, const char*) {
+              known = known || key == name;
+            });
             if (!known) unknown += (unknown.empty() ? "'" : ", '") + key + "'";
           }
           throw InvalidArgument("the pickled " + type + " has fields this version does not know (" + unknown +
@@ -183,9 +201,10 @@ void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) 
 
 /// Binds every field of a result class from its one field list (for_each); `make()` gives the empty result
 /// that unpickling fills (default: `Result()`):
-/// - the attributes: arrays as read-only views that keep the result alive (a 2 × n matrix as n rows of (x, y),
-///   one per joint or segment; the statics' 2 × 11 joint points without their unused eleventh column), the rest
-///   read-only; the class's `fields` lists them (name, layout, group, meaning);
+/// - the attributes: arrays as read-only views that keep the result alive (a 2 × n matrix as n rows of (x,
+/// y),
+///   one per joint or segment; the statics' 2 × 11 joint points without their unused eleventh column), the
+///   rest read-only; the class's `fields` lists them (name, layout, group, meaning);
 /// - pickling, copies and equality (bind_value_semantics);
 /// - `to_dataframe()`: one row, the result's tabulated fields laid out by the list (field_table), unless
 ///   `Table` is false (a result that tabulates otherwise defines its own).
@@ -199,9 +218,11 @@ void bind_result_fields(py::class_<Result>& cls, ForEach for_each, Make make) {
           name,
           [member](py::object self) {
             const T& v = self.cast<const Result&>().*member;
-            if constexpr (T::RowsAtCompileTime == 2 && T::ColsAtCompileTime == worker::worker_segment_count + 1)
-              return readonly_view(Eigen::Map<const Eigen::Matrix<double, 2, worker::worker_segment_count>>(v.data()),
-                                   self, true);
+            if constexpr (T::RowsAtCompileTime == 2 &&
+                          T::ColsAtCompileTime == worker::worker_segment_count + 1)
+              return readonly_view(
+                  Eigen::Map<const Eigen::Matrix<double, 2, worker::worker_segment_count>>(v.data()), self,
+                  true);
             else
               return readonly_view(v, self, T::RowsAtCompileTime == 2);
           },
@@ -227,9 +248,9 @@ void bind_result_fields(py::class_<Result>& cls, ForEach for_each) {
   bind_result_fields<Table>(cls, for_each, [] { return Result(); });
 }
 
-/// Binds every field of an options or input struct (default-constructible) from its one field list: read-write
-/// attributes with their docs, `fields`, pickling, copies and equality (bind_value_semantics), and a repr that
-/// shows every field.
+/// Binds every field of an options or input struct (default-constructible) from its one field list:
+/// read-write attributes with their docs, `fields`, pickling, copies and equality (bind_value_semantics), and
+/// a repr that shows every field.
 template <class Options, class ForEach>
 void bind_option_fields(py::class_<Options>& cls, ForEach for_each) {
   py::list fields;

@@ -63,14 +63,15 @@ std::optional<double> parse_number(std::string_view text, const std::string& whe
   if (ec != std::errc() || ptr != text.data() + text.size())
     throw ParseError(where + " is '" + std::string(text) + "', not a number");
   if (!std::isfinite(value))
-    throw ParseError(where + " is '" + std::string(text) + "'; it must be finite (leave the cell empty "
-                             "for 'not given')");
+    throw ParseError(where + " is '" + std::string(text) +
+                     "'; it must be finite (leave the cell empty "
+                     "for 'not given')");
   return value;
 }
 
 const std::vector<std::string>& known_columns() {
-  static const std::vector<std::string> columns = {
-      "segment", "endpoints", "count", "mass_fraction", "com", "gyration", "length_m", "length_to_stature"};
+  static const std::vector<std::string> columns = {"segment", "endpoints", "count",    "mass_fraction",
+                                                   "com",     "gyration",  "length_m", "length_to_stature"};
   return columns;
 }
 

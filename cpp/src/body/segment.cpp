@@ -27,7 +27,8 @@ void validate(const Segment& s) {
   if (s.gyration) {
     check_positive(*s.gyration, prefix + "gyration");
     if (!std::isfinite(s.inertia()))
-      throw InvalidArgument(prefix + "the moment of inertia mass·(gyration·length)² overflows; the values are too large");
+      throw InvalidArgument(
+          prefix + "the moment of inertia mass·(gyration·length)² overflows; the values are too large");
   }
 }
 

@@ -34,8 +34,8 @@ void check_in_range(double value, double lo, double hi, std::string_view name) {
 
 void check_count(long long value, long long lo, long long hi, std::string_view name) {
   if (value < lo || value > hi)
-    throw InvalidArgument(std::string(name) + " is " + std::to_string(value) + "; it must be in [" + std::to_string(lo) +
-                          ", " + std::to_string(hi) + "]");
+    throw InvalidArgument(std::string(name) + " is " + std::to_string(value) + "; it must be in [" +
+                          std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
 }  // namespace manikin

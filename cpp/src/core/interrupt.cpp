@@ -7,7 +7,8 @@ thread_local InterruptScope* current_scope = nullptr;
 
 InterruptScope::InterruptScope(std::function<bool()> poll, double interval)
     : poll_(std::move(poll)),
-      interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(interval))),
+      interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(interval))),
       last_(std::chrono::steady_clock::now()),
       owner_(std::this_thread::get_id()),
       previous_(current_scope) {

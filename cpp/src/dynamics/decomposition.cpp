@@ -6,8 +6,8 @@ namespace manikin::dynamics {
 
 const std::array<const char*, force_term_count>& force_term_names() {
   static const std::array<const char*, force_term_count> names = {
-      "gravity", "own_tangential", "own_normal", "other_tangential", "other_normal", "coriolis", "base",
-      "external", "distal"};
+      "gravity", "own_tangential", "own_normal", "other_tangential", "other_normal", "coriolis",
+      "base",    "external",       "distal"};
   return names;
 }
 
@@ -16,7 +16,8 @@ ForceTerms::ForceTerms(const PlanarTree& model) {
 }
 
 void relative_motion(const PlanarTree& model, InverseDynamicsData& data, ForceTerms& terms,
-                     const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                     const Eigen::Ref<const Eigen::VectorXd>& theta,
+                     const Eigen::Ref<const Eigen::VectorXd>& omega,
                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity,
                      const kinematics::BaseMotion& base, const std::vector<ExternalLoad>& loads) {
   inverse_dynamics(model, data, theta, omega, alpha, gravity, base, loads);
@@ -45,7 +46,8 @@ void relative_motion(const PlanarTree& model, InverseDynamicsData& data, ForceTe
     if (model.parent(i) >= 0) T(ForceTerm::distal).col(model.parent(i)) += data.force.col(i);
 }
 
-TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model,
+                                                const Eigen::Ref<const RowMatrixXd>& theta,
                                                 const Eigen::Ref<const RowMatrixXd>& omega,
                                                 const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
                                                 const Eigen::Ref<const RowMatrixXd>& base_acceleration,

@@ -7,16 +7,20 @@
 namespace manikin::dynamics {
 namespace {
 
-inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 }  // namespace
 
 void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
-                      const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                      const Eigen::Ref<const Eigen::VectorXd>& theta,
+                      const Eigen::Ref<const Eigen::VectorXd>& omega,
                       const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity,
                       const kinematics::BaseMotion& base, const std::vector<ExternalLoad>& loads) {
   check_finite(gravity, "gravity");
-  if (gravity < 0.0) throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
+  if (gravity < 0.0)
+    throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
   for (std::size_t k = 0; k < loads.size(); ++k) {  // messages are built only on error: no allocation here
     const auto& l = loads[k];
     if (l.segment < 0 || l.segment >= model.size())
@@ -41,8 +45,8 @@ void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
     double inertia_alpha = 0.0;
     if (alpha[i] != 0.0) {
       if (!s.gyration)
-        throw InvalidArgument("segment '" + s.name + "' has no radius of gyration, and alpha[" + std::to_string(i) +
-                              "] is " + format_number(alpha[i]) +
+        throw InvalidArgument("segment '" + s.name + "' has no radius of gyration, and alpha[" +
+                              std::to_string(i) + "] is " + format_number(alpha[i]) +
                               ": inverse dynamics needs its moment of inertia (give a gyration)");
       inertia_alpha = s.inertia() * alpha[i];
     }
@@ -59,21 +63,23 @@ void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
   }
 }
 
-void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
-             double gravity, const std::vector<ExternalLoad>& loads) {
+void statics(const PlanarTree& model, InverseDynamicsData& data,
+             const Eigen::Ref<const Eigen::VectorXd>& theta, double gravity,
+             const std::vector<ExternalLoad>& loads) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.size());
   inverse_dynamics(model, data, theta, zero, zero, gravity, {}, loads);
 }
 
 namespace detail {
 
-void check_trajectory_loads(const std::vector<TrajectoryLoad>& loads, Index segments, Index frames, const char* body) {
+void check_trajectory_loads(const std::vector<TrajectoryLoad>& loads, Index segments, Index frames,
+                            const char* body) {
   for (std::size_t k = 0; k < loads.size(); ++k) {
     const auto& l = loads[k];
     const std::string name = "loads[" + std::to_string(k) + "]";
     if (l.segment < 0 || l.segment >= segments)
-      throw InvalidArgument(name + ".segment is " + std::to_string(l.segment) + "; the " + body + " has segments 0.." +
-                            std::to_string(segments - 1));
+      throw InvalidArgument(name + ".segment is " + std::to_string(l.segment) + "; the " + body +
+                            " has segments 0.." + std::to_string(segments - 1));
     check_shape(l.point, frames, 2, name + ".point");
     check_all_finite(l.point, name + ".point");
     check_shape(l.force, frames, 2, name + ".force");
@@ -88,14 +94,25 @@ void check_trajectory_loads(const std::vector<TrajectoryLoad>& loads, Index segm
 }
 
 FrameInputs::FrameInputs(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
-                         const Eigen::Ref<const RowMatrixXd>& omega, const Eigen::Ref<const RowMatrixXd>& alpha,
+                         const Eigen::Ref<const RowMatrixXd>& omega,
+                         const Eigen::Ref<const RowMatrixXd>& alpha,
                          const Eigen::Ref<const RowMatrixXd>& base_acceleration,
-                         const Eigen::Ref<const RowMatrixXd>& base_position, const std::vector<TrajectoryLoad>& loads)
-    : q(model.size()), w(model.size()), a(model.size()), loads(loads.size()), theta_(theta), omega_(omega),
-      alpha_(alpha), base_acceleration_(base_acceleration), base_position_(base_position),
-      model_base_(model.base()), trajectory_loads_(loads) {
+                         const Eigen::Ref<const RowMatrixXd>& base_position,
+                         const std::vector<TrajectoryLoad>& loads)
+    : q(model.size()),
+      w(model.size()),
+      a(model.size()),
+      loads(loads.size()),
+      theta_(theta),
+      omega_(omega),
+      alpha_(alpha),
+      base_acceleration_(base_acceleration),
+      base_position_(base_position),
+      model_base_(model.base()),
+      trajectory_loads_(loads) {
   const Index frames = theta.rows(), n = model.size();
-  for (const auto& [m, name] : {std::pair{&theta, "theta"}, std::pair{&omega, "omega"}, std::pair{&alpha, "alpha"}}) {
+  for (const auto& [m, name] :
+       {std::pair{&theta, "theta"}, std::pair{&omega, "omega"}, std::pair{&alpha, "alpha"}}) {
     check_shape(*m, frames, n, name);
     check_all_finite(*m, name);
   }
@@ -133,7 +150,8 @@ void TrajectoryDynamics::resize(Index frames, Index segments) {
   com_total.resize(frames, 2);
 }
 
-void TrajectoryDynamics::store(Index t, const InverseDynamicsData& data, const Eigen::Vector2d& displacement) {
+void TrajectoryDynamics::store(Index t, const InverseDynamicsData& data,
+                               const Eigen::Vector2d& displacement) {
   force.row(t) = Eigen::Map<const Eigen::RowVectorXd>(data.force.data(), data.force.size());
   moment.row(t) = data.moment.transpose();
   com_total.row(t) = (data.kinematics.com_total + displacement).transpose();
@@ -144,7 +162,8 @@ void TrajectoryDynamics::check_finite() const {
   check_result_finite(moment, "joint moments");
 }
 
-TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model,
+                                               const Eigen::Ref<const RowMatrixXd>& theta,
                                                const Eigen::Ref<const RowMatrixXd>& omega,
                                                const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
                                                const Eigen::Ref<const RowMatrixXd>& base_acceleration,

@@ -12,8 +12,8 @@ TrajectoryDynamics segmentwise_inverse_dynamics(const Eigen::Ref<const RowMatrix
                                                 const Eigen::Ref<const RowMatrixXd>& alpha,
                                                 const Eigen::Ref<const Eigen::VectorXd>& mass,
                                                 const Eigen::Ref<const Eigen::VectorXd>& com_fraction,
-                                                const Eigen::Ref<const Eigen::VectorXd>& inertia, double gravity,
-                                                const std::vector<TrajectoryLoad>& loads) {
+                                                const Eigen::Ref<const Eigen::VectorXd>& inertia,
+                                                double gravity, const std::vector<TrajectoryLoad>& loads) {
   const Index n = mass.size(), frames = joints.rows();
   if (n < 1) throw InvalidArgument("mass is empty; the chain needs at least one segment");
   check_shape(joints, -1, 2 * (n + 1), "joints");
@@ -28,12 +28,16 @@ TrajectoryDynamics segmentwise_inverse_dynamics(const Eigen::Ref<const RowMatrix
   check_all_finite(com_fraction, "com_fraction");
   check_all_finite(inertia, "inertia");
   for (Index i = 0; i < n; ++i) {
-    if (!(mass[i] > 0)) throw InvalidArgument("mass[" + std::to_string(i) + "] is " + format_number(mass[i]) + " kg; it must be > 0");
+    if (!(mass[i] > 0))
+      throw InvalidArgument("mass[" + std::to_string(i) + "] is " + format_number(mass[i]) +
+                            " kg; it must be > 0");
     if (inertia[i] < 0)
-      throw InvalidArgument("inertia[" + std::to_string(i) + "] is " + format_number(inertia[i]) + " kg·m²; it must be >= 0");
+      throw InvalidArgument("inertia[" + std::to_string(i) + "] is " + format_number(inertia[i]) +
+                            " kg·m²; it must be >= 0");
   }
   check_finite(gravity, "gravity");
-  if (gravity < 0.0) throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
+  if (gravity < 0.0)
+    throw InvalidArgument("gravity is " + format_number(gravity) + "; it must be >= 0 (it acts along -y)");
   detail::check_trajectory_loads(loads, n, frames, "chain");
 
   TrajectoryDynamics out;

@@ -7,7 +7,8 @@
 namespace manikin::dynamics {
 
 void statics_moment_derivatives(const PlanarTree& model, const InverseDynamicsData& data, double gravity,
-                                const std::vector<ExternalLoad>& loads, Eigen::Ref<Eigen::MatrixXd> dmoment_dtheta) {
+                                const std::vector<ExternalLoad>& loads,
+                                Eigen::Ref<Eigen::MatrixXd> dmoment_dtheta) {
   const Index n = model.size();
   if (dmoment_dtheta.rows() != n || dmoment_dtheta.cols() != n)
     throw InvalidArgument("dmoment_dtheta is " + std::to_string(dmoment_dtheta.rows()) + " x " +

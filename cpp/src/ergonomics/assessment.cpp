@@ -11,10 +11,12 @@ namespace manikin::ergonomics {
 
 void check_assessment_model(const PostureAssessmentModel& m) {
   check_finite(m.weight_height, "weight_height");
-  if (!(m.weight_height > 0)) throw InvalidArgument("weight_height is " + format_number(m.weight_height) + " N·m; it must be > 0");
+  if (!(m.weight_height > 0))
+    throw InvalidArgument("weight_height is " + format_number(m.weight_height) + " N·m; it must be > 0");
   check_finite(m.design_percent, "design_percent");
   if (!(m.design_percent > 0 && m.design_percent < 100))
-    throw InvalidArgument("design_percent is " + format_number(m.design_percent) + "; it must lie in (0, 100)");
+    throw InvalidArgument("design_percent is " + format_number(m.design_percent) +
+                          "; it must lie in (0, 100)");
   check_finite(m.action_limit, "action_limit");
   check_finite(m.maximum_limit, "maximum_limit");
   if (!(m.action_limit > 0 && m.action_limit <= m.maximum_limit))
@@ -30,13 +32,15 @@ void check_assessment_model(const PostureAssessmentModel& m) {
     seen[j.joint] = true;
     if (j.segment < 0 || j.segment >= worker::worker_segment_count || j.reference < -1 ||
         j.reference >= worker::worker_segment_count)
-      throw InvalidArgument("the strength of " + name + " names segment " + std::to_string(j.segment) + " and reference " +
-                            std::to_string(j.reference) + "; expected a segment 0.." +
-                            std::to_string(worker::worker_segment_count - 1) + " and a reference -1 (the floor) or a segment");
+      throw InvalidArgument("the strength of " + name + " names segment " + std::to_string(j.segment) +
+                            " and reference " + std::to_string(j.reference) + "; expected a segment 0.." +
+                            std::to_string(worker::worker_segment_count - 1) +
+                            " and a reference -1 (the floor) or a segment");
     check_finite(j.angle_scale, name + " angle_scale");
     check_finite(j.angle_offset, name + " angle_offset");
     check_finite(j.heel_raise_scale, name + " heel_raise_scale");
-    for (const StrengthCurve* c : {&j.positive, &j.negative}) isometric_strength(*c, 0.0, m.weight_height);  // checks the curve
+    for (const StrengthCurve* c : {&j.positive, &j.negative})
+      isometric_strength(*c, 0.0, m.weight_height);  // checks the curve
   }
 }
 
@@ -72,18 +76,19 @@ PostureAssessment assess_posture(const worker::WorkerModel& worker, const worker
   const bool above_mpl = a.l5s1_compression > m.maximum_limit;
   const bool above_al = a.l5s1_compression > m.action_limit;
   const bool weak = a.population_percent_capable < m.design_percent;
-  const bool niosh = m.action_limit == niosh_action_limit && m.maximum_limit == niosh_maximum_permissible_limit;
+  const bool niosh =
+      m.action_limit == niosh_action_limit && m.maximum_limit == niosh_maximum_permissible_limit;
   const char* who = niosh ? "NIOSH " : "";
   if (above_mpl)
     std::snprintf(buf, sizeof buf, "L5/S1 compression %.0f N above the %smaximum permissible limit (%.0f N)",
                   a.l5s1_compression, who, m.maximum_limit);
   else
-    std::snprintf(buf, sizeof buf, "L5/S1 compression %.0f N %s the %saction limit (%.0f N)", a.l5s1_compression,
-                  above_al ? "above" : "within", who, m.action_limit);
+    std::snprintf(buf, sizeof buf, "L5/S1 compression %.0f N %s the %saction limit (%.0f N)",
+                  a.l5s1_compression, above_al ? "above" : "within", who, m.action_limit);
   add(buf);
   if (!m.strength.empty()) {
-    std::snprintf(buf, sizeof buf, "%.1f %% strong enough at the %s (design %g %%)", a.population_percent_capable,
-                  a.limiting_joint.c_str(), m.design_percent);
+    std::snprintf(buf, sizeof buf, "%.1f %% strong enough at the %s (design %g %%)",
+                  a.population_percent_capable, a.limiting_joint.c_str(), m.design_percent);
     add(buf);
   }
   a.verdict = (above_mpl || weak) ? "unacceptable" : above_al ? "caution" : "acceptable";

@@ -16,12 +16,23 @@ namespace {
 // V ≥ 75 cm), ≤ 2 h (...), ≤ 8 h (...). Provenance: docs/ergonomics.md.
 constexpr std::array<double, 17> fm_frequencies{0.2, 0.5, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
 constexpr std::array<std::array<double, 6>, 17> fm_table{{
-    {1.00, 1.00, 0.95, 0.95, 0.85, 0.85}, {0.97, 0.97, 0.92, 0.92, 0.81, 0.81}, {0.94, 0.94, 0.88, 0.88, 0.75, 0.75},
-    {0.91, 0.91, 0.84, 0.84, 0.65, 0.65}, {0.88, 0.88, 0.79, 0.79, 0.55, 0.55}, {0.84, 0.84, 0.72, 0.72, 0.45, 0.45},
-    {0.80, 0.80, 0.60, 0.60, 0.35, 0.35}, {0.75, 0.75, 0.50, 0.50, 0.27, 0.27}, {0.70, 0.70, 0.42, 0.42, 0.22, 0.22},
-    {0.60, 0.60, 0.35, 0.35, 0.18, 0.18}, {0.52, 0.52, 0.30, 0.30, 0.00, 0.15}, {0.45, 0.45, 0.26, 0.26, 0.00, 0.13},
-    {0.41, 0.41, 0.00, 0.23, 0.00, 0.00}, {0.37, 0.37, 0.00, 0.21, 0.00, 0.00}, {0.00, 0.34, 0.00, 0.00, 0.00, 0.00},
-    {0.00, 0.31, 0.00, 0.00, 0.00, 0.00}, {0.00, 0.28, 0.00, 0.00, 0.00, 0.00},
+    {1.00, 1.00, 0.95, 0.95, 0.85, 0.85},
+    {0.97, 0.97, 0.92, 0.92, 0.81, 0.81},
+    {0.94, 0.94, 0.88, 0.88, 0.75, 0.75},
+    {0.91, 0.91, 0.84, 0.84, 0.65, 0.65},
+    {0.88, 0.88, 0.79, 0.79, 0.55, 0.55},
+    {0.84, 0.84, 0.72, 0.72, 0.45, 0.45},
+    {0.80, 0.80, 0.60, 0.60, 0.35, 0.35},
+    {0.75, 0.75, 0.50, 0.50, 0.27, 0.27},
+    {0.70, 0.70, 0.42, 0.42, 0.22, 0.22},
+    {0.60, 0.60, 0.35, 0.35, 0.18, 0.18},
+    {0.52, 0.52, 0.30, 0.30, 0.00, 0.15},
+    {0.45, 0.45, 0.26, 0.26, 0.00, 0.13},
+    {0.41, 0.41, 0.00, 0.23, 0.00, 0.00},
+    {0.37, 0.37, 0.00, 0.21, 0.00, 0.00},
+    {0.00, 0.34, 0.00, 0.00, 0.00, 0.00},
+    {0.00, 0.31, 0.00, 0.00, 0.00, 0.00},
+    {0.00, 0.28, 0.00, 0.00, 0.00, 0.00},
 }};
 
 constexpr double inch = 0.0254;       // m
@@ -41,9 +52,10 @@ int column(LiftingDuration d, bool low) {
 }
 
 void check_task(const LiftingTask& t) {
-  for (auto [v, name] : {std::pair{t.load, "load"}, std::pair{t.horizontal, "horizontal"}, std::pair{t.vertical, "vertical"},
-                         std::pair{t.travel, "travel"}, std::pair{t.asymmetry, "asymmetry"},
-                         std::pair{t.lifts_per_minute, "lifts_per_minute"}}) {
+  for (auto [v, name] :
+       {std::pair{t.load, "load"}, std::pair{t.horizontal, "horizontal"}, std::pair{t.vertical, "vertical"},
+        std::pair{t.travel, "travel"}, std::pair{t.asymmetry, "asymmetry"},
+        std::pair{t.lifts_per_minute, "lifts_per_minute"}}) {
     check_finite(v, name);
     if (v < 0) throw InvalidArgument(std::string(name) + " is " + format_number(v) + "; it must be >= 0");
   }
@@ -66,9 +78,12 @@ double frequency_multiplier(double f, LiftingDuration duration, bool low, bool i
 
 double coupling_multiplier(Coupling coupling, bool low) {
   switch (coupling) {
-    case Coupling::good: return 1.00;
-    case Coupling::fair: return low ? 0.95 : 1.00;
-    case Coupling::poor: return 0.90;
+    case Coupling::good:
+      return 1.00;
+    case Coupling::fair:
+      return low ? 0.95 : 1.00;
+    case Coupling::poor:
+      return 0.90;
   }
   return 0.90;
 }
@@ -95,7 +110,8 @@ LiftingResult lifting_equation(const LiftingTask& t, LiftingUnits units, bool in
   if (A > 135.0) note("A " + format_number(A) + " deg > 135");
   const bool low = hands_low(t.vertical, units);
   r.fm = frequency_multiplier(t.lifts_per_minute, t.duration, low, interpolate);
-  if (r.fm == 0.0) note("F " + format_number(t.lifts_per_minute) + " lifts/min beyond Table 5 for this duration and height");
+  if (r.fm == 0.0)
+    note("F " + format_number(t.lifts_per_minute) + " lifts/min beyond Table 5 for this duration and height");
   r.cm = coupling_multiplier(t.coupling, low);
   const double lc = us ? 51.0 * pound : 23.0;  // kg
   r.firwl = lc * r.hm * r.vm * r.dm * r.am * r.cm;
@@ -105,11 +121,13 @@ LiftingResult lifting_equation(const LiftingTask& t, LiftingUnits units, bool in
   return r;
 }
 
-CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks, LiftingUnits units, bool interpolate) {
+CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks, LiftingUnits units,
+                                         bool interpolate) {
   if (tasks.empty()) throw InvalidArgument("tasks is empty; a job has at least one lifting task");
   for (const auto& t : tasks)
     if (t.duration != tasks.front().duration)
-      throw InvalidArgument("the tasks have different durations; the tasks of one job share the job's duration");
+      throw InvalidArgument(
+          "the tasks have different durations; the tasks of one job share the job's duration");
   const std::size_t n = tasks.size();
   CompositeLifting out;
   std::vector<bool> low(n);
@@ -124,7 +142,8 @@ CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks, 
   }
   out.order.resize(n);
   std::iota(out.order.begin(), out.order.end(), 0);
-  std::stable_sort(out.order.begin(), out.order.end(), [&](int a, int b) { return out.stli[a] > out.stli[b]; });
+  std::stable_sort(out.order.begin(), out.order.end(),
+                   [&](int a, int b) { return out.stli[a] > out.stli[b]; });
   const int first = out.order.front();
   out.cli = out.stli[first];
   double f = tasks[first].lifts_per_minute;

@@ -17,7 +17,8 @@ double shape(const StrengthCurve& c, double angle, double weight_height) {
   check_positive(c.c2, "c2");
   if (c.c1 < 0) throw InvalidArgument("c1 is " + format_number(c.c1) + "; a strength must be >= 0");
   if (c.c1_sd < 0) throw InvalidArgument("c1_sd is " + format_number(c.c1_sd) + "; it must be >= 0");
-  if (weight_height < 0) throw InvalidArgument("weight_height is " + format_number(weight_height) + " N·m; it must be >= 0");
+  if (weight_height < 0)
+    throw InvalidArgument("weight_height is " + format_number(weight_height) + " N·m; it must be >= 0");
   const double phase = c.c2 * (angle - c.c3);
   return std::abs(phase) <= pi / 2 ? weight_height * std::cos(phase) : 0.0;
 }

@@ -62,8 +62,9 @@ void forward_kinematics(const PlanarTree& model, PlanarTreeData& data,
     forward_kinematics(model, data, theta);
     model.check_segment_vector(omega, "omega");
     model.check_segment_vector(alpha, "alpha");
-    for (Eigen::Matrix2Xd* m : {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity,
-                                &data.proximal_acceleration, &data.distal_acceleration, &data.com_acceleration})
+    for (Eigen::Matrix2Xd* m :
+         {&data.proximal_velocity, &data.distal_velocity, &data.com_velocity, &data.proximal_acceleration,
+          &data.distal_acceleration, &data.com_acceleration})
       m->setZero();
     data.com_total_velocity.setZero();
     data.com_total_acceleration.setZero();

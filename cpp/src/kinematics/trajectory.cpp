@@ -28,7 +28,8 @@ void put_row(RowMatrixXd& out, Index t, const Matrix& m) {
 }
 
 TrajectoryKinematics compute(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
-                             const Eigen::Ref<const RowMatrixXd>* omega, const Eigen::Ref<const RowMatrixXd>* alpha,
+                             const Eigen::Ref<const RowMatrixXd>* omega,
+                             const Eigen::Ref<const RowMatrixXd>* alpha,
                              const Eigen::Ref<const RowMatrixXd>* base_velocity,
                              const Eigen::Ref<const RowMatrixXd>* base_acceleration, Level level) {
   const Index frames = theta.rows(), n = model.size();
@@ -47,7 +48,8 @@ TrajectoryKinematics compute(const PlanarTree& model, const Eigen::Ref<const Row
   out.com.resize(frames, 2 * n);
   out.com_total.resize(frames, 2);
   if (level != Level::position) {
-    for (RowMatrixXd* m : {&out.proximal_velocity, &out.distal_velocity, &out.com_velocity}) m->resize(frames, 2 * n);
+    for (RowMatrixXd* m : {&out.proximal_velocity, &out.distal_velocity, &out.com_velocity})
+      m->resize(frames, 2 * n);
     out.com_total_velocity.resize(frames, 2);
   }
   if (level == Level::acceleration) {
@@ -121,17 +123,20 @@ RowMatrixXd jacobians(const PlanarTree& model, const Eigen::Ref<const RowMatrixX
 
 }  // namespace
 
-TrajectoryKinematics trajectory_kinematics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta) {
+TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
+                                           const Eigen::Ref<const RowMatrixXd>& theta) {
   return compute(model, theta, nullptr, nullptr, nullptr, nullptr, Level::position);
 }
 
-TrajectoryKinematics trajectory_kinematics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
+                                           const Eigen::Ref<const RowMatrixXd>& theta,
                                            const Eigen::Ref<const RowMatrixXd>& omega,
                                            const Eigen::Ref<const RowMatrixXd>& base_velocity) {
   return compute(model, theta, &omega, nullptr, &base_velocity, nullptr, Level::velocity);
 }
 
-TrajectoryKinematics trajectory_kinematics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
+                                           const Eigen::Ref<const RowMatrixXd>& theta,
                                            const Eigen::Ref<const RowMatrixXd>& omega,
                                            const Eigen::Ref<const RowMatrixXd>& alpha,
                                            const Eigen::Ref<const RowMatrixXd>& base_velocity,

@@ -1,4 +1,5 @@
-// The answer's figures, the answers that need no solve, why a task is infeasible, the solver options' checks (solve_detail.hpp).
+// The answer's figures, the answers that need no solve, why a task is infeasible, the solver options' checks
+// (solve_detail.hpp).
 #include "solve_detail.hpp"
 
 #include <algorithm>
@@ -18,7 +19,8 @@ constexpr double active_tolerance = 1e-4;      // m: an inequality this close to
 /// `tol`, the physical causes first (PostureProblem::explain_violations), or the bounds.
 std::string describe(const PostureProblem& p, double tol) {
   std::string out = p.explain_violations(tol);
-  return out.empty() ? "no feasible posture found (the bounds are violated by " + format_number(p.max_violation()) + ")"
+  return out.empty() ? "no feasible posture found (the bounds are violated by " +
+                           format_number(p.max_violation()) + ")"
                      : out;
 }
 
@@ -53,8 +55,8 @@ void fill(PostureResult& r, const PostureProblem& p) {
 
 void assess(PostureResult& r, const PostureProblem& p) {
   if (!p.options().assessment) return;
-  static_cast<ergonomics::PostureAssessment&>(r) =
-      ergonomics::assess_posture(p.model(), p.statics(), r.theta, p.task().heel_raise, *p.options().assessment);
+  static_cast<ergonomics::PostureAssessment&>(r) = ergonomics::assess_posture(
+      p.model(), p.statics(), r.theta, p.task().heel_raise, *p.options().assessment);
   if (!r.success) {
     r.verdict = "infeasible";
     r.verdict_reason = "no feasible posture (" + r.reason + "); the figures are the returned posture's";
@@ -68,12 +70,14 @@ bool precheck(const PostureProblem& p, PostureResult& r) {
   const auto& o = p.options();
   char buf[256];
   const double arm = b.upper_arm.length + b.forearm.length;
-  const double top = p.ankle_height() + b.shank.length + b.thigh.length + b.shoulder_attach * b.torso.length + arm;
+  const double top =
+      p.ankle_height() + b.shank.length + b.thigh.length + b.shoulder_attach * b.torso.length + arm;
   if (o.constraints.hands) {
     const double highest = std::max(t.hand_height, t.hand_height + t.left_hand_offset.y());
     if (highest > top) {
-      std::snprintf(buf, sizeof buf, "out of reach: a hand at %.3f m is above the highest the body reaches (%.3f m)",
-                    highest, top);
+      std::snprintf(buf, sizeof buf,
+                    "out of reach: a hand at %.3f m is above the highest the body reaches (%.3f m)", highest,
+                    top);
       r.reason = buf;
       return true;
     }
@@ -86,7 +90,8 @@ bool precheck(const PostureProblem& p, PostureResult& r) {
   }
   const double W = p.model().total_mass() * o.gravity - t.load_r.y() - t.load_l.y();
   if (o.constraints.stability && !(W > 0)) {
-    std::snprintf(buf, sizeof buf, "the hand loads (%.1f N upward in all) lift the worker off the floor (weight %.1f N)",
+    std::snprintf(buf, sizeof buf,
+                  "the hand loads (%.1f N upward in all) lift the worker off the floor (weight %.1f N)",
                   t.load_r.y() + t.load_l.y(), p.model().total_mass() * o.gravity);
     r.reason = buf;
     return true;
@@ -108,19 +113,22 @@ void check_solver(const SolverOptions& so, const PostureProblem& p) {
   check_positive(so.same_optimum, "same_optimum");
   check_positive(so.best_tolerance, "best_tolerance");
   if (so.min_starts < 1 || so.min_starts > so.starts)
-    throw InvalidArgument("min_starts is " + std::to_string(so.min_starts) + "; it must be in [1, starts = " +
-                          std::to_string(so.starts) + "]");
+    throw InvalidArgument("min_starts is " + std::to_string(so.min_starts) +
+                          "; it must be in [1, starts = " + std::to_string(so.starts) + "]");
   if (so.stop_at_best < 0 || so.stop_at_best > so.starts)
-    throw InvalidArgument("stop_at_best is " + std::to_string(so.stop_at_best) + "; it must be in [0, starts = " +
-                          std::to_string(so.starts) + "]");
+    throw InvalidArgument("stop_at_best is " + std::to_string(so.stop_at_best) +
+                          "; it must be in [0, starts = " + std::to_string(so.starts) + "]");
   check_finite(so.objective_scale, "objective_scale");
-  if (so.objective_scale < 0) throw InvalidArgument("objective_scale is " + format_number(so.objective_scale) + "; it must be >= 0 (0: automatic)");
+  if (so.objective_scale < 0)
+    throw InvalidArgument("objective_scale is " + format_number(so.objective_scale) +
+                          "; it must be >= 0 (0: automatic)");
   if (so.initial.size() != 0) {
     if (so.initial.size() != p.size())
-      throw InvalidArgument("initial has " + std::to_string(so.initial.size()) + " entries; the problem has " +
-                            std::to_string(p.size()) + " variables");
+      throw InvalidArgument("initial has " + std::to_string(so.initial.size()) +
+                            " entries; the problem has " + std::to_string(p.size()) + " variables");
     for (Index i = 0; i < so.initial.size(); ++i)
-      if (!std::isfinite(so.initial[i])) throw InvalidArgument("initial[" + std::to_string(i) + "] is " + format_number(so.initial[i]));
+      if (!std::isfinite(so.initial[i]))
+        throw InvalidArgument("initial[" + std::to_string(i) + "] is " + format_number(so.initial[i]));
   }
 }
 

@@ -11,8 +11,6 @@
 namespace manikin::posture {
 namespace {
 
-
-
 void check_vector(const Eigen::Vector2d& v, const char* name) {
   // The message is built only on error: a problem is built for every task of a batch.
   if (!std::isfinite(v.x())) check_finite(v.x(), std::string(name) + "[0]");
@@ -23,9 +21,12 @@ void check_vector(const Eigen::Vector2d& v, const char* name) {
 
 std::vector<JointRange> thesis_joint_ranges() {
   return {
-      {"ankle_r", shank_r, -1, pi, 29 * deg, 153 * deg},      {"ankle_l", shank_l, -1, pi, 29 * deg, 153 * deg},
-      {"knee_r", thigh_r, shank_r, 0.0, 0.0, 174 * deg},      {"knee_l", thigh_l, shank_l, 0.0, 0.0, 174 * deg},
-      {"hip_r", torso, thigh_r, -pi, -180 * deg, 50 * deg},   {"hip_l", torso, thigh_l, -pi, -180 * deg, 50 * deg},
+      {"ankle_r", shank_r, -1, pi, 29 * deg, 153 * deg},
+      {"ankle_l", shank_l, -1, pi, 29 * deg, 153 * deg},
+      {"knee_r", thigh_r, shank_r, 0.0, 0.0, 174 * deg},
+      {"knee_l", thigh_l, shank_l, 0.0, 0.0, 174 * deg},
+      {"hip_r", torso, thigh_r, -pi, -180 * deg, 50 * deg},
+      {"hip_l", torso, thigh_l, -pi, -180 * deg, 50 * deg},
       {"shoulder_r", upper_arm_r, torso, 0.0, -240 * deg, 10 * deg},
       {"shoulder_l", upper_arm_l, torso, 0.0, -240 * deg, 10 * deg},
       {"elbow_r", forearm_r, upper_arm_r, 0.0, 0.0, 180 * deg},
@@ -38,16 +39,16 @@ void thesis_segment_bounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::
   if (lower.size() != worker_segment_count || upper.size() != worker_segment_count)
     throw InvalidArgument("thesis_segment_bounds needs two vectors of 10 entries");
   // Thesis angle Q → engine angle: shanks and thighs Q − π (they point the other way), the rest Q.
-  lower << (29 - 180) * deg, (29 - 180) * deg, (29 - 180) * deg, (29 - 180) * deg, 10 * deg, -120 * deg, -120 * deg,
-      -90 * deg, -90 * deg, 20 * deg;
-  upper << (153 - 180) * deg, (153 - 180) * deg, (270 - 180) * deg, (270 - 180) * deg, 135 * deg, 100 * deg, 100 * deg,
-      90 * deg, 90 * deg, 120 * deg;
+  lower << (29 - 180) * deg, (29 - 180) * deg, (29 - 180) * deg, (29 - 180) * deg, 10 * deg, -120 * deg,
+      -120 * deg, -90 * deg, -90 * deg, 20 * deg;
+  upper << (153 - 180) * deg, (153 - 180) * deg, (270 - 180) * deg, (270 - 180) * deg, 135 * deg, 100 * deg,
+      100 * deg, 90 * deg, 90 * deg, 120 * deg;
 }
 
 Eigen::VectorXd thesis_initial_posture() {
   Eigen::VectorXd q(worker_segment_count);
-  q << (75 - 180) * deg, (75 - 180) * deg, (170 - 180) * deg, (170 - 180) * deg, 45 * deg, -90 * deg, -90 * deg,
-      -25 * deg, -25 * deg, 45 * deg;
+  q << (75 - 180) * deg, (75 - 180) * deg, (170 - 180) * deg, (170 - 180) * deg, 45 * deg, -90 * deg,
+      -90 * deg, -25 * deg, -25 * deg, 45 * deg;
   return q;
 }
 
@@ -111,8 +112,8 @@ double strength(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
   for (const auto& c : cr.strength_curves) {
     const int j = c.joint;
     curve[j] = &c;
-    const double angle = c.angle_scale * (f.x[c.segment] - (c.reference >= 0 ? f.x[c.reference] : 0.0)) + c.angle_offset +
-                         c.heel_raise_scale * p.task().heel_raise;
+    const double angle = c.angle_scale * (f.x[c.segment] - (c.reference >= 0 ? f.x[c.reference] : 0.0)) +
+                         c.angle_offset + c.heel_raise_scale * p.task().heel_raise;
     for (int side = 0; side < 2; ++side) {
       const ergonomics::StrengthCurve& k = side == 0 ? c.positive : c.negative;
       const double phase = k.c2 * (angle - k.c3);
@@ -128,7 +129,8 @@ double strength(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
     const double M = f.s.moment[j], r = std::sqrt(M * M + delta * delta);
     used[j] = sp[j] > 0 || sn[j] > 0;
     ratio[j] = (sp[j] > 0 ? 0.5 * (r + M) / sp[j] : 0.0) + (sn[j] > 0 ? 0.5 * (r - M) / sn[j] : 0.0);
-    dratio[j] = (sp[j] > 0 ? 0.5 * (M / r + 1.0) / sp[j] : 0.0) + (sn[j] > 0 ? 0.5 * (M / r - 1.0) / sn[j] : 0.0);
+    dratio[j] =
+        (sp[j] > 0 ? 0.5 * (M / r + 1.0) / sp[j] : 0.0) + (sn[j] > 0 ? 0.5 * (M / r - 1.0) / sn[j] : 0.0);
     if (used[j]) top = std::max(top, ratio[j]);
   }
   double z = 0.0;
@@ -140,7 +142,8 @@ double strength(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
     g += share * dratio[j] * f.d.moment.row(j);
     if (const auto* c = curve[j]) {  // the strengths move with the joint's angle
       const double M = f.s.moment[j], r = std::sqrt(M * M + delta * delta);
-      const double dangle = -(0.5 * (r + M) / (sp[j] * sp[j])) * dsp[j] - (0.5 * (r - M) / (sn[j] * sn[j])) * dsn[j];
+      const double dangle =
+          -(0.5 * (r + M) / (sp[j] * sp[j])) * dsp[j] - (0.5 * (r - M) / (sn[j] * sn[j])) * dsn[j];
       g[c->segment] += share * dangle * c->angle_scale;
       if (c->reference >= 0) g[c->reference] -= share * dangle * c->angle_scale;
     }
@@ -151,12 +154,14 @@ double strength(const PostureProblem& p, const Frame& f, WorkerRowJacobian& g) {
 // Constraint families: the rows' values and their Jacobian (the angles' columns; the rows do not depend
 // on the split).
 
-void feet_on_floor(const PostureProblem&, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void feet_on_floor(const PostureProblem&, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+                   Eigen::Ref<Eigen::MatrixXd> J) {
   v[0] = f.s.ankle_l.y() - f.s.ankle_r.y();
   J.row(0).head(worker_segment_count) = f.ankle_l.row(1);
 }
 
-void hands(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void hands(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+           Eigen::Ref<Eigen::MatrixXd> J) {
   const auto& t = p.task();
   v[0] = f.s.hand_r.y() - t.hand_height;
   J.row(0).head(worker_segment_count) = f.hand_r.row(1);
@@ -171,7 +176,8 @@ void hands(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> 
   }
 }
 
-void ranges_of_motion(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void ranges_of_motion(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+                      Eigen::Ref<Eigen::MatrixXd> J) {
   Index i = 0;
   for (const auto& r : p.options().constraints.ranges) {
     const double phi = f.x[r.segment] - (r.reference >= 0 ? f.x[r.reference] : 0.0) + r.offset;
@@ -186,7 +192,8 @@ void ranges_of_motion(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen:
   }
 }
 
-void joint_couplings(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void joint_couplings(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+                     Eigen::Ref<Eigen::MatrixXd> J) {
   Index i = 0;
   for (const auto& c : p.options().constraints.couplings) {
     double value = -c.upper;
@@ -199,7 +206,8 @@ void joint_couplings(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::
   }
 }
 
-void stability(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void stability(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+               Eigen::Ref<Eigen::MatrixXd> J) {
   // Centre of pressure of all the loads on the body but the ground's: p = −M0 / W, M0 their moment about
   // the origin, W the weight they press on the floor (constant).
   const auto& t = p.task();
@@ -217,7 +225,8 @@ void stability(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::Vector
   const double eps = k.stability_smoothing;
   const double hr = s.ankle_r.x() + foot.heel_x, hl = s.ankle_l.x() + foot.heel_x;
   const double br = s.ankle_r.x() + foot.ball_x, bl = s.ankle_l.x() + foot.ball_x;
-  const double rh = std::sqrt((hr - hl) * (hr - hl) + eps * eps), rb = std::sqrt((br - bl) * (br - bl) + eps * eps);
+  const double rh = std::sqrt((hr - hl) * (hr - hl) + eps * eps),
+               rb = std::sqrt((br - bl) * (br - bl) + eps * eps);
   const double rear = 0.5 * (hr + hl - rh) + 0.5 * eps, front = 0.5 * (br + bl + rb) - 0.5 * eps;
   const double drear_dhl = 0.5 * (1.0 + (hr - hl) / rh), dfront_dbl = 0.5 * (1.0 - (br - bl) / rb);
   v[0] = rear + k.stability_margin - cop;
@@ -226,18 +235,21 @@ void stability(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::Vector
   J.row(1).head(worker_segment_count) = dcop - dfront_dbl * f.ankle_l.row(0);
 }
 
-void line_of_sight(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void line_of_sight(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+                   Eigen::Ref<Eigen::MatrixXd> J) {
   const auto& k = p.options().constraints;
   const auto& s = f.s;
   const double a = f.x[neck_head];
-  const Eigen::Vector2d u(std::sin(a), -std::cos(a)), nv(std::cos(a), std::sin(a));  // line of sight, its "up"
+  const Eigen::Vector2d u(std::sin(a), -std::cos(a)),
+      nv(std::cos(a), std::sin(a));  // line of sight, its "up"
   // The eye: at eye_fraction along the neck_head's axis, eye_forward ahead of it along the line of sight
   // (which turns with the head: ∂u/∂a = nv).
   WorkerPointJacobian J_eye;
   worker_point_jacobian(p.model(), s, neck_head, k.eye_fraction, J_eye);
   J_eye.col(neck_head) += k.eye_forward * nv;
   const Eigen::Vector2d eye = s.proximal.col(neck_head) +
-                              k.eye_fraction * (s.distal.col(neck_head) - s.proximal.col(neck_head)) + k.eye_forward * u;
+                              k.eye_fraction * (s.distal.col(neck_head) - s.proximal.col(neck_head)) +
+                              k.eye_forward * u;
   const Eigen::Vector2d dv = 0.5 * (s.hand_r + s.hand_l) - eye;
   const WorkerPointJacobian J_d = 0.5 * (f.hand_r + f.hand_l) - J_eye;
   const double along = dv.dot(u), up = dv.dot(nv);
@@ -251,12 +263,14 @@ void line_of_sight(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::Ve
   J.row(1).head(worker_segment_count) = -d_up - td * d_along;
 }
 
-void contact(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v, Eigen::Ref<Eigen::MatrixXd> J) {
+void contact(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd> v,
+             Eigen::Ref<Eigen::MatrixXd> J) {
   const auto& k = p.options().constraints;
   const auto& s = f.s;
   WorkerPointJacobian J_a, J_b;
   auto centre = [&](const BodySphere& b) {
-    return Eigen::Vector2d(s.proximal.col(b.segment) + b.fraction * (s.distal.col(b.segment) - s.proximal.col(b.segment)));
+    return Eigen::Vector2d(s.proximal.col(b.segment) +
+                           b.fraction * (s.distal.col(b.segment) - s.proximal.col(b.segment)));
   };
   Index i = 0;
   for (const auto& c : k.contacts) {
@@ -265,7 +279,8 @@ void contact(const PostureProblem& p, const Frame& f, Eigen::Ref<Eigen::VectorXd
     const Eigen::Vector2d gap = centre(a) - centre(b);
     const double d = gap.norm();
     v[i] = a.radius + b.radius - d;
-    if (d > 0) {  // coincident centres: the distance has no direction (a zero row; the value still says overlap)
+    if (d >
+        0) {  // coincident centres: the distance has no direction (a zero row; the value still says overlap)
       worker_point_jacobian(p.model(), s, a.segment, a.fraction, J_a);
       worker_point_jacobian(p.model(), s, b.segment, b.fraction, J_b);
       J.row(i).head(worker_segment_count) = -(gap / d).transpose() * (J_a - J_b);
@@ -282,12 +297,14 @@ std::string sentence(const char* format, double v, const std::string& row = {}) 
   return buf;
 }
 std::string explain_stability(const std::string& row, double v) {
-  return sentence(row == "stability.backward" ? "tips over backward: the centre of pressure stays %.3g m outside the base of support"
-                                              : "tips over forward: the centre of pressure stays %.3g m outside the base of support",
+  return sentence(row == "stability.backward"
+                      ? "tips over backward: the centre of pressure stays %.3g m outside the base of support"
+                      : "tips over forward: the centre of pressure stays %.3g m outside the base of support",
                   v);
 }
 std::string explain_hands(const std::string& row, double v) {
-  return sentence("out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)", v, row);
+  return sentence("out of reach: the hands cannot be placed at the task's position (closest miss %.3g m, %s)",
+                  v, row);
 }
 std::string explain_feet(const std::string&, double v) {
   return sentence("the feet cannot both stay on the floor (%.3g m off)", v);
@@ -301,7 +318,9 @@ std::string explain_contact(const std::string& row, double v) {
 std::string explain_ranges(const std::string& row, double v) {
   return "no posture within the ranges of motion (" + row + ", by " + sentence("%.3g", v) + " rad)";
 }
-std::string explain_other(const std::string& row, double v) { return "most violated: " + row + ", by " + sentence("%.3g", v); }
+std::string explain_other(const std::string& row, double v) {
+  return "most violated: " + row + ", by " + sentence("%.3g", v);
+}
 
 }  // namespace
 
@@ -318,8 +337,8 @@ WorkerModel heel_raised(const WorkerModel& model, double heel_raise) {
   const double c = std::cos(heel_raise), s = std::sin(heel_raise);
   auto turn = [&](double x, double y) { return Eigen::Vector2d(c * x + s * y, -s * x + c * y); };
   const Eigen::Vector2d ball = turn(f.ball_x, f.sole_y), com = turn(f.com_x, f.com_y);
-  b.foot.heel_x = ball.x();                          // the support's rear: the ball
-  b.foot.ball_x = ball.x() + (f.toe_x - f.ball_x);   // its front: the toe tip, flat on the floor
+  b.foot.heel_x = ball.x();                         // the support's rear: the ball
+  b.foot.ball_x = ball.x() + (f.toe_x - f.ball_x);  // its front: the toe tip, flat on the floor
   b.foot.toe_x = b.foot.ball_x;
   b.foot.sole_y = ball.y();
   b.foot.com_x = com.x();
@@ -327,9 +346,14 @@ WorkerModel heel_raised(const WorkerModel& model, double heel_raise) {
   return WorkerModel(b);
 }
 
-PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task, const PostureOptions& options)
-    : raised_(task.heel_raise != 0.0 ? std::optional<WorkerModel>(heel_raised(model, task.heel_raise)) : std::nullopt),
-      model_(raised_ ? *raised_ : model), task_(task), options_(options), statics_(model_) {
+PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task,
+                               const PostureOptions& options)
+    : raised_(task.heel_raise != 0.0 ? std::optional<WorkerModel>(heel_raised(model, task.heel_raise))
+                                     : std::nullopt),
+      model_(raised_ ? *raised_ : model),
+      task_(task),
+      options_(options),
+      statics_(model_) {
   check_finite(task.hand_height, "hand_height");
   check_vector(task.left_hand_offset, "left_hand_offset");
   if (task.hand_distance) check_finite(*task.hand_distance, "hand_distance");
@@ -343,11 +367,12 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
                           format_number(model.total_mass()) + " kg) overflows");
   check_in_range(o.split, 0.0, 1.0, "split");
   auto& cr = o.criteria;
-  for (const auto& [w, name] : {std::pair{cr.squared_moments, "criteria.squared_moments"},
-                                std::pair{cr.balance, "criteria.balance"}, std::pair{cr.total_torque, "criteria.total_torque"},
-                                std::pair{cr.strength, "criteria.strength"}}) {
+  for (const auto& [w, name] :
+       {std::pair{cr.squared_moments, "criteria.squared_moments"}, std::pair{cr.balance, "criteria.balance"},
+        std::pair{cr.total_torque, "criteria.total_torque"}, std::pair{cr.strength, "criteria.strength"}}) {
     check_finite(w, name);
-    if (w < 0) throw InvalidArgument(std::string(name) + " is " + format_number(w) + "; weights must be >= 0");
+    if (w < 0)
+      throw InvalidArgument(std::string(name) + " is " + format_number(w) + "; weights must be >= 0");
   }
   check_positive(cr.torque_smoothing, "criteria.torque_smoothing");
   check_positive(cr.strength_smoothing, "criteria.strength_smoothing");
@@ -358,19 +383,21 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   }
   auto check_joint_vector = [](const Eigen::VectorXd& v, const char* name) {
     if (v.size() != worker_joint_count)
-      throw InvalidArgument(std::string(name) + " has " + std::to_string(v.size()) + " entries; expected 12 (one per joint)");
+      throw InvalidArgument(std::string(name) + " has " + std::to_string(v.size()) +
+                            " entries; expected 12 (one per joint)");
     for (Index j = 0; j < v.size(); ++j)
       if (!std::isfinite(v[j]) || v[j] < 0)
-        throw InvalidArgument(std::string(name) + "[" + worker_joint_names()[j] + "] is " + format_number(v[j]) +
-                              "; it must be finite and >= 0");
+        throw InvalidArgument(std::string(name) + "[" + worker_joint_names()[j] + "] is " +
+                              format_number(v[j]) + "; it must be finite and >= 0");
   };
   check_joint_vector(cr.moment_weights, "criteria.moment_weights");
   if (cr.strength > 0) {
     const bool curves = !cr.strength_curves.empty();
     if (cr.strength_positive.size() == 0 && cr.strength_negative.size() == 0 && !curves)
-      throw InvalidArgument("criteria.strength is " + format_number(cr.strength) +
-                            " but no joint strengths were given (strength_positive / strength_negative, N·m, or "
-                            "strength_curves)");
+      throw InvalidArgument(
+          "criteria.strength is " + format_number(cr.strength) +
+          " but no joint strengths were given (strength_positive / strength_negative, N·m, or "
+          "strength_curves)");
     if (cr.strength_positive.size() == 0 && cr.strength_negative.size() == 0) {
       cr.strength_positive = cr.strength_negative = Eigen::VectorXd::Zero(worker_joint_count);
     }
@@ -390,7 +417,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
                                 " has both a strength curve and a constant strength; give one");
     }
     if (cr.strength_positive.maxCoeff() <= 0 && cr.strength_negative.maxCoeff() <= 0 && !curves)
-      throw InvalidArgument("criteria.strength_positive and strength_negative are all 0; give at least one joint strength");
+      throw InvalidArgument(
+          "criteria.strength_positive and strength_negative are all 0; give at least one joint strength");
   }
   for (const auto& c : cr.custom) {
     if (!std::isfinite(c.weight)) check_finite(c.weight, "criteria.custom['" + c.name + "'].weight");
@@ -406,29 +434,35 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   if (k.lower.size() != worker_segment_count || k.upper.size() != worker_segment_count)
     throw InvalidArgument("constraints.lower/upper need 10 entries (one per segment)");
   for (int i = 0; i < worker_segment_count; ++i) {
-    if (!std::isfinite(k.lower[i])) check_finite(k.lower[i], std::string("constraints.lower[") + worker_segment_names()[i] + "]");
-    if (!std::isfinite(k.upper[i])) check_finite(k.upper[i], std::string("constraints.upper[") + worker_segment_names()[i] + "]");
+    if (!std::isfinite(k.lower[i]))
+      check_finite(k.lower[i], std::string("constraints.lower[") + worker_segment_names()[i] + "]");
+    if (!std::isfinite(k.upper[i]))
+      check_finite(k.upper[i], std::string("constraints.upper[") + worker_segment_names()[i] + "]");
     if (k.lower[i] > k.upper[i])
       throw InvalidArgument(std::string("constraints.lower[") + worker_segment_names()[i] + "] is " +
                             format_number(k.lower[i]) + " > upper " + format_number(k.upper[i]));
   }
   for (const auto& r : k.ranges) {
-    if (r.segment < 0 || r.segment >= worker_segment_count || r.reference < -1 || r.reference >= worker_segment_count)
-      throw InvalidArgument("range '" + r.name + "' refers to segment " + std::to_string(r.segment) + " / reference " +
-                            std::to_string(r.reference) + "; segments are 0..9, the floor -1");
+    if (r.segment < 0 || r.segment >= worker_segment_count || r.reference < -1 ||
+        r.reference >= worker_segment_count)
+      throw InvalidArgument("range '" + r.name + "' refers to segment " + std::to_string(r.segment) +
+                            " / reference " + std::to_string(r.reference) +
+                            "; segments are 0..9, the floor -1");
     if (!std::isfinite(r.offset)) check_finite(r.offset, "range '" + r.name + "'.offset");
     if (!std::isfinite(r.lower)) check_finite(r.lower, "range '" + r.name + "'.lower");
     if (!std::isfinite(r.upper)) check_finite(r.upper, "range '" + r.name + "'.upper");
     if (r.lower > r.upper)
-      throw InvalidArgument("range '" + r.name + "' has lower " + format_number(r.lower) + " > upper " + format_number(r.upper));
+      throw InvalidArgument("range '" + r.name + "' has lower " + format_number(r.lower) + " > upper " +
+                            format_number(r.upper));
   }
   for (const auto& c : k.couplings) {
     if (c.angles.empty()) throw InvalidArgument("coupling '" + c.name + "' has no angles");
     for (const auto& a : c.angles) {
-      if (a.segment < 0 || a.segment >= worker_segment_count || a.reference < -1 || a.reference >= worker_segment_count ||
-          a.segment == a.reference)
-        throw InvalidArgument("coupling '" + c.name + "' refers to segment " + std::to_string(a.segment) + " / reference " +
-                              std::to_string(a.reference) + "; segments are 0..9, the floor -1");
+      if (a.segment < 0 || a.segment >= worker_segment_count || a.reference < -1 ||
+          a.reference >= worker_segment_count || a.segment == a.reference)
+        throw InvalidArgument("coupling '" + c.name + "' refers to segment " + std::to_string(a.segment) +
+                              " / reference " + std::to_string(a.reference) +
+                              "; segments are 0..9, the floor -1");
       check_finite(a.offset, "coupling '" + c.name + "'.offset");
       check_finite(a.weight, "coupling '" + c.name + "'.weight");
     }
@@ -436,7 +470,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   }
   check_finite(k.stability_margin, "constraints.stability_margin");
   if (k.stability_margin < 0)
-    throw InvalidArgument("constraints.stability_margin is " + format_number(k.stability_margin) + "; it must be >= 0");
+    throw InvalidArgument("constraints.stability_margin is " + format_number(k.stability_margin) +
+                          "; it must be >= 0");
   check_positive(k.stability_smoothing, "constraints.stability_smoothing");
   check_in_range(k.sight_up, 0.0, pi / 2 - 1e-6, "constraints.sight_up");
   check_in_range(k.sight_down, 0.0, pi / 2 - 1e-6, "constraints.sight_down");
@@ -444,24 +479,31 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   check_finite(k.eye_forward, "constraints.eye_forward");
   for (const auto& b : k.spheres) {
     if (b.segment < 0 || b.segment >= worker_segment_count)
-      throw InvalidArgument("sphere '" + b.name + "' is on segment " + std::to_string(b.segment) + "; segments are 0..9");
+      throw InvalidArgument("sphere '" + b.name + "' is on segment " + std::to_string(b.segment) +
+                            "; segments are 0..9");
     check_finite(b.fraction, "sphere '" + b.name + "'.fraction");
     check_finite(b.radius, "sphere '" + b.name + "'.radius");
-    if (b.radius < 0) throw InvalidArgument("sphere '" + b.name + "' has radius " + format_number(b.radius) + " m; it must be >= 0");
+    if (b.radius < 0)
+      throw InvalidArgument("sphere '" + b.name + "' has radius " + format_number(b.radius) +
+                            " m; it must be >= 0");
   }
   const int sphere_count = static_cast<int>(k.spheres.size());
   for (const auto& c : k.contacts)
     if (c.a < 0 || c.a >= sphere_count || c.b < 0 || c.b >= sphere_count || c.a == c.b)
       throw InvalidArgument("contact (" + std::to_string(c.a) + ", " + std::to_string(c.b) +
-                            ") needs two different spheres of the " + std::to_string(sphere_count) + " given");
+                            ") needs two different spheres of the " + std::to_string(sphere_count) +
+                            " given");
   for (const auto& e : o.extra_variables) {
     if (std::isnan(e.lower) || std::isnan(e.upper) || !std::isfinite(e.initial) || e.lower > e.upper ||
         e.initial < e.lower || e.initial > e.upper)
-      throw InvalidArgument("extra variable '" + e.name + "' needs lower <= initial <= upper, all numbers (got " +
-                            format_number(e.lower) + ", " + format_number(e.initial) + ", " + format_number(e.upper) + ")");
+      throw InvalidArgument("extra variable '" + e.name +
+                            "' needs lower <= initial <= upper, all numbers (got " + format_number(e.lower) +
+                            ", " + format_number(e.initial) + ", " + format_number(e.upper) + ")");
   }
   for (const auto& c : o.custom_constraints) {
-    if (c.size < 1) throw InvalidArgument("custom constraint '" + c.name + "' has size " + std::to_string(c.size) + "; it must be >= 1");
+    if (c.size < 1)
+      throw InvalidArgument("custom constraint '" + c.name + "' has size " + std::to_string(c.size) +
+                            "; it must be >= 1");
     if (!c.function) throw InvalidArgument("custom constraint '" + c.name + "' has no function");
   }
 
@@ -509,8 +551,10 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
         relative.push_back(r);
         continue;
       }
-      if (r.lower - r.offset >= lower_[r.segment]) lower_names_[r.segment] = "range_of_motion." + r.name + ".lower";
-      if (r.upper - r.offset <= upper_[r.segment]) upper_names_[r.segment] = "range_of_motion." + r.name + ".upper";
+      if (r.lower - r.offset >= lower_[r.segment])
+        lower_names_[r.segment] = "range_of_motion." + r.name + ".lower";
+      if (r.upper - r.offset <= upper_[r.segment])
+        upper_names_[r.segment] = "range_of_motion." + r.name + ".upper";
       lower_[r.segment] = std::max(lower_[r.segment], r.lower - r.offset);
       upper_[r.segment] = std::min(upper_[r.segment], r.upper - r.offset);
       if (lower_[r.segment] > upper_[r.segment])
@@ -527,7 +571,8 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
   add_criterion("strength", cr.strength, strength);
   for (std::size_t c = 0; c < cr.custom.size(); ++c)
     add_criterion(cr.custom[c].name, cr.custom[c].weight, nullptr, static_cast<int>(c));
-  if (k.feet_on_floor) add_constraint({"feet_on_floor", true, 0, 0, false, 2, explain_feet}, {"feet_on_floor"}, feet_on_floor);
+  if (k.feet_on_floor)
+    add_constraint({"feet_on_floor", true, 0, 0, false, 2, explain_feet}, {"feet_on_floor"}, feet_on_floor);
   if (k.hands) {
     std::vector<std::string> rows{"hand_height", "left_hand_x", "left_hand_y"};
     if (task.hand_distance) rows.emplace_back("hand_distance");
@@ -542,32 +587,37 @@ PostureProblem::PostureProblem(const WorkerModel& model, const PostureTask& task
         name.reserve(22 + r.name.size());
         rows.push_back(std::move(name.append("range_of_motion.").append(r.name).append(end)));
       }
-    add_constraint({"range_of_motion", false, 0, 0, true, 4, explain_ranges}, std::move(rows), ranges_of_motion);
+    add_constraint({"range_of_motion", false, 0, 0, true, 4, explain_ranges}, std::move(rows),
+                   ranges_of_motion);
   }
   if (k.range_of_motion && !k.couplings.empty()) {
     std::vector<std::string> rows;
     rows.reserve(k.couplings.size());
     for (const auto& c : k.couplings) rows.push_back("range_of_motion." + c.name);
-    add_constraint({"joint_coupling", false, 0, 0, true, 4, explain_ranges}, std::move(rows), joint_couplings);
+    add_constraint({"joint_coupling", false, 0, 0, true, 4, explain_ranges}, std::move(rows),
+                   joint_couplings);
   }
   if (k.stability)
-    add_constraint({"stability", false, 0, 0, false, 0, explain_stability}, {"stability.backward", "stability.forward"},
-                   stability);
+    add_constraint({"stability", false, 0, 0, false, 0, explain_stability},
+                   {"stability.backward", "stability.forward"}, stability);
   if (k.line_of_sight)
-    add_constraint({"line_of_sight", false, 0, 0, false, 3, explain_sight}, {"line_of_sight.above", "line_of_sight.below"},
-                   line_of_sight);
+    add_constraint({"line_of_sight", false, 0, 0, false, 3, explain_sight},
+                   {"line_of_sight.above", "line_of_sight.below"}, line_of_sight);
   if (!k.contacts.empty()) {
     std::vector<std::string> rows;
     rows.reserve(k.contacts.size());
     for (const auto& c : k.contacts)
-      rows.push_back("contact." + k.spheres[static_cast<std::size_t>(c.a)].name + "." + k.spheres[static_cast<std::size_t>(c.b)].name);
+      rows.push_back("contact." + k.spheres[static_cast<std::size_t>(c.a)].name + "." +
+                     k.spheres[static_cast<std::size_t>(c.b)].name);
     add_constraint({"contact", false, 0, 0, false, 4, explain_contact}, std::move(rows), contact);
   }
   for (std::size_t c = 0; c < o.custom_constraints.size(); ++c) {
     const auto& cc = o.custom_constraints[c];
     std::vector<std::string> rows;
-    for (int r = 0; r < cc.size; ++r) rows.push_back(cc.size == 1 ? cc.name : cc.name + "[" + std::to_string(r) + "]");
-    add_constraint({cc.name, cc.equality, 0, 0, false, 5, explain_other}, std::move(rows), nullptr, static_cast<int>(c));
+    for (int r = 0; r < cc.size; ++r)
+      rows.push_back(cc.size == 1 ? cc.name : cc.name + "[" + std::to_string(r) + "]");
+    add_constraint({cc.name, cc.equality, 0, 0, false, 5, explain_other}, std::move(rows), nullptr,
+                   static_cast<int>(c));
   }
   grad_.setZero(n_);
   scratch_grad_.setZero(n_);
@@ -583,8 +633,8 @@ void PostureProblem::add_criterion(std::string name, double weight, CriterionFil
   criteria_.push_back({weight, fill, custom});
 }
 
-void PostureProblem::add_constraint(ConstraintBlock block, std::vector<std::string> row_names, ConstraintFill fill,
-                                    int custom) {
+void PostureProblem::add_constraint(ConstraintBlock block, std::vector<std::string> row_names,
+                                    ConstraintFill fill, int custom) {
   auto& names = block.equality ? eq_names_ : ineq_names_;
   block.first = static_cast<int>(names.size());
   block.rows = static_cast<int>(row_names.size());
@@ -607,14 +657,18 @@ int PostureProblem::equality_row(const std::string& name) const {
 
 Eigen::VectorXd PostureProblem::initial() const {
   Eigen::VectorXd x(n_);
-  x.head(worker_segment_count) = thesis_initial_posture().cwiseMax(lower_.head(worker_segment_count)).cwiseMin(upper_.head(worker_segment_count));
+  x.head(worker_segment_count) = thesis_initial_posture()
+                                     .cwiseMax(lower_.head(worker_segment_count))
+                                     .cwiseMin(upper_.head(worker_segment_count));
   if (split_index_ >= 0) x[split_index_] = options_.split;
   for (std::size_t e = 0; e < options_.extra_variables.size(); ++e)
-    x[n_ - static_cast<Index>(options_.extra_variables.size()) + static_cast<Index>(e)] = options_.extra_variables[e].initial;
+    x[n_ - static_cast<Index>(options_.extra_variables.size()) + static_cast<Index>(e)] =
+        options_.extra_variables[e].initial;
   return x;
 }
 
-void PostureProblem::statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const {
+void PostureProblem::statics_at(const Eigen::VectorXd& x, WorkerStatics& statics,
+                                WorkerDerivatives& derivatives) const {
   const double split = split_index_ >= 0 ? std::clamp(x[split_index_], 0.0, 1.0) : options_.split;
   worker_statics(model_, statics, x.head(worker_segment_count), Eigen::Vector2d(0.0, ankle_height()),
                  WorkerLoads{task_.load_r, task_.load_l, split, options_.gravity});
@@ -633,7 +687,8 @@ const PostureState& PostureProblem::perturbed(const Eigen::VectorXd& x, Index i,
   return *fd_state_;
 }
 
-double PostureProblem::custom_term(std::size_t k, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad) {
+double PostureProblem::custom_term(std::size_t k, const Eigen::VectorXd& x,
+                                   Eigen::Ref<Eigen::VectorXd> grad) {
   const auto& c = options_.criteria.custom[k];
   const PostureState state{x, statics_, deriv_};
   grad.setZero();
@@ -651,7 +706,8 @@ double PostureProblem::custom_term(std::size_t k, const Eigen::VectorXd& x, Eige
 }
 
 void PostureProblem::custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x,
-                                       Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> jacobian) {
+                                       Eigen::Ref<Eigen::VectorXd> values,
+                                       Eigen::Ref<Eigen::MatrixXd> jacobian) {
   const PostureState state{x, statics_, deriv_};
   if (!want_derivatives_) {
     jacobian.setZero();
@@ -675,7 +731,8 @@ void PostureProblem::custom_constraint(const CustomConstraint& c, const Eigen::V
 }
 
 void PostureProblem::check_deadline() const {
-  if (deadline_ != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() >= deadline_)
+  if (deadline_ != std::chrono::steady_clock::time_point::max() &&
+      std::chrono::steady_clock::now() >= deadline_)
     throw DeadlineReached();
 }
 
@@ -692,7 +749,8 @@ void PostureProblem::evaluate_values(const Eigen::VectorXd& x) {
 
 void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   if (x.size() != n_)
-    throw InvalidArgument("x has " + std::to_string(x.size()) + " entries; the problem has " + std::to_string(n_));
+    throw InvalidArgument("x has " + std::to_string(x.size()) + " entries; the problem has " +
+                          std::to_string(n_));
   if (evaluated_ && x == x_last_ && (with_derivatives_ || !want_derivatives_)) return;
   check_deadline();
   for (Index i = 0; i < n_; ++i)
@@ -712,7 +770,8 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
     const Index row = static_cast<Index>(t);
     if (c.custom >= 0) {
       const double v = custom_term(static_cast<std::size_t>(c.custom), x, scratch_grad_);
-      if (!std::isfinite(v)) throw InvalidArgument("custom term '" + term_names_[t] + "' returned " + format_number(v));
+      if (!std::isfinite(v))
+        throw InvalidArgument("custom term '" + term_names_[t] + "' returned " + format_number(v));
       terms_[row] = v;
       f_ += c.weight * v;
       grad_ += c.weight * scratch_grad_;
@@ -745,7 +804,8 @@ void PostureProblem::evaluate(const Eigen::VectorXd& x) {
   x_last_ = x;
   evaluated_ = true;
   // Only custom parts skip their derivatives in evaluate_values(): without them, the evaluation is whole.
-  with_derivatives_ = want_derivatives_ || (options_.criteria.custom.empty() && options_.custom_constraints.empty());
+  with_derivatives_ =
+      want_derivatives_ || (options_.criteria.custom.empty() && options_.custom_constraints.empty());
 }
 
 double PostureProblem::max_violation() const {
@@ -807,7 +867,8 @@ std::string PostureProblem::explain_violations(double tol) const {
     }
   }
   std::stable_sort(worst.begin(), worst.end(), [&](const Worst& a, const Worst& b) {
-    return (a.block < 0 ? 1 << 30 : blocks_[a.block].priority) < (b.block < 0 ? 1 << 30 : blocks_[b.block].priority);
+    return (a.block < 0 ? 1 << 30 : blocks_[a.block].priority) <
+           (b.block < 0 ? 1 << 30 : blocks_[b.block].priority);
   });
   std::string out;
   for (const auto& w : worst) {

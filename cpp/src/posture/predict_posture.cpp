@@ -17,8 +17,8 @@ namespace manikin::posture {
 
 using namespace detail;
 
-PostureResult predict_posture(const WorkerModel& model, const PostureTask& task, const PostureOptions& options,
-                              const SolverOptions& so) {
+PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
+                              const PostureOptions& options, const SolverOptions& so) {
   const auto t0 = Clock::now();
   PostureProblem problem(model, task, options);
   check_solver(so, problem);
@@ -41,7 +41,8 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   std::vector<LocalSolve> solves;
   solves.reserve(static_cast<std::size_t>(so.starts));
   Eigen::VectorXd x0(n);
-  const Clock::time_point deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(so.max_time));
+  const Clock::time_point deadline =
+      t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(so.max_time));
   bool timed_out = false;
   const bool project = so.project_starts && options.constraints.hands && options.constraints.feet_on_floor;
   // The adaptive stop: the best feasible objective so far and how many starts reached it.
@@ -64,8 +65,9 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
       timed_out = true;
       break;
     }
-    solves.push_back(solve_from(problem, reduced, x0, so, std::max(deadline, Clock::now() + std::chrono::milliseconds(1)),
-                                start > 0, start > 0 && project));
+    solves.push_back(solve_from(problem, reduced, x0, so,
+                                std::max(deadline, Clock::now() + std::chrono::milliseconds(1)), start > 0,
+                                start > 0 && project));
     r.evaluations += solves.back().evaluations;
     timed_out = timed_out || solves.back().timed_out;
     // SLSQP can stop on a small objective change while a constraint is still off by a little (seen at
@@ -83,7 +85,9 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
       }
     }
     if (so.stop_at_best > 0 && last.violation <= so.feasibility_tolerance) {
-      const auto near = [&](double f, double best) { return f <= best + so.best_tolerance * std::abs(best) + 1e-12; };
+      const auto near = [&](double f, double best) {
+        return f <= best + so.best_tolerance * std::abs(best) + 1e-12;
+      };
       if (!near(best_objective, last.objective)) {  // a new best: recount the starts that reach it
         best_objective = last.objective;
         at_best = 0;
@@ -102,7 +106,8 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
   for (std::size_t k = 1; k < solves.size(); ++k) {
     const auto &a = solves[k], &b = solves[best];
     const bool fa = a.violation <= tol, fb = b.violation <= tol;
-    if ((fa && !fb) || (fa && fb && a.objective < b.objective) || (!fa && !fb && a.violation < b.violation)) best = k;
+    if ((fa && !fb) || (fa && fb && a.objective < b.objective) || (!fa && !fb && a.violation < b.violation))
+      best = k;
   }
   const LocalSolve& w = solves[best];
   problem.evaluate_values(w.x);
@@ -118,7 +123,8 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
     ++r.starts_feasible;
     if (s.objective <= w.objective + so.best_tolerance * std::abs(w.objective) + 1e-12) ++r.n_starts_at_best;
     const bool known = std::any_of(optima.begin(), optima.end(), [&](const LocalSolve* o) {
-      return (o->x.head(worker_segment_count) - s.x.head(worker_segment_count)).cwiseAbs().maxCoeff() < so.same_optimum;
+      return (o->x.head(worker_segment_count) - s.x.head(worker_segment_count)).cwiseAbs().maxCoeff() <
+             so.same_optimum;
     });
     if (!known) optima.push_back(&s);
   }
@@ -133,16 +139,17 @@ PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
     r.reason = cut + ": the multistart is incomplete, so the answer may differ from an untimed run";
   }
   if (!std::isfinite(r.objective) || !r.moment.allFinite() || !r.com.allFinite())
-    throw InvalidArgument("the computed objective or moments are not finite (objective " + format_number(r.objective) +
-                          "): the weights, gravity, loads or body are too large for double precision (overflow)");
+    throw InvalidArgument(
+        "the computed objective or moments are not finite (objective " + format_number(r.objective) +
+        "): the weights, gravity, loads or body are too large for double precision (overflow)");
   assess(r, problem);
   r.solve_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;
 }
 
 std::vector<PostureResult> predict_postures(const WorkerModel& model, const std::vector<PostureTask>& tasks,
-                                            const PostureOptions& options, const SolverOptions& solver, int threads,
-                                            bool warm_start, int block) {
+                                            const PostureOptions& options, const SolverOptions& solver,
+                                            int threads, bool warm_start, int block) {
   if (tasks.empty()) throw InvalidArgument("tasks is empty; give at least one task");
   check_threads(threads);
   check_count(block, 1, 1000000, "block");
@@ -159,7 +166,8 @@ std::vector<PostureResult> predict_postures(const WorkerModel& model, const std:
   // Blocks only tie tasks together for warm starts; without them every task is its own block, which
   // balances the threads best.
   if (!warm_start) block = 1;
-  const std::size_t blocks = (tasks.size() + static_cast<std::size_t>(block) - 1) / static_cast<std::size_t>(block);
+  const std::size_t blocks =
+      (tasks.size() + static_cast<std::size_t>(block) - 1) / static_cast<std::size_t>(block);
   parallel_for(blocks, threads, [&](std::size_t b) {
     SolverOptions so = solver;
     const std::size_t begin = b * static_cast<std::size_t>(block);

@@ -30,7 +30,8 @@ bool arms_tie(const PostureProblem& p) {
   if (!flexed && !extended) return false;
   for (auto [a, b] : {std::pair{upper_arm_r, upper_arm_l}, std::pair{forearm_r, forearm_l}}) {
     const double span = std::max(p.upper()[a], p.upper()[b]) - std::min(p.lower()[a], p.lower()[b]);
-    if (!(span < 2 * pi) || std::max(p.lower()[a], p.lower()[b]) > std::min(p.upper()[a], p.upper()[b])) return false;
+    if (!(span < 2 * pi) || std::max(p.lower()[a], p.lower()[b]) > std::min(p.upper()[a], p.upper()[b]))
+      return false;
   }
   return true;
 }
@@ -58,13 +59,16 @@ Reduction reduction(const PostureProblem& p, const SolverOptions& so) {
     r.lower[j] = std::max(r.lower[j], p.lower()[i]);
     r.upper[j] = std::min(r.upper[j], p.upper()[i]);
   }
-  const int left_x = tie ? p.equality_row("left_hand_x") : -1, left_y = tie ? p.equality_row("left_hand_y") : -1;
+  const int left_x = tie ? p.equality_row("left_hand_x") : -1,
+            left_y = tie ? p.equality_row("left_hand_y") : -1;
   for (int e = 0; e < p.equality_count(); ++e)
     if (e != left_x && e != left_y) r.equalities.push_back(e);
-  // Linear inequality blocks (the ranges of motion, rad) may be deferred; the rest are carried from the start.
+  // Linear inequality blocks (the ranges of motion, rad) may be deferred; the rest are carried from the
+  // start.
   for (const auto& b : p.constraint_blocks())
     if (!b.equality)
-      for (int c = b.first; c < b.first + b.rows; ++c) (so.defer_ranges && b.linear ? r.deferred : r.inequalities).push_back(c);
+      for (int c = b.first; c < b.first + b.rows; ++c)
+        (so.defer_ranges && b.linear ? r.deferred : r.inequalities).push_back(c);
   return r;
 }
 

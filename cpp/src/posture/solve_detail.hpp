@@ -47,7 +47,8 @@ struct Reduction {
   }
   /// Hands NLopt the deferred rows whose value (c ≤ 0 feasible) is above `above`; true if any.
   bool carry(const Eigen::VectorXd& values, double above) {
-    const auto moved = std::stable_partition(deferred.begin(), deferred.end(), [&](int c) { return !(values[c] > above); });
+    const auto moved =
+        std::stable_partition(deferred.begin(), deferred.end(), [&](int c) { return !(values[c] > above); });
     if (moved == deferred.end()) return false;
     inequalities.insert(inequalities.end(), moved, deferred.end());
     deferred.erase(moved, deferred.end());
@@ -75,8 +76,9 @@ const char* status_name(nlopt::result r);
 double objective_scale(const PostureProblem& problem, const SolverOptions& so);
 
 /// A local solve from x0 within the deadline (local_solve.cpp).
-LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eigen::VectorXd& x0, const SolverOptions& so,
-                      Clock::time_point deadline, bool random_start = false, bool on_closures = false);
+LocalSolve solve_from(PostureProblem& problem, const Reduction& base, const Eigen::VectorXd& x0,
+                      const SolverOptions& so, Clock::time_point deadline, bool random_start = false,
+                      bool on_closures = false);
 
 /// Why the posture at the problem's last point is infeasible (diagnosis.cpp).
 std::string describe(const PostureProblem& p, double tol);

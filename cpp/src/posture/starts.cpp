@@ -14,7 +14,8 @@ namespace {
 /// Absolute angles (a1, a2) of a two-link chain from base b to target t (lengths l1, l2) whose second link
 /// turns from the first by an angle of sign `bend` (+1: counter-clockwise, 0…π; −1: clockwise). A target
 /// out of reach gets the chain stretched toward it.
-std::pair<double, double> two_link(const Eigen::Vector2d& b, const Eigen::Vector2d& t, double l1, double l2, int bend) {
+std::pair<double, double> two_link(const Eigen::Vector2d& b, const Eigen::Vector2d& t, double l1, double l2,
+                                   int bend) {
   const Eigen::Vector2d d = t - b;
   const double r = d.norm(), phi = std::atan2(d.y(), d.x());
   const double c = std::clamp((l1 * l1 + r * r - l2 * l2) / (2 * l1 * std::max(r, 1e-12)), -1.0, 1.0);

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "manikin/core/check.hpp"
-#include "manikin/core/math.hpp"
 #include "manikin/core/error.hpp"
 #include "manikin/core/interrupt.hpp"
+#include "manikin/core/math.hpp"
 #include "manikin/core/parallel.hpp"
 
 namespace manikin::reach {
@@ -42,15 +42,18 @@ void check_options(const ReachOptions& o) {
   check_positive(o.tolerance, "tolerance");
   check_positive(o.reach_tolerance, "reach_tolerance");
   check_finite(o.nullspace_gain, "nullspace_gain");
-  if (o.nullspace_gain < 0) throw InvalidArgument("nullspace_gain is " + format_number(o.nullspace_gain) + "; it must be >= 0");
+  if (o.nullspace_gain < 0)
+    throw InvalidArgument("nullspace_gain is " + format_number(o.nullspace_gain) + "; it must be >= 0");
   check_positive(o.max_step, "max_step");
   check_finite(o.max_trunk_flexion, "max_trunk_flexion");
   if (std::abs(o.max_trunk_flexion) > max_reach_joint_angle)
-    throw InvalidArgument("max_trunk_flexion is " + format_number(o.max_trunk_flexion) + " rad; it must lie within ±4π");
+    throw InvalidArgument("max_trunk_flexion is " + format_number(o.max_trunk_flexion) +
+                          " rad; it must lie within ±4π");
   check_all_finite(o.motion_weights, "motion_weights");
   for (int i = 0; i < reach_dof; ++i)
     if (!(o.motion_weights[i] > 0))
-      throw InvalidArgument(std::string("motion_weights[") + reach_joint_names()[static_cast<std::size_t>(i)] + "] is " +
+      throw InvalidArgument(std::string("motion_weights[") +
+                            reach_joint_names()[static_cast<std::size_t>(i)] + "] is " +
                             format_number(o.motion_weights[i]) + "; it must be > 0");
   // Only ratios matter (the weighted pseudo-inverse is invariant to a common factor); beyond 1e12 the
   // scaled Jacobian loses all precision.
@@ -70,18 +73,22 @@ void check_options(const ReachOptions& o) {
   for (int i = 0; i < reach_dof; ++i) {
     const std::string j = reach_joint_names()[static_cast<std::size_t>(i)];
     if (!(r.half_range[i] > 0))
-      throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) + "; it must be > 0");
+      throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) +
+                            "; it must be > 0");
     if (r.weight[i] < 0)
-      throw InvalidArgument("ranges.weight[" + j + "] is " + format_number(r.weight[i]) + "; it must be >= 0");
+      throw InvalidArgument("ranges.weight[" + j + "] is " + format_number(r.weight[i]) +
+                            "; it must be >= 0");
     if (!(r.lower[i] <= r.upper[i]))
-      throw InvalidArgument("ranges.lower[" + j + "] (" + format_number(r.lower[i]) + ") is above ranges.upper (" +
-                            format_number(r.upper[i]) + ")");
-    for (const auto& [v, what] : {std::pair{r.lower[i], "lower"}, std::pair{r.upper[i], "upper"}, std::pair{r.centre[i], "centre"}})
+      throw InvalidArgument("ranges.lower[" + j + "] (" + format_number(r.lower[i]) +
+                            ") is above ranges.upper (" + format_number(r.upper[i]) + ")");
+    for (const auto& [v, what] :
+         {std::pair{r.lower[i], "lower"}, std::pair{r.upper[i], "upper"}, std::pair{r.centre[i], "centre"}})
       if (std::abs(v) > max_reach_joint_angle)
         throw InvalidArgument(std::string("ranges.") + what + "[" + j + "] is " + format_number(v) +
                               " rad; joint angles must lie within ±4π (±720°)");
     if (r.half_range[i] > max_reach_joint_angle)
-      throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) + " rad; it must be <= 4π");
+      throw InvalidArgument("ranges.half_range[" + j + "] is " + format_number(r.half_range[i]) +
+                            " rad; it must be <= 4π");
   }
 }
 }  // namespace
@@ -94,7 +101,9 @@ Eigen::Vector2d trunk_angles(const Vector3d& s) {
 
 Eigen::Vector4d trunk_relations(double tf, double tb) {
   const double f = tf / deg, b = tb / deg;
-  return Eigen::Vector4d(-29.989 + 0.790 * f, 8.234 + 1.049 * f, odd(b, 0.334, 0.004), odd(b, 1.149, -0.001)) * deg;
+  return Eigen::Vector4d(-29.989 + 0.790 * f, 8.234 + 1.049 * f, odd(b, 0.334, 0.004),
+                         odd(b, 1.149, -0.001)) *
+         deg;
 }
 
 Eigen::Vector4d trunk_residuals(const ReachModel& model, const ReachVector& q, const ReachKinematics& k,
@@ -112,7 +121,8 @@ Eigen::Vector4d trunk_residuals(const ReachModel& model, const ReachVector& q, c
     const double yz = s.y() * s.y() + s.z() * s.z(), r2 = s.squaredNorm(), r = std::sqrt(r2);
     const Eigen::RowVector3d dtf(0.0, s.z() / yz, -s.y() / yz);
     const double c = std::sqrt(std::max(1.0 - s.x() * s.x() / r2, 1e-300));
-    const Eigen::RowVector3d dtb = (Eigen::RowVector3d(1.0, 0.0, 0.0) / r - s.x() * s.transpose() / (r2 * r)) / c;
+    const Eigen::RowVector3d dtb =
+        (Eigen::RowVector3d(1.0, 0.0, 0.0) / r - s.x() * s.transpose() / (r2 * r)) / c;
     jacobian->row(0) = -0.790 * dtf * k.sternum_jacobian;
     jacobian->row(1) = -odd_slope(t[1] / deg, 0.334, 0.004) * dtb * k.sternum_jacobian;
     (*jacobian)(0, PF) += 1.0;
@@ -153,8 +163,8 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
   check_all_finite(target, "target");
   check_options(o);
   const ReachBody& b = model.body();
-  const double extent = target.norm() + model.pelvis_length() + model.lumbar_thoracic_length() + b.clavicle +
-                        b.arm_length();
+  const double extent =
+      target.norm() + model.pelvis_length() + model.lumbar_thoracic_length() + b.clavicle + b.arm_length();
   if (!(extent < 1e100))
     throw InvalidArgument("the target and the link lengths (" + format_number(extent) +
                           " m together) are too large for double precision (overflow)");
@@ -211,7 +221,8 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
       check_interrupt();
       reach_kinematics(model, q, k);
       const Vector3d e = goal - k.points.col(hand_tip);
-      Eigen::Vector2d r = relations ? Eigen::Vector2d(trunk_residuals(model, q, k, &jr).head<2>()) : Eigen::Vector2d::Zero();
+      Eigen::Vector2d r =
+          relations ? Eigen::Vector2d(trunk_residuals(model, q, k, &jr).head<2>()) : Eigen::Vector2d::Zero();
       // The first iteration of a step takes the null-space step (eq 11's second term); the others only
       // correct the hand's error (and the trunk relations) to the tolerance.
       if (it > 0 && e.norm() < o.tolerance && r.cwiseAbs().maxCoeff() < 1e-7) break;
@@ -241,9 +252,11 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
       // 3. Down the joint-range cost in the remaining null space: a fraction nullspace_gain of the exact
       //    minimum along the projected gradient (the cost is quadratic), at most max_step per joint.
       if (it == 0 && o.nullspace_gain > 0) {
-        const ReachVector g = 2 * (rg.weight.array() * (q - rg.centre).array() / rg.half_range.array().square()).matrix();
+        const ReachVector g =
+            2 * (rg.weight.array() * (q - rg.centre).array() / rg.half_range.array().square()).matrix();
         const ReachVector d = -sc.cwiseProduct(null * sc.cwiseProduct(g));
-        const double curvature = 2 * (rg.weight.array() * d.array().square() / rg.half_range.array().square()).sum();
+        const double curvature =
+            2 * (rg.weight.array() * d.array().square() / rg.half_range.array().square()).sum();
         if (curvature > 1e-300) {
           ReachVector dn = o.nullspace_gain * (-g.dot(d) / curvature) * d;
           const double dn_size = dn.cwiseAbs().maxCoeff();
@@ -260,7 +273,8 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
           locked[i] = true;
         }
       }
-      if (!q.allFinite()) throw Error("predict_reach: the joint angles became non-finite (please report this)");
+      if (!q.allFinite())
+        throw Error("predict_reach: the joint angles became non-finite (please report this)");
     }
     reach_kinematics(model, q, k);
     record(step, goal);
@@ -282,7 +296,8 @@ ReachResult predict_reach(const ReachModel& model, const Vector3d& target, const
 std::vector<ReachResult> predict_reaches(const ReachModel& model, const Eigen::MatrixXd& targets,
                                          const ReachOptions& options, int threads) {
   if (targets.cols() != 3)
-    throw InvalidArgument("targets has " + std::to_string(targets.cols()) + " columns; expected N × 3 (x, y, z)");
+    throw InvalidArgument("targets has " + std::to_string(targets.cols()) +
+                          " columns; expected N × 3 (x, y, z)");
   check_threads(threads);
   check_all_finite(targets, "targets");
   check_options(options);
@@ -293,8 +308,8 @@ std::vector<ReachResult> predict_reaches(const ReachModel& model, const Eigen::M
   return out;
 }
 
-Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& directions, const ReachOptions& options,
-                               int threads, double resolution) {
+Eigen::VectorXd reach_envelope(const ReachModel& model, const Eigen::MatrixXd& directions,
+                               const ReachOptions& options, int threads, double resolution) {
   if (directions.cols() != 3)
     throw InvalidArgument("directions has " + std::to_string(directions.cols()) + " columns; expected N × 3");
   check_threads(threads);

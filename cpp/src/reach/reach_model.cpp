@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "manikin/core/check.hpp"
-#include "manikin/core/math.hpp"
 #include "manikin/core/error.hpp"
+#include "manikin/core/math.hpp"
 
 namespace manikin::reach {
 namespace {
@@ -16,7 +16,8 @@ Matrix3d rot(const Vector3d& axis, double angle) { return Eigen::AngleAxisd(angl
 }  // namespace
 
 const std::array<const char*, reach_dof>& reach_joint_names() {
-  static const std::array<const char*, reach_dof> names{"PF", "PB", "LF", "LB", "LR", "SF", "SA", "SR", "EF", "WF"};
+  static const std::array<const char*, reach_dof> names{"PF", "PB", "LF", "LB", "LR",
+                                                        "SF", "SA", "SR", "EF", "WF"};
   return names;
 }
 
@@ -28,17 +29,20 @@ const std::array<const char*, reach_point_count>& reach_point_names() {
 
 ReachModel::ReachModel(const ReachBody& body, TrunkModel trunk) : body_(body), trunk_(trunk) {
   const std::pair<double, const char*> lengths[] = {
-      {body.pelvis, "pelvis"},       {body.lumbar_thoracic, "lumbar_thoracic"}, {body.clavicle, "clavicle"},
-      {body.upper_arm, "upper_arm"}, {body.forearm, "forearm"},                 {body.hand, "hand"},
+      {body.pelvis, "pelvis"},     {body.lumbar_thoracic, "lumbar_thoracic"},
+      {body.clavicle, "clavicle"}, {body.upper_arm, "upper_arm"},
+      {body.forearm, "forearm"},   {body.hand, "hand"},
       {body.trunk, "trunk"}};
   for (const auto& [v, name] : lengths) {
     check_finite(v, name);
-    if (v < 0) throw InvalidArgument(std::string(name) + " length is " + format_number(v) + " m; it must be >= 0");
+    if (v < 0)
+      throw InvalidArgument(std::string(name) + " length is " + format_number(v) + " m; it must be >= 0");
     // A human link is millimetres to a metre: beyond these bounds the input is a unit mistake, and the
     // resolved-motion steps lose precision (the damping of the pseudo-inverse is absolute).
     if (v != 0 && (v < min_link_length || v > max_link_length))
-      throw InvalidArgument(std::string(name) + " length is " + format_number(v) + " m; a link must be 0 or within [" +
-                            format_number(min_link_length) + ", " + format_number(max_link_length) + "] m");
+      throw InvalidArgument(std::string(name) + " length is " + format_number(v) +
+                            " m; a link must be 0 or within [" + format_number(min_link_length) + ", " +
+                            format_number(max_link_length) + "] m");
   }
   if (body.upper_arm + body.forearm + body.hand <= 0)
     throw InvalidArgument("the arm has no length (upper_arm + forearm + hand = 0)");
@@ -57,7 +61,8 @@ ReachModel::ReachModel(const ReachBody& body, TrunkModel trunk) : body_(body), t
       const double pf = 29.989 * deg;
       const double s = body.pelvis * std::sin(pf) / body.lumbar_thoracic;
       if (!(body.lumbar_thoracic > 0) || s >= 1)
-        throw InvalidArgument("the one-segment trunk needs trunk > 0 (m), or lumbar_thoracic > pelvis·sin 29.989°");
+        throw InvalidArgument(
+            "the one-segment trunk needs trunk > 0 (m), or lumbar_thoracic > pelvis·sin 29.989°");
       lumbar_ = body.pelvis * std::cos(pf) + body.lumbar_thoracic * std::sqrt(1 - s * s);
     }
   }

@@ -50,9 +50,9 @@ FilterCoefficients butterworth_lowpass(int order, double cutoff_hz, double sampl
   check_positive(cutoff_hz, "cutoff_hz");
   const double nyquist = sample_rate_hz / 2.0;
   if (!(cutoff_hz < nyquist))
-    throw InvalidArgument("cutoff_hz is " + format_number(cutoff_hz) + "; it must be below the Nyquist frequency " +
-                          format_number(nyquist) + " Hz of a signal sampled at " + format_number(sample_rate_hz) +
-                          " Hz");
+    throw InvalidArgument("cutoff_hz is " + format_number(cutoff_hz) +
+                          "; it must be below the Nyquist frequency " + format_number(nyquist) +
+                          " Hz of a signal sampled at " + format_number(sample_rate_hz) + " Hz");
   const double wn = cutoff_hz / nyquist;
   const double pi = std::acos(-1.0);
   // Analog prototype poles (scipy.signal.buttap), pre-warped to the cutoff, then the bilinear transform with
@@ -85,9 +85,9 @@ RowMatrixXd filtfilt(const FilterCoefficients& f, const Eigen::Ref<const RowMatr
   check_all_finite(x, "signal");
   const Eigen::Index edge = 3 * n, frames = x.rows();
   if (frames <= edge)
-    throw InvalidArgument("the signal has " + std::to_string(frames) + " samples; a zero-lag filter of order " +
-                          std::to_string(n - 1) + " needs more than " + std::to_string(edge) +
-                          " (it extends each end by that many)");
+    throw InvalidArgument("the signal has " + std::to_string(frames) +
+                          " samples; a zero-lag filter of order " + std::to_string(n - 1) +
+                          " needs more than " + std::to_string(edge) + " (it extends each end by that many)");
   // Steady-state initial conditions (scipy.signal.lfilter_zi): (I − companion(a)ᵀ) zi = b[1:] − a[1:] b[0].
   Eigen::VectorXd zi = Eigen::VectorXd::Zero(n - 1);
   if (n > 1) {

@@ -12,7 +12,9 @@ namespace {
 Eigen::Vector2d unit(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 /// A segment walked from its distal to its proximal end: the COM fraction measured from the other end.
-body::Segment reversed(const body::Segment& s) { return body::Segment{s.name, s.length, s.mass, 1.0 - s.com, s.gyration}; }
+body::Segment reversed(const body::Segment& s) {
+  return body::Segment{s.name, s.length, s.mass, 1.0 - s.com, s.gyration};
+}
 
 kinematics::PlanarTree make_upper(const WorkerBody& b) {
   auto side = [](body::Segment s, const char* name) {
@@ -22,7 +24,8 @@ kinematics::PlanarTree make_upper(const WorkerBody& b) {
   return kinematics::PlanarTree(
       {side(b.torso, "torso"), side(b.neck_head, "neck_head"), side(b.upper_arm, "upper_arm_r"),
        side(b.forearm, "forearm_r"), side(b.upper_arm, "upper_arm_l"), side(b.forearm, "forearm_l")},
-      {-1, 0, 0, 2, 0, 4}, Eigen::Vector2d::Zero(), {1.0, b.neck_attach, b.shoulder_attach, 1.0, b.shoulder_attach, 1.0});
+      {-1, 0, 0, 2, 0, 4}, Eigen::Vector2d::Zero(),
+      {1.0, b.neck_attach, b.shoulder_attach, 1.0, b.shoulder_attach, 1.0});
 }
 
 kinematics::PlanarTree make_leg(const WorkerBody& b) {
@@ -38,51 +41,61 @@ void check_foot(const Foot& f) {
                                 std::pair{f.com_x, "foot.com_x"}, std::pair{f.com_y, "foot.com_y"}})
     check_finite(v, name);
   if (!(f.toe_x >= f.ball_x))
-    throw InvalidArgument("foot.toe_x is " + format_number(f.toe_x) + " and foot.ball_x " + format_number(f.ball_x) +
-                          "; the toes must not be behind the ball");
+    throw InvalidArgument("foot.toe_x is " + format_number(f.toe_x) + " and foot.ball_x " +
+                          format_number(f.ball_x) + "; the toes must not be behind the ball");
   check_positive(f.mass, "foot.mass");
   if (!(f.heel_x < f.ball_x))
-    throw InvalidArgument("foot.heel_x is " + format_number(f.heel_x) + " and foot.ball_x " + format_number(f.ball_x) +
-                          "; the heel must be behind the ball");
-  if (!(f.sole_y < 0.0)) throw InvalidArgument("foot.sole_y is " + format_number(f.sole_y) + "; it must be < 0");
+    throw InvalidArgument("foot.heel_x is " + format_number(f.heel_x) + " and foot.ball_x " +
+                          format_number(f.ball_x) + "; the heel must be behind the ball");
+  if (!(f.sole_y < 0.0))
+    throw InvalidArgument("foot.sole_y is " + format_number(f.sole_y) + "; it must be < 0");
 }
 
 }  // namespace
 
 const std::array<const char*, worker_segment_count>& worker_segment_names() {
   static const std::array<const char*, worker_segment_count> n = {
-      "shank_r", "shank_l", "thigh_r", "thigh_l", "torso", "upper_arm_r", "upper_arm_l", "forearm_r", "forearm_l",
-      "neck_head"};
+      "shank_r",     "shank_l",     "thigh_r",   "thigh_l",   "torso",
+      "upper_arm_r", "upper_arm_l", "forearm_r", "forearm_l", "neck_head"};
   return n;
 }
 
 const std::array<const char*, worker_joint_count>& worker_joint_names() {
   static const std::array<const char*, worker_joint_count> n = {
-      "ankle_r", "ankle_l", "knee_r", "knee_l", "hip_r", "hip_l", "lumbar", "shoulder_r", "shoulder_l", "elbow_r",
-      "elbow_l", "neck"};
+      "ankle_r", "ankle_l",    "knee_r",     "knee_l",  "hip_r",   "hip_l",
+      "lumbar",  "shoulder_r", "shoulder_l", "elbow_r", "elbow_l", "neck"};
   return n;
 }
 
-WorkerModel::WorkerModel(const WorkerBody& body) : body_(body), upper_(make_upper(body)), leg_(make_leg(body)) {
+WorkerModel::WorkerModel(const WorkerBody& body)
+    : body_(body), upper_(make_upper(body)), leg_(make_leg(body)) {
   check_foot(body.foot);
 }
 
-double WorkerModel::total_mass() const { return upper_.total_mass() + 2.0 * (leg_.total_mass() + body_.foot.mass); }
+double WorkerModel::total_mass() const {
+  return upper_.total_mass() + 2.0 * (leg_.total_mass() + body_.foot.mass);
+}
 
 WorkerStatics::WorkerStatics(const WorkerModel& model)
-    : upper(model.upper_body()), leg{dynamics::InverseDynamicsData(model.leg()), dynamics::InverseDynamicsData(model.leg())},
-      zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())), zero_leg(Eigen::VectorXd::Zero(2)),
-      theta_upper(model.upper_body().size()), theta_leg(2), upper_loads(2),
+    : upper(model.upper_body()),
+      leg{dynamics::InverseDynamicsData(model.leg()), dynamics::InverseDynamicsData(model.leg())},
+      zero_upper(Eigen::VectorXd::Zero(model.upper_body().size())),
+      zero_leg(Eigen::VectorXd::Zero(2)),
+      theta_upper(model.upper_body().size()),
+      theta_leg(2),
+      upper_loads(2),
       leg_loads{std::vector<dynamics::ExternalLoad>(1), std::vector<dynamics::ExternalLoad>(1)} {}
 
-void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
-                    const Eigen::Vector2d& right_ankle, const WorkerLoads& loads) {
+void worker_statics(const WorkerModel& model, WorkerStatics& out,
+                    const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Vector2d& right_ankle,
+                    const WorkerLoads& loads) {
   if (theta.size() != worker_segment_count)
-    throw InvalidArgument("theta has " + std::to_string(theta.size()) + " entries; the worker has 10 segments");
+    throw InvalidArgument("theta has " + std::to_string(theta.size()) +
+                          " entries; the worker has 10 segments");
   for (Index i = 0; i < theta.size(); ++i)
     if (!std::isfinite(theta[i]))
-      throw InvalidArgument(std::string("theta[") + std::to_string(i) + "] (" + worker_segment_names()[i] + ") is " +
-                            format_number(theta[i]) + "; it must be finite");
+      throw InvalidArgument(std::string("theta[") + std::to_string(i) + "] (" + worker_segment_names()[i] +
+                            ") is " + format_number(theta[i]) + "; it must be finite");
   check_finite(right_ankle.x(), "right_ankle[0]");
   check_finite(right_ankle.y(), "right_ankle[1]");
   check_finite(loads.hand_r.x(), "hand_r[0]");
@@ -110,7 +123,8 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
   kinematics::forward_kinematics(upper, out.upper.kinematics, out.theta_upper);
   out.upper_loads[0] = {3, out.upper.kinematics.distal.col(3), loads.hand_r, 0.0};
   out.upper_loads[1] = {5, out.upper.kinematics.distal.col(5), loads.hand_l, 0.0};
-  dynamics::inverse_dynamics(upper, out.upper, out.theta_upper, out.zero_upper, out.zero_upper, g, {}, out.upper_loads);
+  dynamics::inverse_dynamics(upper, out.upper, out.theta_upper, out.zero_upper, out.zero_upper, g, {},
+                             out.upper_loads);
   out.hand_r = out.hip + out.upper.kinematics.distal.col(3);
   out.hand_l = out.hip + out.upper.kinematics.distal.col(5);
   const Eigen::Vector2d F_u = out.upper.force.col(0);  // on the torso, from the legs
@@ -133,17 +147,17 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
     Eigen::Vector2d ankle_point, *reaction, *cop;
     double *heel, *ball;
   };
-  const Side sides[] = {
-      {0, shank_r, thigh_r, ankle_r, knee_r, hip_r, loads.split, out.ankle_r, &out.reaction_r, &out.cop_r,
-       &out.heel_moment_r, &out.ball_moment_r},
-      {1, shank_l, thigh_l, ankle_l, knee_l, hip_l, 1.0 - loads.split, out.ankle_l, &out.reaction_l, &out.cop_l,
-       &out.heel_moment_l, &out.ball_moment_l}};
+  const Side sides[] = {{0, shank_r, thigh_r, ankle_r, knee_r, hip_r, loads.split, out.ankle_r,
+                         &out.reaction_r, &out.cop_r, &out.heel_moment_r, &out.ball_moment_r},
+                        {1, shank_l, thigh_l, ankle_l, knee_l, hip_l, 1.0 - loads.split, out.ankle_l,
+                         &out.reaction_l, &out.cop_l, &out.heel_moment_l, &out.ball_moment_l}};
   for (const Side& s : sides) {
     out.theta_leg << theta[s.shank] + pi, theta[s.thigh] + pi;
     const Eigen::Vector2d hip_end = Ls * unit(out.theta_leg[0]) + Lt * unit(out.theta_leg[1]);
     auto& data = out.leg[s.index];
     out.leg_loads[s.index][0] = {1, hip_end, -s.share * F_u, -s.share * M_u};
-    dynamics::inverse_dynamics(leg, data, out.theta_leg, out.zero_leg, out.zero_leg, g, {}, out.leg_loads[s.index]);
+    dynamics::inverse_dynamics(leg, data, out.theta_leg, out.zero_leg, out.zero_leg, g, {},
+                               out.leg_loads[s.index]);
     out.force.col(s.hip) = -s.share * F_u;
     out.moment[s.hip] = -s.share * M_u;
     out.force.col(s.knee) = -data.force.col(1);
@@ -154,7 +168,8 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
     out.moment[s.ankle] = M_foot;
     com += (data.kinematics.com_total + s.ankle_point) * leg.total_mass();
 
-    // The foot: its weight, the ankle load, and the ground reaction R at the centre of pressure p on the sole.
+    // The foot: its weight, the ankle load, and the ground reaction R at the centre of pressure p on the
+    // sole.
     const Eigen::Vector2d A = s.ankle_point, C = A + Eigen::Vector2d(f.com_x, f.com_y);
     const Eigen::Vector2d W(0.0, -f.mass * g);
     com += C * f.mass;
@@ -165,13 +180,15 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::R
     // centre of pressure reported at the ankle's vertical (the reaction says why).
     const double px = R.y() > 1e-12 ? A.x() + (-about_ankle + f.sole_y * R.x()) / R.y() : A.x();
     *s.cop = Eigen::Vector2d(px, A.y() + f.sole_y);
-    const Eigen::Vector2d heel = A + Eigen::Vector2d(f.heel_x, f.sole_y), ball = A + Eigen::Vector2d(f.ball_x, f.sole_y);
+    const Eigen::Vector2d heel = A + Eigen::Vector2d(f.heel_x, f.sole_y),
+                          ball = A + Eigen::Vector2d(f.ball_x, f.sole_y);
     *s.heel = M_foot + cross2(A - heel, F_foot) + cross2(C - heel, W);
     *s.ball = M_foot + cross2(A - ball, F_foot) + cross2(C - ball, W);
   }
   const double Ry = out.reaction_r.y() + out.reaction_l.y();
-  out.cop = Ry > 1e-12 ? Eigen::Vector2d((out.reaction_r.y() * out.cop_r.x() + out.reaction_l.y() * out.cop_l.x()) / Ry,
-                                         out.cop_r.y())
+  out.cop = Ry > 1e-12 ? Eigen::Vector2d(
+                             (out.reaction_r.y() * out.cop_r.x() + out.reaction_l.y() * out.cop_l.x()) / Ry,
+                             out.cop_r.y())
                        : Eigen::Vector2d(0.5 * (out.ankle_r.x() + out.ankle_l.x()), out.cop_r.y());
   out.com = com / model.total_mass();
 
@@ -262,7 +279,8 @@ void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s
     const auto& data = s.leg[side.index];
     dynamics::statics_moment_derivatives(model.leg(), data, g, s.leg_loads[side.index], d.leg);
     const Eigen::Vector2d hip_end = s.leg_loads[side.index][0].point;
-    // Leg joint j (0: ankle, 1: knee) reports −M_leg_j; the carried moment −share·M_u adds share·dM_u to M_leg_j.
+    // Leg joint j (0: ankle, 1: knee) reports −M_leg_j; the carried moment −share·M_u adds share·dM_u to
+    // M_leg_j.
     const int joint_of[] = {side.ankle, side.knee};
     for (int j = 0; j < 2; ++j) {
       const int row = joint_of[j];
@@ -287,7 +305,7 @@ void worker_statics_derivatives(const WorkerModel& model, const WorkerStatics& s
   d.com.setZero();
   WorkerPointJacobian J;
   const WorkerBody& b = model.body();
-  const body::Segment* seg[] = {&b.shank, &b.shank, &b.thigh, &b.thigh, &b.torso,
+  const body::Segment* seg[] = {&b.shank,     &b.shank,     &b.thigh,   &b.thigh,   &b.torso,
                                 &b.upper_arm, &b.upper_arm, &b.forearm, &b.forearm, &b.neck_head};
   for (int i = 0; i < worker_segment_count; ++i) {
     worker_point_jacobian(model, s, i, seg[i]->com, J);

@@ -14,7 +14,9 @@ constexpr double deg = pi / 180.0;  ///< one degree, rad
 constexpr double default_gravity = 9.81;
 
 /// z-component of a × b for planar vectors (e.g. the moment r × F, N·m, of a force F at lever r).
-inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 /// Row-major dynamic matrix: T frames × K columns, laid out as NumPy lays out a C-contiguous (T, K) array.
 using RowMatrixXd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;

@@ -53,8 +53,8 @@ void parallel_for(std::size_t n, int threads, F&& fn) {
       }
     }
   };
-  const std::size_t count =
-      std::min<std::size_t>(static_cast<std::size_t>(std::clamp(threads, 1, max_threads)), std::max<std::size_t>(n, 1));
+  const std::size_t count = std::min<std::size_t>(
+      static_cast<std::size_t>(std::clamp(threads, 1, max_threads)), std::max<std::size_t>(n, 1));
   std::vector<std::thread> pool;
   pool.reserve(count);
   for (std::size_t t = 1; t < count && !failed; ++t) {

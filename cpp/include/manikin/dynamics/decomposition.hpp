@@ -23,8 +23,17 @@
 namespace manikin::dynamics {
 
 /// The named terms, in this order.
-enum class ForceTerm { gravity, own_tangential, own_normal, other_tangential, other_normal, coriolis, base,
-                       external, distal };
+enum class ForceTerm {
+  gravity,
+  own_tangential,
+  own_normal,
+  other_tangential,
+  other_normal,
+  coriolis,
+  base,
+  external,
+  distal
+};
 inline constexpr std::size_t force_term_count = 9;
 /// Names of the terms ("gravity", "own_tangential", ...), in ForceTerm order.
 const std::array<const char*, force_term_count>& force_term_names();
@@ -37,7 +46,8 @@ struct ForceTerms {
 
 /// Runs inverse_dynamics (filling data) and splits its forces into terms. Allocates nothing.
 void relative_motion(const PlanarTree& model, InverseDynamicsData& data, ForceTerms& terms,
-                     const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                     const Eigen::Ref<const Eigen::VectorXd>& theta,
+                     const Eigen::Ref<const Eigen::VectorXd>& omega,
                      const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = default_gravity,
                      const kinematics::BaseMotion& base = {}, const std::vector<ExternalLoad>& loads = {});
 
@@ -46,7 +56,8 @@ struct TrajectoryForceTerms {
   TrajectoryDynamics totals;
   std::array<RowMatrixXd, force_term_count> term;
 };
-TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryForceTerms trajectory_relative_motion(const PlanarTree& model,
+                                                const Eigen::Ref<const RowMatrixXd>& theta,
                                                 const Eigen::Ref<const RowMatrixXd>& omega,
                                                 const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
                                                 const Eigen::Ref<const RowMatrixXd>& base_acceleration,

@@ -45,13 +45,15 @@ struct InverseDynamicsData {
 /// acts along −y; base: the base point's velocity and acceleration. A segment without a radius of gyration
 /// is accepted only while its angular acceleration is zero (its I α term vanishes). Allocates nothing.
 void inverse_dynamics(const PlanarTree& model, InverseDynamicsData& data,
-                      const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Ref<const Eigen::VectorXd>& omega,
+                      const Eigen::Ref<const Eigen::VectorXd>& theta,
+                      const Eigen::Ref<const Eigen::VectorXd>& omega,
                       const Eigen::Ref<const Eigen::VectorXd>& alpha, double gravity = default_gravity,
                       const kinematics::BaseMotion& base = {}, const std::vector<ExternalLoad>& loads = {});
 
 /// Statics: inverse_dynamics with zero velocities and accelerations (allocates the two zero vectors).
-void statics(const PlanarTree& model, InverseDynamicsData& data, const Eigen::Ref<const Eigen::VectorXd>& theta,
-             double gravity = default_gravity, const std::vector<ExternalLoad>& loads = {});
+void statics(const PlanarTree& model, InverseDynamicsData& data,
+             const Eigen::Ref<const Eigen::VectorXd>& theta, double gravity = default_gravity,
+             const std::vector<ExternalLoad>& loads = {});
 
 using manikin::RowMatrixXd;
 
@@ -79,7 +81,8 @@ struct TrajectoryDynamics {
 /// moving base translates the whole body, so the load points (global) are taken relative to it and
 /// com_total is reported in the global frame; the joint loads do not depend on the translation itself.
 /// Checks every input (InvalidArgument naming it) before computing.
-TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model,
+                                               const Eigen::Ref<const RowMatrixXd>& theta,
                                                const Eigen::Ref<const RowMatrixXd>& omega,
                                                const Eigen::Ref<const RowMatrixXd>& alpha, double gravity,
                                                const Eigen::Ref<const RowMatrixXd>& base_acceleration,
@@ -89,7 +92,8 @@ TrajectoryDynamics trajectory_inverse_dynamics(const PlanarTree& model, const Ei
 namespace detail {
 /// Throws InvalidArgument naming the first bad load of T-frame `loads` on a `body` ("tree", "chain") of
 /// `segments` segments: its segment index, the shapes of its point, force and moment, non-finite values.
-void check_trajectory_loads(const std::vector<TrajectoryLoad>& loads, Index segments, Index frames, const char* body);
+void check_trajectory_loads(const std::vector<TrajectoryLoad>& loads, Index segments, Index frames,
+                            const char* body);
 
 /// Checks the inputs of a trajectory function once, then hands out one frame at a time (shared by
 /// trajectory_inverse_dynamics and the decomposition). Holds references: lives within the call.

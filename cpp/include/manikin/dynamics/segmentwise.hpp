@@ -32,7 +32,7 @@ TrajectoryDynamics segmentwise_inverse_dynamics(const Eigen::Ref<const RowMatrix
                                                 const Eigen::Ref<const RowMatrixXd>& alpha,
                                                 const Eigen::Ref<const Eigen::VectorXd>& mass,
                                                 const Eigen::Ref<const Eigen::VectorXd>& com_fraction,
-                                                const Eigen::Ref<const Eigen::VectorXd>& inertia, double gravity,
-                                                const std::vector<TrajectoryLoad>& loads);
+                                                const Eigen::Ref<const Eigen::VectorXd>& inertia,
+                                                double gravity, const std::vector<TrajectoryLoad>& loads);
 
 }  // namespace manikin::dynamics

@@ -22,6 +22,7 @@ namespace manikin::dynamics {
 /// last statics pass in `data` (inverse_dynamics with zero velocities and accelerations and the same
 /// gravity and loads). Allocates nothing.
 void statics_moment_derivatives(const PlanarTree& model, const InverseDynamicsData& data, double gravity,
-                                const std::vector<ExternalLoad>& loads, Eigen::Ref<Eigen::MatrixXd> dmoment_dtheta);
+                                const std::vector<ExternalLoad>& loads,
+                                Eigen::Ref<Eigen::MatrixXd> dmoment_dtheta);
 
 }  // namespace manikin::dynamics

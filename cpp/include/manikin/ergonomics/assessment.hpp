@@ -24,7 +24,7 @@ namespace manikin::ergonomics {
 ///   angle = angle_scale · (θ[segment] − θ[reference]) + angle_offset + heel_raise_scale · heel_raise  (rad),
 /// with θ the absolute segment angles and θ[−1] = 0 (the floor).
 struct JointStrength {
-  int joint = -1;                ///< worker::WorkerJoint
+  int joint = -1;  ///< worker::WorkerJoint
   StrengthCurve positive, negative;
   int segment = 0, reference = -1;
   double angle_scale = 1.0, angle_offset = 0.0, heel_raise_scale = 0.0;
@@ -34,7 +34,7 @@ struct JointStrength {
 struct PostureAssessmentModel {
   LowBackModel low_back;
   std::vector<JointStrength> strength;  ///< at most one per joint; joints without one have no strength data
-  double weight_height = 0.0;           ///< the subject's weight times standing height, N·m (the curves' scale)
+  double weight_height = 0.0;  ///< the subject's weight times standing height, N·m (the curves' scale)
   /// % of the population that must be strong enough at every measured joint for an "acceptable" verdict
   /// (a design choice of the user; (0, 100)).
   double design_percent = 50.0;
@@ -46,15 +46,17 @@ struct PostureAssessmentModel {
 
 /// The assessment's figures; NaN (and "" for text) where not assessed.
 struct PostureAssessment {
-  Eigen::Vector2d l5s1{NAN, NAN};   ///< the L5/S1 point, m
-  double l5s1_moment = NAN;         ///< on the upper body from below L5/S1, N·m (> 0: extensor)
-  double l5s1_muscle_force = NAN;   ///< the single equivalent muscle's pull, N
-  double l5s1_compression = NAN;    ///< along the trunk, N
-  double l5s1_shear = NAN;          ///< across the trunk (forward +), N
+  Eigen::Vector2d l5s1{NAN, NAN};  ///< the L5/S1 point, m
+  double l5s1_moment = NAN;        ///< on the upper body from below L5/S1, N·m (> 0: extensor)
+  double l5s1_muscle_force = NAN;  ///< the single equivalent muscle's pull, N
+  double l5s1_compression = NAN;   ///< along the trunk, N
+  double l5s1_shear = NAN;         ///< across the trunk (forward +), N
   Eigen::Matrix<double, worker::worker_joint_count, 1> strength =
-      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< mean, in the moment's direction, N·m
+      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(
+          NAN);  ///< mean, in the moment's direction, N·m
   Eigen::Matrix<double, worker::worker_joint_count, 1> strength_sd =
-      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< its SD across the population, N·m
+      Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(
+          NAN);  ///< its SD across the population, N·m
   Eigen::Matrix<double, worker::worker_joint_count, 1> percent_capable =
       Eigen::Matrix<double, worker::worker_joint_count, 1>::Constant(NAN);  ///< % strong enough
   double population_percent_capable = NAN;  ///< the smallest share over the measured joints, %
@@ -74,23 +76,29 @@ void for_each_posture_assessment_field(Visit&& visit) {
   using A = PostureAssessment;
   using L = FieldLayout;
   visit("l5s1", &A::l5s1, L::point, "assessment", "(2,) the L5/S1 point, m");
-  visit("l5s1_moment", &A::l5s1_moment, L::value, "assessment", "moment on the upper body at L5/S1, N·m (> 0: extensor)");
-  visit("l5s1_muscle_force", &A::l5s1_muscle_force, L::value, "assessment", "the single equivalent muscle's pull, N");
+  visit("l5s1_moment", &A::l5s1_moment, L::value, "assessment",
+        "moment on the upper body at L5/S1, N·m (> 0: extensor)");
+  visit("l5s1_muscle_force", &A::l5s1_muscle_force, L::value, "assessment",
+        "the single equivalent muscle's pull, N");
   visit("l5s1_compression", &A::l5s1_compression, L::value, "assessment", "L5/S1 disc compression, N");
   visit("l5s1_shear", &A::l5s1_shear, L::value, "assessment", "L5/S1 shear across the trunk (forward +), N");
   visit("strength", &A::strength, L::per_joint, "assessment",
         "(12,) mean strength in the moment's direction, N·m (NaN: no strength data)");
-  visit("strength_sd", &A::strength_sd, L::per_joint, "assessment", "(12,) its SD across the population, N·m");
+  visit("strength_sd", &A::strength_sd, L::per_joint, "assessment",
+        "(12,) its SD across the population, N·m");
   visit("percent_capable", &A::percent_capable, L::per_joint, "assessment",
         "(12,) % of the population strong enough for the joint's moment (NaN: no strength data)");
   visit("population_percent_capable", &A::population_percent_capable, L::value, "assessment",
         "the smallest percent_capable over the measured joints, %");
-  visit("limiting_joint", &A::limiting_joint, L::value, "assessment", "the joint of population_percent_capable");
-  visit("verdict", &A::verdict, L::value, "assessment", "acceptable, caution, unacceptable or infeasible ('' when not assessed)");
+  visit("limiting_joint", &A::limiting_joint, L::value, "assessment",
+        "the joint of population_percent_capable");
+  visit("verdict", &A::verdict, L::value, "assessment",
+        "acceptable, caution, unacceptable or infeasible ('' when not assessed)");
   visit("verdict_reason", &A::verdict_reason, L::value, "assessment", "the limits that decide the verdict");
 }
 
-/// Checks a model (finite, in range, one entry per joint at most); throws InvalidArgument naming the bad value.
+/// Checks a model (finite, in range, one entry per joint at most); throws InvalidArgument naming the bad
+/// value.
 void check_assessment_model(const PostureAssessmentModel& model);
 
 /// The assessment of the posture `statics` holds (worker::worker_statics on `worker` at the absolute

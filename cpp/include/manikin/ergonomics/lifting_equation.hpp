@@ -44,10 +44,10 @@ struct LiftingTask {
 
 struct LiftingResult {
   double hm = 0, vm = 0, dm = 0, am = 0, fm = 0, cm = 0;  ///< the multipliers
-  double firwl = 0;          ///< the frequency-independent RWL (FM = 1), kg
-  double rwl = 0;            ///< the recommended weight limit, kg
-  double li = 0;             ///< the lifting index, load / RWL (infinite when the RWL is 0)
-  std::string outside;       ///< the variables outside the equation's range (a multiplier of 0), "" if none
+  double firwl = 0;                                       ///< the frequency-independent RWL (FM = 1), kg
+  double rwl = 0;                                         ///< the recommended weight limit, kg
+  double li = 0;        ///< the lifting index, load / RWL (infinite when the RWL is 0)
+  std::string outside;  ///< the variables outside the equation's range (a multiplier of 0), "" if none
 };
 
 /// Every field of LiftingTask, once, with its meaning (units): the binding's attributes, pickling and repr
@@ -57,7 +57,8 @@ void for_each_lifting_task_field(Visit&& visit) {
   using T = LiftingTask;
   using L = FieldLayout;
   visit("load", &T::load, L::value, "task", "the object's mass, kg");
-  visit("horizontal", &T::horizontal, L::value, "task", "H: the hands from the midpoint between the ankles, m");
+  visit("horizontal", &T::horizontal, L::value, "task",
+        "H: the hands from the midpoint between the ankles, m");
   visit("vertical", &T::vertical, L::value, "task", "V: the hands above the floor, m");
   visit("travel", &T::travel, L::value, "task", "D: the vertical travel of the lift, m");
   visit("asymmetry", &T::asymmetry, L::value, "task", "A: the asymmetry angle, rad");
@@ -87,7 +88,8 @@ void for_each_lifting_result_field(Visit&& visit) {
 /// The frequency multiplier of the manual's Table 5 for `lifts_per_minute`, a duration and whether the
 /// hands are low (V below 75 cm / 30 in). Between the table's frequencies it takes the next higher one
 /// (the smaller multiplier), unless `interpolate`, which interpolates linearly between the two.
-double frequency_multiplier(double lifts_per_minute, LiftingDuration duration, bool low, bool interpolate = false);
+double frequency_multiplier(double lifts_per_minute, LiftingDuration duration, bool low,
+                            bool interpolate = false);
 
 /// The coupling multiplier of the manual's Table 7.
 double coupling_multiplier(Coupling coupling, bool low);
@@ -96,16 +98,16 @@ double coupling_multiplier(Coupling coupling, bool low);
 LiftingResult lifting_equation(const LiftingTask& task, LiftingUnits units = LiftingUnits::metric,
                                bool interpolate_frequency = false);
 
-/// A multi-task job (the manual's §2.4): per task the frequency-independent RWL (FM = 1), the single-task RWL,
-/// their lifting indices, and the composite lifting index of the job.
+/// A multi-task job (the manual's §2.4): per task the frequency-independent RWL (FM = 1), the single-task
+/// RWL, their lifting indices, and the composite lifting index of the job.
 struct CompositeLifting {
   std::vector<double> firwl, strwl, fili, stli;  ///< kg, kg, 1, 1: per task, in the order given
   std::vector<int> order;                        ///< the tasks by decreasing STLI (the CLI's order)
   double cli = 0;                                ///< CLI = STLI₁ + Σ_k FILI_k (1/FM_{1..k} − 1/FM_{1..k−1})
 };
 
-/// Every field of CompositeLifting, once, with its meaning (units): the binding's attributes and pickling read
-/// this list (the per-task vectors are arrays; its table has a row per task).
+/// Every field of CompositeLifting, once, with its meaning (units): the binding's attributes and pickling
+/// read this list (the per-task vectors are arrays; its table has a row per task).
 template <class Visit>
 void for_each_composite_lifting_field(Visit&& visit) {
   using R = CompositeLifting;
@@ -122,7 +124,8 @@ void for_each_composite_lifting_field(Visit&& visit) {
 /// every task of one duration). Each task at its significant end is the caller's (give that end's geometry).
 /// FM_{1..k} is the frequency multiplier at the sum of the frequencies of the k most stressful tasks, in the
 /// low-hands column (V < 75 cm / 30 in) when any of those k tasks has its hands low (the smaller multiplier).
-CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks, LiftingUnits units = LiftingUnits::metric,
+CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks,
+                                         LiftingUnits units = LiftingUnits::metric,
                                          bool interpolate_frequency = false);
 
 }  // namespace manikin::ergonomics

@@ -26,20 +26,20 @@ inline constexpr double niosh_maximum_permissible_limit = 6400.0;
 
 /// Where L5/S1 is on the torso and what lies below it.
 struct LowBackModel {
-  double l5s1 = 0.124;         ///< m from the hip joint along the torso (hip → shoulders) to L5/S1
-  double pelvis_mass = 0.0;    ///< kg of the torso below L5/S1 (its weight is not on the disc)
-  double pelvis_com = 0.0;     ///< m from the hip joint along the torso to that mass's centre
-  double muscle_arm = 0.05;    ///< m: the single equivalent muscle's moment arm about L5/S1
+  double l5s1 = 0.124;       ///< m from the hip joint along the torso (hip → shoulders) to L5/S1
+  double pelvis_mass = 0.0;  ///< kg of the torso below L5/S1 (its weight is not on the disc)
+  double pelvis_com = 0.0;   ///< m from the hip joint along the torso to that mass's centre
+  double muscle_arm = 0.05;  ///< m: the single equivalent muscle's moment arm about L5/S1
 };
 
 /// The low back's load in one posture.
 struct LowBackLoad {
   Eigen::Vector2d l5s1 = Eigen::Vector2d::Zero();   ///< the point, m
   Eigen::Vector2d force = Eigen::Vector2d::Zero();  ///< on the upper body from below L5/S1, N
-  double moment = 0.0;        ///< on the upper body from below, N·m (> 0: extensor)
-  double muscle_force = 0.0;  ///< the equivalent muscle's pull, N (≥ 0)
-  double compression = 0.0;   ///< along the trunk: the muscle's pull plus the force's axial part, N
-  double shear = 0.0;         ///< across the trunk (forward +), N
+  double moment = 0.0;                              ///< on the upper body from below, N·m (> 0: extensor)
+  double muscle_force = 0.0;                        ///< the equivalent muscle's pull, N (≥ 0)
+  double compression = 0.0;  ///< along the trunk: the muscle's pull plus the force's axial part, N
+  double shear = 0.0;        ///< across the trunk (forward +), N
 };
 
 /// Every field of LowBackLoad, once, with its layout, group and meaning (units): the binding's attributes,
@@ -50,7 +50,8 @@ void for_each_low_back_load_field(Visit&& visit) {
   using L = FieldLayout;
   visit("l5s1", &R::l5s1, L::point, "low_back", "(2,) the L5/S1 point, m");
   visit("force", &R::force, L::point, "low_back", "(2,) force on the upper body from below L5/S1, N");
-  visit("moment", &R::moment, L::value, "low_back", "moment on the upper body from below, N·m (> 0: extensor)");
+  visit("moment", &R::moment, L::value, "low_back",
+        "moment on the upper body from below, N·m (> 0: extensor)");
   visit("muscle_force", &R::muscle_force, L::value, "low_back", "the single equivalent muscle's pull, N");
   visit("compression", &R::compression, L::value, "low_back", "disc compression along the trunk, N");
   visit("shear", &R::shear, L::value, "low_back", "shear across the trunk (forward +), N");

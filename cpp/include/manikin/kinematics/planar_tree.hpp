@@ -79,12 +79,12 @@ struct BaseMotion {
 struct PlanarTreeData {
   explicit PlanarTreeData(const PlanarTree& model);
 
-  Eigen::Matrix2Xd axis;       ///< unit vector proximal→distal of each segment, (cos θ, sin θ)
-  Eigen::Matrix2Xd normal;     ///< axis turned +90°, (−sin θ, cos θ)
-  Eigen::Matrix2Xd proximal;   ///< proximal joint positions
-  Eigen::Matrix2Xd distal;     ///< distal joint positions
-  Eigen::Matrix2Xd com;        ///< segment COM positions
-  Eigen::Vector2d com_total;   ///< whole-tree COM (mass-weighted)
+  Eigen::Matrix2Xd axis;      ///< unit vector proximal→distal of each segment, (cos θ, sin θ)
+  Eigen::Matrix2Xd normal;    ///< axis turned +90°, (−sin θ, cos θ)
+  Eigen::Matrix2Xd proximal;  ///< proximal joint positions
+  Eigen::Matrix2Xd distal;    ///< distal joint positions
+  Eigen::Matrix2Xd com;       ///< segment COM positions
+  Eigen::Vector2d com_total;  ///< whole-tree COM (mass-weighted)
   Eigen::Matrix2Xd proximal_velocity, distal_velocity, com_velocity;
   Eigen::Vector2d com_total_velocity;
   Eigen::Matrix2Xd proximal_acceleration, distal_acceleration, com_acceleration;

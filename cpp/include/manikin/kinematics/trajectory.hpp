@@ -15,9 +15,9 @@ using manikin::RowMatrixXd;
 
 /// Kinematics of T frames; the velocity and acceleration members are empty unless computed.
 struct TrajectoryKinematics {
-  RowMatrixXd proximal, distal, com;  ///< T × 2N, m
-  RowMatrixXd com_total;              ///< T × 2, m
-  RowMatrixXd proximal_velocity, distal_velocity, com_velocity, com_total_velocity;              ///< m/s
+  RowMatrixXd proximal, distal, com;                                                 ///< T × 2N, m
+  RowMatrixXd com_total;                                                             ///< T × 2, m
+  RowMatrixXd proximal_velocity, distal_velocity, com_velocity, com_total_velocity;  ///< m/s
   RowMatrixXd proximal_acceleration, distal_acceleration, com_acceleration, com_total_acceleration;  ///< m/s²
 };
 
@@ -25,11 +25,13 @@ struct TrajectoryKinematics {
 TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
                                            const Eigen::Ref<const RowMatrixXd>& theta);
 /// Positions and velocities; omega (T × N, rad/s); base_velocity T × 2 (m/s) or empty for a fixed base.
-TrajectoryKinematics trajectory_kinematics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
+                                           const Eigen::Ref<const RowMatrixXd>& theta,
                                            const Eigen::Ref<const RowMatrixXd>& omega,
                                            const Eigen::Ref<const RowMatrixXd>& base_velocity);
 /// Positions, velocities and accelerations; alpha (T × N, rad/s²); base_acceleration T × 2 (m/s²) or empty.
-TrajectoryKinematics trajectory_kinematics(const PlanarTree& model, const Eigen::Ref<const RowMatrixXd>& theta,
+TrajectoryKinematics trajectory_kinematics(const PlanarTree& model,
+                                           const Eigen::Ref<const RowMatrixXd>& theta,
                                            const Eigen::Ref<const RowMatrixXd>& omega,
                                            const Eigen::Ref<const RowMatrixXd>& alpha,
                                            const Eigen::Ref<const RowMatrixXd>& base_velocity,

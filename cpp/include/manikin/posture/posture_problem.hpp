@@ -30,12 +30,13 @@
 namespace manikin::posture {
 
 // The posture room is written over the worker's vocabulary (its body, model, statics, segment and joint
-// indices, worker/worker.hpp), which lives one layer below it: ergonomics and the posture room both stand on it.
+// indices, worker/worker.hpp), which lives one layer below it: ergonomics and the posture room both stand on
+// it.
 using namespace manikin::worker;
 
 /// Where the hands are and what they hold.
 struct PostureTask {
-  double hand_height = 1.0;                                 ///< right hand above the floor, m
+  double hand_height = 1.0;                                    ///< right hand above the floor, m
   Eigen::Vector2d left_hand_offset = Eigen::Vector2d::Zero();  ///< left hand − right hand, m
   std::optional<double> hand_distance;  ///< right hand x − right ankle x, m; empty: the feet are free
   Eigen::Vector2d load_r = Eigen::Vector2d::Zero();  ///< force on the right hand, N (x forward, y up)
@@ -74,8 +75,8 @@ void thesis_segment_bounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::
 /// neck 45°, thesis angles) in the engine's angles (rad).
 Eigen::VectorXd thesis_initial_posture();
 
-/// A ball of body volume carried by a segment: its centre on the segment's axis at `fraction` of the segment's
-/// length from its proximal joint, its radius in m (segment: WorkerSegment order).
+/// A ball of body volume carried by a segment: its centre on the segment's axis at `fraction` of the
+/// segment's length from its proximal joint, its radius in m (segment: WorkerSegment order).
 struct BodySphere {
   std::string name;
   int segment = 0;
@@ -110,7 +111,8 @@ struct PostureConstraints {
   bool hands = true;          ///< the right hand at hand_height, the left at left_hand_offset from it
   bool range_of_motion = true;
   std::vector<JointRange> ranges = thesis_joint_ranges();
-  std::vector<JointCoupling> couplings;  ///< two-joint ranges (with range_of_motion); empty: none (the thesis)
+  std::vector<JointCoupling>
+      couplings;                 ///< two-joint ranges (with range_of_motion); empty: none (the thesis)
   Eigen::VectorXd lower, upper;  ///< absolute-angle bounds (rad); empty: thesis_segment_bounds
   /// Static stability: the centre of pressure of both feet between the rear heel + margin and the front
   /// ball − margin (m). The rear/front points are smooth minima/maxima of the two feet's (error ≤
@@ -123,8 +125,8 @@ struct PostureConstraints {
   bool line_of_sight = true;
   double sight_up = 10.0 * deg, sight_down = 24.0 * deg;
   double eye_fraction = 1.0;
-  /// The eye ahead of the neck_head's axis (perpendicular to it, toward the line of sight), m; 0: on the axis,
-  /// as the thesis.
+  /// The eye ahead of the neck_head's axis (perpendicular to it, toward the line of sight), m; 0: on the
+  /// axis, as the thesis.
   double eye_forward = 0.0;
   /// Body volume: for each contact, the two spheres may touch but not overlap, r_a + r_b − |c_a − c_b| ≤ 0
   /// (m; rows named contact.<a>.<b>). Empty (the default, the thesis's stick figure): no rows.
@@ -149,7 +151,8 @@ struct CustomConstraint {
   bool equality = false;
   bool has_jacobian = true;  ///< false: central differences (step 1e-6) by the problem
   std::function<void(const PostureState&, Eigen::Ref<Eigen::VectorXd> values,
-                     Eigen::Ref<Eigen::MatrixXd> jacobian)> function;
+                     Eigen::Ref<Eigen::MatrixXd> jacobian)>
+      function;
 };
 
 /// The objective, a weighted sum of terms (a weight of 0 leaves a term out).
@@ -323,10 +326,11 @@ class PostureProblem {
     int custom = -1;
   };
   void add_criterion(std::string name, double weight, CriterionFill fill, int custom = -1);
-  void add_constraint(ConstraintBlock block, std::vector<std::string> row_names, ConstraintFill fill, int custom = -1);
+  void add_constraint(ConstraintBlock block, std::vector<std::string> row_names, ConstraintFill fill,
+                      int custom = -1);
   double custom_term(std::size_t k, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> grad);
-  void custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> values,
-                         Eigen::Ref<Eigen::MatrixXd> jacobian);
+  void custom_constraint(const CustomConstraint& c, const Eigen::VectorXd& x,
+                         Eigen::Ref<Eigen::VectorXd> values, Eigen::Ref<Eigen::MatrixXd> jacobian);
   /// Statics and derivatives at x (the split clamped to [0, 1]) into the given scratch.
   void statics_at(const Eigen::VectorXd& x, WorkerStatics& statics, WorkerDerivatives& derivatives) const;
   const PostureState& perturbed(const Eigen::VectorXd& x, Index i, double step);
@@ -343,7 +347,8 @@ class PostureProblem {
   std::vector<std::string> ineq_names_, eq_names_, term_names_;
   std::vector<Criterion> criteria_;
   std::vector<ConstraintBlock> blocks_;
-  std::vector<ConstraintFill> fills_;  // fills_[b] fills blocks_[b] (nullptr: the custom constraint custom_[b])
+  std::vector<ConstraintFill>
+      fills_;  // fills_[b] fills blocks_[b] (nullptr: the custom constraint custom_[b])
   std::vector<int> custom_;
   WorkerStatics statics_;
   WorkerDerivatives deriv_;

@@ -26,10 +26,11 @@ constexpr double max_time_limit = 1e7;  ///< s (116 days)
 
 struct SolverOptions {
   PostureAlgorithm algorithm = PostureAlgorithm::slsqp;
-  int starts = 1;          ///< local solves: the initial point, then starts − 1 seeded uniform draws in the bounds (≤ max_starts)
-  std::uint64_t seed = 0;  ///< same seed, same starts, same answer (splitmix64; independent of the platform)
-  Eigen::VectorXd initial; ///< the first start (problem variables); empty: the thesis's INIT posture
-  int max_evaluations = 3000;    ///< per start (≤ max_evaluations_limit)
+  int starts = 1;  ///< local solves: the initial point, then starts − 1 seeded uniform draws in the bounds (≤
+                   ///< max_starts)
+  std::uint64_t seed = 0;   ///< same seed, same starts, same answer (splitmix64; independent of the platform)
+  Eigen::VectorXd initial;  ///< the first start (problem variables); empty: the thesis's INIT posture
+  int max_evaluations = 3000;  ///< per start (≤ max_evaluations_limit)
   /// s, per task over all starts (> 0, ≤ max_time_limit): checked before every evaluation, so a solve
   /// ends within max_time plus one evaluation; the first start always runs (at least one evaluation).
   double max_time = 30.0;
@@ -40,7 +41,7 @@ struct SolverOptions {
   /// The objective is divided by this for NLopt; 0: automatic, (0.1 × body weight × height)², N²·m².
   double objective_scale = 0.0;
   double feasibility_tolerance = 1e-6;  ///< max constraint violation (m, rad) of a feasible posture
-  double same_optimum = 0.5 * deg;  ///< rad: two optima closer than this in every angle are one
+  double same_optimum = 0.5 * deg;      ///< rad: two optima closer than this in every angle are one
   double best_tolerance = 1e-3;  ///< relative: starts within 0.1 % of the best objective "reach the best"
   /// Adaptive multistart: once min_starts starts have run, stop as soon as stop_at_best feasible starts
   /// have reached the best objective found so far (within best_tolerance); `starts` is then the most that
@@ -95,22 +96,24 @@ struct PostureResult : ergonomics::PostureAssessment {
   Eigen::Matrix<double, 2, worker_joint_count> force = Eigen::Matrix<double, 2, worker_joint_count>::Zero();
   Eigen::Matrix<double, 2, worker_segment_count> proximal, distal;
   Eigen::Vector4d heel_ball = Eigen::Vector4d::Zero();  ///< heel_r, ball_r, heel_l, ball_l moments
-  Eigen::Vector2d com = Eigen::Vector2d::Zero(), cop = Eigen::Vector2d::Zero(), hand_r = Eigen::Vector2d::Zero(),
-                  hand_l = Eigen::Vector2d::Zero(), ankle_l = Eigen::Vector2d::Zero(), hip = Eigen::Vector2d::Zero();
+  Eigen::Vector2d com = Eigen::Vector2d::Zero(), cop = Eigen::Vector2d::Zero(),
+                  hand_r = Eigen::Vector2d::Zero(), hand_l = Eigen::Vector2d::Zero(),
+                  ankle_l = Eigen::Vector2d::Zero(), hip = Eigen::Vector2d::Zero();
   Eigen::Vector2d reaction_r = Eigen::Vector2d::Zero(), reaction_l = Eigen::Vector2d::Zero();
   /// Distance (m) of the centre of pressure from the nearer end of the base of support (rear heel, front
   /// ball); negative when outside.
   double balance_margin = 0.0;
   int evaluations = 0, starts = 0, starts_feasible = 0, n_starts_at_best = 0, n_local_optima = 0;
-  int solver_variables = 0;  ///< variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve)
+  int solver_variables =
+      0;  ///< variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve)
   double solve_time_s = 0.0;
 };
 
-/// Every field of PostureResult, once, with its layout (FieldLayout, core/fields.hpp), its group (which outputs of a study hold it:
-/// "result", "angles", "moments", "balance", "points", "solver"; "timing", the one field that differs from
-/// run to run, is in no study) and its meaning (units). The Python
-/// binding (the result's attributes and their docs), the result tables of Python and of studies all read
-/// this list: a field added to the struct and here appears in each of them.
+/// Every field of PostureResult, once, with its layout (FieldLayout, core/fields.hpp), its group (which
+/// outputs of a study hold it: "result", "angles", "moments", "balance", "points", "solver"; "timing", the
+/// one field that differs from run to run, is in no study) and its meaning (units). The Python binding (the
+/// result's attributes and their docs), the result tables of Python and of studies all read this list: a
+/// field added to the struct and here appears in each of them.
 template <class Visit>
 void for_each_posture_result_field(Visit&& visit) {
   using R = PostureResult;
@@ -122,36 +125,49 @@ void for_each_posture_result_field(Visit&& visit) {
   visit("status", &R::status, FieldLayout::value, "solver", "NLopt's result of the best start");
   visit("objective", &R::objective, FieldLayout::value, "result", "the objective (the criteria's units)");
   visit("x", &R::x, FieldLayout::array, "solver", "the problem's variables (angles rad, then split, extras)");
-  visit("theta", &R::theta, FieldLayout::segment_angle, "angles", "(10,) absolute segment angles, rad, counter-clockwise from +x");
+  visit("theta", &R::theta, FieldLayout::segment_angle, "angles",
+        "(10,) absolute segment angles, rad, counter-clockwise from +x");
   visit("split", &R::split, FieldLayout::value, "balance", "the right leg's share of the upper-body load");
   visit("max_violation", &R::max_violation, FieldLayout::value, "solver",
         "the largest constraint violation of the posture (m, rad or a custom constraint's units)");
-  visit("worst_constraint", &R::worst_constraint, FieldLayout::value, "solver", "the most violated constraint (empty if none)");
+  visit("worst_constraint", &R::worst_constraint, FieldLayout::value, "solver",
+        "the most violated constraint (empty if none)");
   visit("at_range_limit", &R::at_range_limit, FieldLayout::value, "result",
-        "the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated");
+        "the range-of-motion limits and segment bounds the posture is at or within 1 degree of, "
+        "comma-separated");
   visit("active_constraints", &R::active_constraints, FieldLayout::value, "result",
-        "the active stability, line-of-sight, body-contact and custom inequalities (within 1e-4 of their limit), comma-separated");
-  visit("terms", &R::terms, FieldLayout::per_term, "result", "each objective term's value (unweighted), in term_names order");
+        "the active stability, line-of-sight, body-contact and custom inequalities (within 1e-4 of their "
+        "limit), comma-separated");
+  visit("terms", &R::terms, FieldLayout::per_term, "result",
+        "each objective term's value (unweighted), in term_names order");
   visit("term_names", &R::term_names, FieldLayout::array, "result", "the objective terms' names");
-  visit("moment", &R::moment, FieldLayout::per_joint, "moments", "(12,) joint moments on the distal segment, N·m");
+  visit("moment", &R::moment, FieldLayout::per_joint, "moments",
+        "(12,) joint moments on the distal segment, N·m");
   visit("force", &R::force, FieldLayout::array, "moments", "(12, 2) joint forces on the distal segment, N");
   visit("proximal", &R::proximal, FieldLayout::array, "points", "(10, 2) each segment's proximal joint, m");
   visit("distal", &R::distal, FieldLayout::array, "points", "(10, 2) each segment's distal joint, m");
-  visit("heel_ball", &R::heel_ball, FieldLayout::array, "balance", "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m");
+  visit("heel_ball", &R::heel_ball, FieldLayout::array, "balance",
+        "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m");
   visit("com", &R::com, FieldLayout::point, "balance", "(2,) centre of mass, m");
   visit("cop", &R::cop, FieldLayout::point, "balance", "(2,) centre of pressure of both feet, m");
   visit("hand_r", &R::hand_r, FieldLayout::point, "points", "(2,) right hand, m");
   visit("hand_l", &R::hand_l, FieldLayout::point, "points", "(2,) left hand, m");
-  visit("ankle_l", &R::ankle_l, FieldLayout::point, "points", "(2,) left ankle, m (the right one is at x = 0)");
+  visit("ankle_l", &R::ankle_l, FieldLayout::point, "points",
+        "(2,) left ankle, m (the right one is at x = 0)");
   visit("hip", &R::hip, FieldLayout::point, "points", "(2,) hip joint, m");
-  visit("reaction_r", &R::reaction_r, FieldLayout::point, "balance", "(2,) ground reaction on the right foot, N");
-  visit("reaction_l", &R::reaction_l, FieldLayout::point, "balance", "(2,) ground reaction on the left foot, N");
+  visit("reaction_r", &R::reaction_r, FieldLayout::point, "balance",
+        "(2,) ground reaction on the right foot, N");
+  visit("reaction_l", &R::reaction_l, FieldLayout::point, "balance",
+        "(2,) ground reaction on the left foot, N");
   visit("balance_margin", &R::balance_margin, FieldLayout::value, "balance",
         "distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)");
-  visit("evaluations", &R::evaluations, FieldLayout::value, "solver", "objective evaluations over all starts");
+  visit("evaluations", &R::evaluations, FieldLayout::value, "solver",
+        "objective evaluations over all starts");
   visit("starts", &R::starts, FieldLayout::value, "solver", "local solves run");
-  visit("starts_feasible", &R::starts_feasible, FieldLayout::value, "solver", "local solves that ended feasible");
-  visit("n_starts_at_best", &R::n_starts_at_best, FieldLayout::value, "solver", "starts within best_tolerance of the best objective");
+  visit("starts_feasible", &R::starts_feasible, FieldLayout::value, "solver",
+        "local solves that ended feasible");
+  visit("n_starts_at_best", &R::n_starts_at_best, FieldLayout::value, "solver",
+        "starts within best_tolerance of the best objective");
   visit("n_local_optima", &R::n_local_optima, FieldLayout::value, "solver",
         "distinct feasible optima among the starts (postures differing by same_optimum in some angle)");
   visit("solver_variables", &R::solver_variables, FieldLayout::value, "solver",
@@ -162,13 +178,14 @@ void for_each_posture_result_field(Visit&& visit) {
 
 /// Solves one task. Throws InvalidArgument for malformed input; an infeasible task is a result with
 /// success = false and the reason (out of reach, tips over, no line of sight, ...).
-PostureResult predict_posture(const WorkerModel& model, const PostureTask& task, const PostureOptions& options = {},
-                              const SolverOptions& solver = {});
+PostureResult predict_posture(const WorkerModel& model, const PostureTask& task,
+                              const PostureOptions& options = {}, const SolverOptions& solver = {});
 
 /// Solves many tasks on `threads` threads (≥ 1). With warm_start, each task's first start is the previous
 /// task's answer within blocks of `block` consecutive tasks (so results do not depend on `threads`).
 std::vector<PostureResult> predict_postures(const WorkerModel& model, const std::vector<PostureTask>& tasks,
-                                            const PostureOptions& options = {}, const SolverOptions& solver = {},
-                                            int threads = 1, bool warm_start = false, int block = 16);
+                                            const PostureOptions& options = {},
+                                            const SolverOptions& solver = {}, int threads = 1,
+                                            bool warm_start = false, int block = 16);
 
 }  // namespace manikin::posture

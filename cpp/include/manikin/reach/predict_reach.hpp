@@ -67,13 +67,13 @@ constexpr double envelope_scan_steps = 1000.0;
 constexpr double min_envelope_resolution = 1e-9;
 
 struct ReachOptions {
-  int steps = 10;                ///< straight-line steps from start to target (1 … max_reach_steps)
-  double tolerance = 1e-4;       ///< m: the hand-tip error each step is corrected to
-  int max_iterations = 30;       ///< per step (the last step: 4×), inner corrections (1 … max_reach_iterations)
-  double reach_tolerance = 1e-3; ///< m: the final error of a reached target
-  double nullspace_gain = 1.0;   ///< the null-space step, as a fraction of the exact line minimum (0: off)
-  double max_step = 0.2;         ///< rad: largest joint change per iteration
-  bool trunk_relations = true;   ///< impose eqs (7) and (9) (two-segment trunk)
+  int steps = 10;           ///< straight-line steps from start to target (1 … max_reach_steps)
+  double tolerance = 1e-4;  ///< m: the hand-tip error each step is corrected to
+  int max_iterations = 30;  ///< per step (the last step: 4×), inner corrections (1 … max_reach_iterations)
+  double reach_tolerance = 1e-3;  ///< m: the final error of a reached target
+  double nullspace_gain = 1.0;    ///< the null-space step, as a fraction of the exact line minimum (0: off)
+  double max_step = 0.2;          ///< rad: largest joint change per iteration
+  bool trunk_relations = true;    ///< impose eqs (7) and (9) (two-segment trunk)
   /// rad: the two-segment trunk's flexion bound: the pelvis link is clamped at eq 7's value for it (default
   /// the regressions' measured range, regression_max_trunk_flexion). Past the clamp eq 7 cannot hold and
   /// the lumbar-thoracic link may flex the trunk a few degrees further; trunk_extrapolated says so.
@@ -90,31 +90,31 @@ ReachVector reach_start_posture(const ReachModel& model);
 
 struct ReachResult {
   bool success = false;
-  std::string reason;                ///< why not ("" on success)
+  std::string reason;  ///< why not ("" on success)
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
-  Eigen::MatrixXd theta;             ///< (steps + 1) × 10, rad, the start posture first
-  Eigen::MatrixXd points;            ///< (steps + 1) × 21: x, y, z of each ReachPoint, m
-  Eigen::VectorXd hand_error;        ///< (steps + 1): |hand tip − path point|, m
-  Eigen::MatrixXd trunk_residuals;   ///< (steps + 1) × 4, rad (eqs 7–10)
-  Eigen::VectorXd cost;              ///< (steps + 1): joint-range cost
+  Eigen::MatrixXd theta;                         ///< (steps + 1) × 10, rad, the start posture first
+  Eigen::MatrixXd points;                        ///< (steps + 1) × 21: x, y, z of each ReachPoint, m
+  Eigen::VectorXd hand_error;                    ///< (steps + 1): |hand tip − path point|, m
+  Eigen::MatrixXd trunk_residuals;               ///< (steps + 1) × 4, rad (eqs 7–10)
+  Eigen::VectorXd cost;                          ///< (steps + 1): joint-range cost
   Eigen::VectorXd trunk_flexion, trunk_bending;  ///< (steps + 1), rad
   /// Some step's trunk flexion exceeds the regressions' measured range (regression_max_trunk_flexion):
   /// eqs (7)–(10) were extrapolated there (with a max_trunk_flexion above it, or where eq 7 cannot hold).
   bool trunk_extrapolated = false;
-  double final_error = 0.0;          ///< m, |hand tip − target|
-  int iterations = 0;                ///< inner corrections, all steps
-  double solve_time_s = 0.0;         ///< wall time of the native reach, s
+  double final_error = 0.0;   ///< m, |hand tip − target|
+  int iterations = 0;         ///< inner corrections, all steps
+  double solve_time_s = 0.0;  ///< wall time of the native reach, s
 };
 
 /// How a ReachResult field becomes table columns (the Python layer's to_dataframe(), one row per step, and
 /// study tables, one row per reach at its last step, are both derived from this).
 enum class ReachFieldLayout {
-  value,       ///< one value per reach: a column of its name (study tables)
-  vector3,     ///< (3,): columns <name>_x, _y, _z (study tables)
-  per_dof,     ///< (steps + 1) × 10 rad: columns <dof>_deg, degrees
-  per_point,   ///< (steps + 1) × 21 m: columns <point>_x, _y, _z
-  per_step,    ///< (steps + 1): a column of its name
-  step_angle,  ///< (steps + 1) rad: a column <name>_deg, degrees
+  value,              ///< one value per reach: a column of its name (study tables)
+  vector3,            ///< (3,): columns <name>_x, _y, _z (study tables)
+  per_dof,            ///< (steps + 1) × 10 rad: columns <dof>_deg, degrees
+  per_point,          ///< (steps + 1) × 21 m: columns <point>_x, _y, _z
+  per_step,           ///< (steps + 1): a column of its name
+  step_angle,         ///< (steps + 1) rad: a column <name>_deg, degrees
   per_trunk_equation  ///< (steps + 1) × 4 rad: columns residual_eq7_deg, _eq9_deg, _eq8_deg, _eq10_deg
 };
 
@@ -126,20 +126,28 @@ template <class Visit>
 void for_each_reach_result_field(Visit&& visit) {
   using R = ReachResult;
   using L = ReachFieldLayout;
-  visit("success", &R::success, L::value, "result", "the hand tip reached the target (within reach_tolerance)");
-  visit("reason", &R::reason, L::value, "result", "why not (out of reach: the distance left); empty on success");
+  visit("success", &R::success, L::value, "result",
+        "the hand tip reached the target (within reach_tolerance)");
+  visit("reason", &R::reason, L::value, "result",
+        "why not (out of reach: the distance left); empty on success");
   visit("final_error", &R::final_error, L::value, "result", "the hand tip's distance from the target, m");
-  visit("target", &R::target, L::vector3, "result", "(3,) the target, m, hip frame (X right, Y forward, Z up)");
-  visit("theta", &R::theta, L::per_dof, "angles", "(steps + 1, 10) joint angles, rad, the start posture first");
-  visit("points", &R::points, L::per_point, "points", "(steps + 1, 21) x, y, z of each point (reach_point_names), m");
-  visit("trunk_flexion", &R::trunk_flexion, L::step_angle, "trunk", "(steps + 1,) the hip-sternum line's flexion, rad");
+  visit("target", &R::target, L::vector3, "result",
+        "(3,) the target, m, hip frame (X right, Y forward, Z up)");
+  visit("theta", &R::theta, L::per_dof, "angles",
+        "(steps + 1, 10) joint angles, rad, the start posture first");
+  visit("points", &R::points, L::per_point, "points",
+        "(steps + 1, 21) x, y, z of each point (reach_point_names), m");
+  visit("trunk_flexion", &R::trunk_flexion, L::step_angle, "trunk",
+        "(steps + 1,) the hip-sternum line's flexion, rad");
   visit("trunk_bending", &R::trunk_bending, L::step_angle, "trunk",
         "(steps + 1,) the hip-sternum line's lateral bending, rad");
   visit("trunk_extrapolated", &R::trunk_extrapolated, L::value, "trunk",
-        "some step's trunk flexion exceeds the regressions' measured range (52.82 degrees): eqs 7-10 extrapolated");
+        "some step's trunk flexion exceeds the regressions' measured range (52.82 degrees): eqs 7-10 "
+        "extrapolated");
   visit("trunk_residuals", &R::trunk_residuals, L::per_trunk_equation, "trunk",
         "(steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad");
-  visit("hand_error", &R::hand_error, L::per_step, "path", "(steps + 1,) the hand tip's distance from its path point, m");
+  visit("hand_error", &R::hand_error, L::per_step, "path",
+        "(steps + 1,) the hand tip's distance from its path point, m");
   visit("cost", &R::cost, L::per_step, "path", "(steps + 1,) the joint-range cost");
   visit("iterations", &R::iterations, L::value, "solver", "inner corrections over all steps");
   visit("solve_time_s", &R::solve_time_s, L::value, "timing", "wall time of the native reach, s");
@@ -147,7 +155,8 @@ void for_each_reach_result_field(Visit&& visit) {
 
 /// One reach. Throws InvalidArgument for malformed input; a target out of reach is a result with
 /// success = false, the closest posture reached and the distance left (final_error).
-ReachResult predict_reach(const ReachModel& model, const Eigen::Vector3d& target, const ReachOptions& options = {});
+ReachResult predict_reach(const ReachModel& model, const Eigen::Vector3d& target,
+                          const ReachOptions& options = {});
 
 /// Many reaches on `threads` threads: targets N × 3. Results in order.
 std::vector<ReachResult> predict_reaches(const ReachModel& model, const Eigen::MatrixXd& targets,

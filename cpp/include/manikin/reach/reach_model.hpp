@@ -49,9 +49,9 @@ constexpr double min_link_length = 1e-3;
 constexpr double max_link_length = 10.0;
 
 struct ReachBody {
-  double pelvis = 0.123;          ///< hip joint → L5/S1
-  double lumbar_thoracic = 0.430; ///< L5/S1 → sternum
-  double clavicle = 0.200;        ///< sternum → shoulder joint
+  double pelvis = 0.123;           ///< hip joint → L5/S1
+  double lumbar_thoracic = 0.430;  ///< L5/S1 → sternum
+  double clavicle = 0.200;         ///< sternum → shoulder joint
   double upper_arm = 0.282, forearm = 0.269, hand = 0.086;
   /// The one-segment trunk's length (hip → sternum); 0: the two-segment trunk's hip → sternum distance
   /// in its rest posture.
@@ -80,12 +80,13 @@ class ReachModel {
 
 /// Positions of every point and the hand-tip and sternum Jacobians at one posture (the scratch space).
 struct ReachKinematics {
-  ReachPoints points = ReachPoints::Zero();  ///< columns in ReachPoint order, m
+  ReachPoints points = ReachPoints::Zero();                ///< columns in ReachPoint order, m
   ReachJacobian hand_jacobian = ReachJacobian::Zero();     ///< ∂(hand tip)/∂θ, m/rad
   ReachJacobian sternum_jacobian = ReachJacobian::Zero();  ///< ∂(sternum)/∂θ, m/rad
 };
 
 /// Forward kinematics (and, with jacobians, both Jacobians) of posture θ (rad). No allocation.
-void reach_kinematics(const ReachModel& model, const ReachVector& theta, ReachKinematics& out, bool jacobians = true);
+void reach_kinematics(const ReachModel& model, const ReachVector& theta, ReachKinematics& out,
+                      bool jacobians = true);
 
 }  // namespace manikin::reach

@@ -29,11 +29,31 @@ namespace manikin::worker {
 using Eigen::Index;
 
 enum WorkerSegment : int {
-  shank_r, shank_l, thigh_r, thigh_l, torso, upper_arm_r, upper_arm_l, forearm_r, forearm_l, neck_head
+  shank_r,
+  shank_l,
+  thigh_r,
+  thigh_l,
+  torso,
+  upper_arm_r,
+  upper_arm_l,
+  forearm_r,
+  forearm_l,
+  neck_head
 };
 inline constexpr int worker_segment_count = 10;
 enum WorkerJoint : int {
-  ankle_r, ankle_l, knee_r, knee_l, hip_r, hip_l, lumbar, shoulder_r, shoulder_l, elbow_r, elbow_l, neck
+  ankle_r,
+  ankle_l,
+  knee_r,
+  knee_l,
+  hip_r,
+  hip_l,
+  lumbar,
+  shoulder_r,
+  shoulder_l,
+  elbow_r,
+  elbow_l,
+  neck
 };
 inline constexpr int worker_joint_count = 12;
 const std::array<const char*, worker_segment_count>& worker_segment_names();
@@ -77,7 +97,7 @@ struct WorkerLoads {
   Eigen::Vector2d hand_r = Eigen::Vector2d::Zero();  ///< force on the right hand, N
   Eigen::Vector2d hand_l = Eigen::Vector2d::Zero();  ///< force on the left hand, N
   double split = 0.5;                                ///< share of the upper-body load on the right leg
-  double gravity = default_gravity;  ///< m/s²
+  double gravity = default_gravity;                  ///< m/s²
 };
 
 /// Results (N, N·m, m); also the scratch space of the evaluation (allocated once per model).
@@ -89,13 +109,17 @@ struct WorkerStatics {
       Eigen::Matrix<double, 2, worker_joint_count>::Zero();  ///< on the distal segment of each joint
   Eigen::Matrix<double, worker_joint_count, 1> moment = Eigen::Matrix<double, worker_joint_count, 1>::Zero();
   /// joint points; column 10: unused
-  Eigen::Matrix<double, 2, worker_segment_count + 1> proximal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero(),
-                                                     distal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero();
-  Eigen::Vector2d hip = Eigen::Vector2d::Zero(), hand_r = Eigen::Vector2d::Zero(), hand_l = Eigen::Vector2d::Zero(),
-                  ankle_r = Eigen::Vector2d::Zero(), ankle_l = Eigen::Vector2d::Zero();
-  Eigen::Vector2d reaction_r = Eigen::Vector2d::Zero(), reaction_l = Eigen::Vector2d::Zero();  ///< ground reaction on each foot
+  Eigen::Matrix<double, 2, worker_segment_count + 1>
+      proximal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero(),
+      distal = Eigen::Matrix<double, 2, worker_segment_count + 1>::Zero();
+  Eigen::Vector2d hip = Eigen::Vector2d::Zero(), hand_r = Eigen::Vector2d::Zero(),
+                  hand_l = Eigen::Vector2d::Zero(), ankle_r = Eigen::Vector2d::Zero(),
+                  ankle_l = Eigen::Vector2d::Zero();
+  Eigen::Vector2d reaction_r = Eigen::Vector2d::Zero(),
+                  reaction_l = Eigen::Vector2d::Zero();  ///< ground reaction on each foot
   /// centres of pressure (on the floor) of each foot and of both
-  Eigen::Vector2d cop_r = Eigen::Vector2d::Zero(), cop_l = Eigen::Vector2d::Zero(), cop = Eigen::Vector2d::Zero();
+  Eigen::Vector2d cop_r = Eigen::Vector2d::Zero(), cop_l = Eigen::Vector2d::Zero(),
+                  cop = Eigen::Vector2d::Zero();
   Eigen::Vector2d com = Eigen::Vector2d::Zero();  ///< whole-body COM (feet included)
   /// Kerk's moments about the heel and ball of each foot: the moment, about that point, of all loads on
   /// the foot but the ground's (so the ground must supply its opposite there).
@@ -142,8 +166,9 @@ void for_each_worker_statics_field(Visit&& visit) {
 
 /// Statics of a posture: theta (10 absolute angles, rad, order of WorkerSegment), the right ankle's
 /// position (m). Throws InvalidArgument for bad sizes or values (split outside [0, 1]).
-void worker_statics(const WorkerModel& model, WorkerStatics& out, const Eigen::Ref<const Eigen::VectorXd>& theta,
-                    const Eigen::Vector2d& right_ankle, const WorkerLoads& loads = {});
+void worker_statics(const WorkerModel& model, WorkerStatics& out,
+                    const Eigen::Ref<const Eigen::VectorXd>& theta, const Eigen::Vector2d& right_ankle,
+                    const WorkerLoads& loads = {});
 
 /// Number of variables the derivatives are taken with respect to: the ten angles and the split.
 inline constexpr int worker_variable_count = worker_segment_count + 1;
