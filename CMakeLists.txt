@@ -53,6 +53,11 @@ add_library(manikin
   cpp/src/kinematics/markers.cpp
   cpp/src/worker/worker.cpp
   cpp/src/posture/posture_problem.cpp
+  cpp/src/posture/problem_options.cpp
+  cpp/src/posture/problem_criteria.cpp
+  cpp/src/posture/problem_constraints.cpp
+  cpp/src/posture/thesis_defaults.cpp
+  cpp/src/posture/heel_raised.cpp
   cpp/src/posture/reduction.cpp
   cpp/src/posture/local_solve.cpp
   cpp/src/posture/diagnosis.cpp
