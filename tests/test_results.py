@@ -171,3 +171,46 @@ def test_the_posture_repr_says_what_a_user_reads_first(made):
     assert f"{r.verdict}: L5/S1 {r.l5s1_compression:.0f} N" in text and f"(limiting: {r.limiting_joint})" in text
     assert f"{r.population_percent_capable:.1f} % capable" in text
     assert "infeasible: out of reach" in repr(made["PostureResult (infeasible)"])
+
+
+NATIVE_OPTIONS = ["Foot", "LowBackModel", "StrengthCurve", "JointStrength", "PostureAssessmentModel", "LiftingTask",
+                  "PostureTask", "JointRange", "CoupledAngle", "JointCoupling", "BodySphere", "SphereContact",
+                  "PostureConstraints", "PostureCriteria", "PostureOptions", "SolverOptions"]
+
+
+@pytest.mark.parametrize("name", NATIVE_OPTIONS)
+def test_every_native_options_struct_is_declared_once_and_is_a_value(name):
+    """Each native options struct is bound from its one field list (C++): every field an attribute with its
+    meaning as doc, in `fields` and in the repr; it pickles and copies to an equal object, and a changed field
+    makes it unequal."""
+    cls = getattr(_core, name)
+    names = [f[0] for f in cls.fields]
+    assert names and all(doc for _, doc in cls.fields)
+    assert all(isinstance(getattr(cls, n), property) and getattr(cls, n).__doc__ for n in names)
+    x = cls()
+    text = repr(x)
+    assert text.startswith(f"{name}(") and all(f"{n}=" in text for n in names)
+    assert pickle.loads(pickle.dumps(x)) == x and copy.deepcopy(x) == x
+
+
+def test_the_options_predict_builds_are_values_and_compare_deeply():
+    options, solver, _ = mp.predict.__globals__["_prepare"](body=mp.thesis_body())
+    back = pickle.loads(pickle.dumps(options))
+    assert back == options and pickle.loads(pickle.dumps(solver)) == solver
+    assert len(back.constraints.ranges) == len(options.constraints.ranges) > 0
+    changed = pickle.loads(pickle.dumps(options))
+    ranges = list(changed.constraints.ranges)
+    ranges[0].upper += 0.1  # a nested field, two levels down
+    constraints = changed.constraints
+    constraints.ranges = ranges
+    changed.constraints = constraints
+    assert changed != options
+
+
+def test_options_holding_python_callables_refuse_to_pickle():
+    term = mp.criteria.PythonTerm(fn=lambda s: 0.0, name="zero")
+    options, _, _ = mp.predict.__globals__["_prepare"](body=mp.thesis_body(), criteria=mp.thesis_criteria() + term)
+    with pytest.raises(TypeError, match="PostureOptions cannot be pickled: it holds Python terms or constraints"):
+        pickle.dumps(options)
+    with pytest.raises(TypeError, match="PostureCriteria cannot be pickled: it holds Python terms"):
+        pickle.dumps(options.criteria)

@@ -15,12 +15,8 @@ void bind_ergonomics(py::module_& m) {
   using namespace manikin::ergonomics;
   m.attr("niosh_action_limit") = niosh_action_limit;
   m.attr("niosh_maximum_permissible_limit") = niosh_maximum_permissible_limit;
-  py::class_<LowBackModel>(m, "LowBackModel")
-      .def(py::init<>())
-      .def_readwrite("l5s1", &LowBackModel::l5s1)
-      .def_readwrite("pelvis_mass", &LowBackModel::pelvis_mass)
-      .def_readwrite("pelvis_com", &LowBackModel::pelvis_com)
-      .def_readwrite("muscle_arm", &LowBackModel::muscle_arm);
+  py::class_<LowBackModel>(m, "LowBackModel");
+  bind_option_fields_of<LowBackModel>(m, "LowBackModel");
   py::class_<LowBackLoad> low_back(m, "LowBackLoad",
                                    "The low back's load in one posture (ergonomics/low_back.hpp).");
   bind_result_fields(low_back, [](auto&& visit) { for_each_low_back_load_field(visit); });
@@ -29,11 +25,8 @@ void bind_ergonomics(py::module_& m) {
       .def(py::init([](double c1, double c1_sd, double c2, double c3) {
              return StrengthCurve{c1, c1_sd, c2, c3};
            }),
-           py::arg("c1"), py::arg("c1_sd"), py::arg("c2"), py::arg("c3"))
-      .def_readonly("c1", &StrengthCurve::c1)
-      .def_readonly("c1_sd", &StrengthCurve::c1_sd)
-      .def_readonly("c2", &StrengthCurve::c2)
-      .def_readonly("c3", &StrengthCurve::c3);
+           py::arg("c1"), py::arg("c1_sd"), py::arg("c2"), py::arg("c3"));
+  bind_option_fields_of<StrengthCurve>(m, "StrengthCurve");
   m.def("isometric_strength", &isometric_strength, py::arg("curve"), py::arg("angle"),
         py::arg("weight_height"));
   m.def("isometric_strength_sd", &isometric_strength_sd, py::arg("curve"), py::arg("angle"),
@@ -42,26 +35,11 @@ void bind_ergonomics(py::module_& m) {
   // The ergonomic assessment of a posture (ergonomics/assessment.hpp): its fields declared once in
   // for_each_posture_assessment_field (a posture::PostureResult carries them too).
   py::class_<JointStrength>(m, "JointStrength",
-                            "One joint's strength curves and how their angle follows from the posture.")
-      .def(py::init<>())
-      .def_readwrite("joint", &JointStrength::joint)
-      .def_readwrite("positive", &JointStrength::positive,
-                     "the curve for a counter-clockwise moment on the distal segment")
-      .def_readwrite("negative", &JointStrength::negative, "the curve for a clockwise one")
-      .def_readwrite("segment", &JointStrength::segment)
-      .def_readwrite("reference", &JointStrength::reference, "-1: the floor")
-      .def_readwrite("angle_scale", &JointStrength::angle_scale)
-      .def_readwrite("angle_offset", &JointStrength::angle_offset, "rad")
-      .def_readwrite("heel_raise_scale", &JointStrength::heel_raise_scale);
+                            "One joint's strength curves and how their angle follows from the posture.");
+  bind_option_fields_of<JointStrength>(m, "JointStrength");
   py::class_<PostureAssessmentModel>(m, "PostureAssessmentModel",
-                                     "What an ergonomic assessment needs besides the posture.")
-      .def(py::init<>())
-      .def_readwrite("low_back", &PostureAssessmentModel::low_back)
-      .def_readwrite("strength", &PostureAssessmentModel::strength)
-      .def_readwrite("weight_height", &PostureAssessmentModel::weight_height, "N·m")
-      .def_readwrite("design_percent", &PostureAssessmentModel::design_percent, "%")
-      .def_readwrite("action_limit", &PostureAssessmentModel::action_limit, "N")
-      .def_readwrite("maximum_limit", &PostureAssessmentModel::maximum_limit, "N");
+                                     "What an ergonomic assessment needs besides the posture.");
+  bind_option_fields_of<PostureAssessmentModel>(m, "PostureAssessmentModel");
   py::class_<PostureAssessment> assessment(m, "PostureAssessment",
                                            "The ergonomic assessment of one posture.");
   bind_result_fields(assessment, [](auto&& visit) { for_each_posture_assessment_field(visit); });
@@ -89,8 +67,7 @@ void bind_ergonomics(py::module_& m) {
       .value("us", LiftingUnits::us);
   py::class_<LiftingTask> lifting_task(m, "LiftingTask",
                                        "One lift at one end of a lifting task (SI: kg, m, rad).");
-  lifting_task.def(py::init<>());
-  bind_option_fields(lifting_task, [](auto&& visit) { for_each_lifting_task_field(visit); });
+  bind_option_fields(lifting_task);
   py::class_<LiftingResult> lifting(m, "LiftingResult",
                                     "The revised NIOSH lifting equation's multipliers, RWL and LI.");
   bind_result_fields(lifting, [](auto&& visit) { for_each_lifting_result_field(visit); });

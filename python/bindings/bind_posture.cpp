@@ -40,58 +40,38 @@ py::dict state_dict(const PostureState& s) {
 void bind_posture(py::module_& m) {
   // the problem, its options and the solves (posture_problem.hpp, predict_posture.hpp)
   m.def("heel_raised", &heel_raised, py::arg("model"), py::arg("heel_raise"));
-  py::class_<PostureTask>(m, "PostureTask")
-      .def(py::init<>())
-      .def_readwrite("hand_height", &PostureTask::hand_height)
-      .def_readwrite("left_hand_offset", &PostureTask::left_hand_offset)
-      .def_readwrite("hand_distance", &PostureTask::hand_distance)
-      .def_readwrite("load_r", &PostureTask::load_r)
-      .def_readwrite("load_l", &PostureTask::load_l)
-      .def_readwrite("heel_raise", &PostureTask::heel_raise);
+  py::class_<PostureTask>(m, "PostureTask");
+  bind_option_fields_of<PostureTask>(m, "PostureTask");
   py::class_<JointRange>(m, "JointRange")
       .def(py::init(
                [](std::string name, int segment, int reference, double offset, double lower, double upper) {
                  return JointRange{std::move(name), segment, reference, offset, lower, upper};
                }),
            py::arg("name"), py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("lower"),
-           py::arg("upper"))
-      .def_readonly("name", &JointRange::name)
-      .def_readonly("segment", &JointRange::segment)
-      .def_readonly("reference", &JointRange::reference)
-      .def_readonly("offset", &JointRange::offset)
-      .def_readonly("lower", &JointRange::lower)
-      .def_readonly("upper", &JointRange::upper);
+           py::arg("upper"));
+  bind_option_fields_of<JointRange>(m, "JointRange");
   py::class_<CoupledAngle>(m, "CoupledAngle",
                            "weight · (θ_segment − θ_reference + offset), rad (reference −1: the floor)")
       .def(py::init([](int segment, int reference, double offset, double weight) {
              return CoupledAngle{segment, reference, offset, weight};
            }),
-           py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("weight"))
-      .def_readonly("segment", &CoupledAngle::segment)
-      .def_readonly("reference", &CoupledAngle::reference)
-      .def_readonly("offset", &CoupledAngle::offset)
-      .def_readonly("weight", &CoupledAngle::weight);
+           py::arg("segment"), py::arg("reference"), py::arg("offset"), py::arg("weight"));
+  bind_option_fields_of<CoupledAngle>(m, "CoupledAngle");
   py::class_<JointCoupling>(m, "JointCoupling", "a two-joint range: Σ weight · angle ≤ upper (rad)")
       .def(py::init([](std::string name, std::vector<CoupledAngle> angles, double upper) {
              return JointCoupling{std::move(name), std::move(angles), upper};
            }),
-           py::arg("name"), py::arg("angles"), py::arg("upper"))
-      .def_readonly("name", &JointCoupling::name)
-      .def_readonly("angles", &JointCoupling::angles)
-      .def_readonly("upper", &JointCoupling::upper);
+           py::arg("name"), py::arg("angles"), py::arg("upper"));
+  bind_option_fields_of<JointCoupling>(m, "JointCoupling");
   py::class_<BodySphere>(m, "BodySphere")
       .def(py::init([](std::string name, int segment, double fraction, double radius) {
              return BodySphere{std::move(name), segment, fraction, radius};
            }),
-           py::arg("name"), py::arg("segment"), py::arg("fraction"), py::arg("radius"))
-      .def_readonly("name", &BodySphere::name)
-      .def_readonly("segment", &BodySphere::segment)
-      .def_readonly("fraction", &BodySphere::fraction)
-      .def_readonly("radius", &BodySphere::radius);
+           py::arg("name"), py::arg("segment"), py::arg("fraction"), py::arg("radius"));
+  bind_option_fields_of<BodySphere>(m, "BodySphere");
   py::class_<SphereContact>(m, "SphereContact")
-      .def(py::init([](int a, int b) { return SphereContact{a, b}; }), py::arg("a"), py::arg("b"))
-      .def_readonly("a", &SphereContact::a)
-      .def_readonly("b", &SphereContact::b);
+      .def(py::init([](int a, int b) { return SphereContact{a, b}; }), py::arg("a"), py::arg("b"));
+  bind_option_fields_of<SphereContact>(m, "SphereContact");
   m.def("thesis_joint_ranges", &thesis_joint_ranges);
   m.def("thesis_segment_bounds", [] {
     Eigen::VectorXd lo(worker_segment_count), hi(worker_segment_count);
@@ -105,49 +85,15 @@ void bind_posture(py::module_& m) {
   limits["max_evaluations"] = max_evaluations_limit;
   limits["max_time"] = max_time_limit;
   m.attr("posture_limits") = limits;
-  py::class_<PostureConstraints>(m, "PostureConstraints")
-      .def(py::init<>())
-      .def_readwrite("feet_on_floor", &PostureConstraints::feet_on_floor)
-      .def_readwrite("hands", &PostureConstraints::hands)
-      .def_readwrite("range_of_motion", &PostureConstraints::range_of_motion)
-      .def_readwrite("ranges", &PostureConstraints::ranges)
-      .def_readwrite("couplings", &PostureConstraints::couplings)
-      .def_readwrite("lower", &PostureConstraints::lower)
-      .def_readwrite("upper", &PostureConstraints::upper)
-      .def_readwrite("stability", &PostureConstraints::stability)
-      .def_readwrite("stability_margin", &PostureConstraints::stability_margin)
-      .def_readwrite("stability_smoothing", &PostureConstraints::stability_smoothing)
-      .def_readwrite("line_of_sight", &PostureConstraints::line_of_sight)
-      .def_readwrite("sight_up", &PostureConstraints::sight_up)
-      .def_readwrite("sight_down", &PostureConstraints::sight_down)
-      .def_readwrite("eye_fraction", &PostureConstraints::eye_fraction)
-      .def_readwrite("eye_forward", &PostureConstraints::eye_forward)
-      .def_readwrite("spheres", &PostureConstraints::spheres)
-      .def_readwrite("contacts", &PostureConstraints::contacts);
-  py::class_<PostureCriteria>(m, "PostureCriteria")
-      .def(py::init<>())
-      .def_readwrite("squared_moments", &PostureCriteria::squared_moments)
-      .def_readwrite("moment_weights", &PostureCriteria::moment_weights)
-      .def_readwrite("balance", &PostureCriteria::balance)
-      .def_readwrite("total_torque", &PostureCriteria::total_torque)
-      .def_readwrite("torque_smoothing", &PostureCriteria::torque_smoothing)
-      .def_readwrite("strength", &PostureCriteria::strength)
-      .def_readwrite("strength_positive", &PostureCriteria::strength_positive)
-      .def_readwrite("strength_negative", &PostureCriteria::strength_negative)
-      .def_readwrite("strength_temperature", &PostureCriteria::strength_temperature)
-      .def_readwrite("strength_smoothing", &PostureCriteria::strength_smoothing)
-      .def_readwrite("strength_curves", &PostureCriteria::strength_curves)
-      .def_readwrite("strength_weight_height", &PostureCriteria::strength_weight_height, "N·m")
-      .def_readwrite("strength_floor", &PostureCriteria::strength_floor, "N·m");
+  py::class_<PostureConstraints>(m, "PostureConstraints");
+  bind_option_fields_of<PostureConstraints>(m, "PostureConstraints");
+  py::class_<PostureCriteria>(m, "PostureCriteria");
+  bind_option_fields_of<PostureCriteria>(m, "PostureCriteria", [](const PostureCriteria& c) {
+    return c.custom.empty()
+               ? std::string()
+               : std::string("it holds Python terms (criteria.custom), which stay in this process");
+  });
   py::class_<PostureOptions>(m, "PostureOptions")
-      .def(py::init<>())
-      .def_readwrite("criteria", &PostureOptions::criteria)
-      .def_readwrite("constraints", &PostureOptions::constraints)
-      .def_readwrite("split", &PostureOptions::split)
-      .def_readwrite("optimize_split", &PostureOptions::optimize_split)
-      .def_readwrite("gravity", &PostureOptions::gravity)
-      .def_readwrite("assessment", &PostureOptions::assessment,
-                     "the ergonomic assessment of the result (None: none)")
       .def("add_extra_variable",
            [](PostureOptions& o, std::string name, double lower, double upper, double initial) {
              o.extra_variables.push_back({std::move(name), lower, upper, initial});
@@ -197,26 +143,13 @@ void bind_posture(py::module_& m) {
   py::enum_<PostureAlgorithm>(m, "PostureAlgorithm")
       .value("slsqp", PostureAlgorithm::slsqp)
       .value("auglag_lbfgs", PostureAlgorithm::auglag_lbfgs);
-  py::class_<SolverOptions>(m, "SolverOptions")
-      .def(py::init<>())
-      .def_readwrite("algorithm", &SolverOptions::algorithm)
-      .def_readwrite("starts", &SolverOptions::starts)
-      .def_readwrite("seed", &SolverOptions::seed)
-      .def_readwrite("initial", &SolverOptions::initial)
-      .def_readwrite("max_evaluations", &SolverOptions::max_evaluations)
-      .def_readwrite("max_time", &SolverOptions::max_time)
-      .def_readwrite("ftol_rel", &SolverOptions::ftol_rel)
-      .def_readwrite("xtol_rel", &SolverOptions::xtol_rel)
-      .def_readwrite("objective_scale", &SolverOptions::objective_scale)
-      .def_readwrite("feasibility_tolerance", &SolverOptions::feasibility_tolerance)
-      .def_readwrite("same_optimum", &SolverOptions::same_optimum)
-      .def_readwrite("best_tolerance", &SolverOptions::best_tolerance)
-      .def_readwrite("stop_at_best", &SolverOptions::stop_at_best)
-      .def_readwrite("min_starts", &SolverOptions::min_starts)
-      .def_readwrite("project_starts", &SolverOptions::project_starts)
-      .def_readwrite("tie_arms", &SolverOptions::tie_arms)
-      .def_readwrite("defer_ranges", &SolverOptions::defer_ranges)
-      .def_readwrite("closure_steps", &SolverOptions::closure_steps);
+  bind_option_fields_of<PostureOptions>(m, "PostureOptions", [](const PostureOptions& o) {
+    return o.criteria.custom.empty() && o.custom_constraints.empty()
+               ? std::string()
+               : std::string("it holds Python terms or constraints, which stay in this process");
+  });
+  py::class_<SolverOptions>(m, "SolverOptions");
+  bind_option_fields_of<SolverOptions>(m, "SolverOptions");
   // the arrays as read-only views of the evaluation (which they keep alive)
   auto evaluation_view = [](auto member) {
     return [member](py::object self) {

@@ -8,15 +8,8 @@ namespace manikin::python {
 
 void bind_worker(py::module_& m) {
   using namespace manikin::worker;
-  py::class_<Foot>(m, "Foot")
-      .def(py::init<>())
-      .def_readwrite("heel_x", &Foot::heel_x)
-      .def_readwrite("ball_x", &Foot::ball_x)
-      .def_readwrite("toe_x", &Foot::toe_x)
-      .def_readwrite("sole_y", &Foot::sole_y)
-      .def_readwrite("com_x", &Foot::com_x)
-      .def_readwrite("com_y", &Foot::com_y)
-      .def_readwrite("mass", &Foot::mass);
+  py::class_<Foot>(m, "Foot");
+  bind_option_fields_of<Foot>(m, "Foot");
   py::class_<WorkerModel>(m, "WorkerModel")
       .def(py::init([](body::Segment shank, body::Segment thigh, body::Segment torso, body::Segment upper_arm,
                        body::Segment forearm, body::Segment neck_head, Foot foot, double shoulder_attach,

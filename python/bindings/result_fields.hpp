@@ -5,12 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 #include "manikin/core/error.hpp"
 #include "manikin/core/math.hpp"
+#include "manikin/ergonomics/assessment.hpp"
+#include "manikin/ergonomics/lifting_equation.hpp"
+#include "manikin/posture/predict_posture.hpp"
 #include "manikin/reach/predict_reach.hpp"
 #include "manikin/worker/worker.hpp"
 #include "pybind.hpp"
@@ -127,8 +131,53 @@ py::dict field_table(const std::vector<const Result*>& rs, const std::vector<std
   return cols;
 }
 
-/// Two values of a result field are the same: equal, NaN where the other is NaN (a result whose percent
-/// capable is NaN for a joint without strength data equals its copy), the same shape for arrays.
+/// The field list of an options struct by type (the lists of the C++ headers, 3 arguments: name, member,
+/// meaning): nested options compare field by field (same_field_value) and bind from it (bind_option_fields).
+template <class T>
+struct option_fields;  // specialised below for every options struct
+#define MANIKIN_OPTION_FIELDS(Type, list) \
+  template <>                             \
+  struct option_fields<Type> {            \
+    template <class Visit>                \
+    static void for_each(Visit&& visit) { \
+      list(visit);                        \
+    }                                     \
+  };
+MANIKIN_OPTION_FIELDS(worker::Foot, worker::for_each_foot_field)
+MANIKIN_OPTION_FIELDS(ergonomics::LowBackModel, ergonomics::for_each_low_back_model_field)
+MANIKIN_OPTION_FIELDS(ergonomics::StrengthCurve, ergonomics::for_each_strength_curve_field)
+MANIKIN_OPTION_FIELDS(ergonomics::JointStrength, ergonomics::for_each_joint_strength_field)
+MANIKIN_OPTION_FIELDS(ergonomics::PostureAssessmentModel, ergonomics::for_each_posture_assessment_model_field)
+MANIKIN_OPTION_FIELDS(ergonomics::LiftingTask, ergonomics::for_each_lifting_task_field)
+MANIKIN_OPTION_FIELDS(posture::PostureTask, posture::for_each_posture_task_field)
+MANIKIN_OPTION_FIELDS(posture::JointRange, posture::for_each_joint_range_field)
+MANIKIN_OPTION_FIELDS(posture::CoupledAngle, posture::for_each_coupled_angle_field)
+MANIKIN_OPTION_FIELDS(posture::JointCoupling, posture::for_each_joint_coupling_field)
+MANIKIN_OPTION_FIELDS(posture::BodySphere, posture::for_each_body_sphere_field)
+MANIKIN_OPTION_FIELDS(posture::SphereContact, posture::for_each_sphere_contact_field)
+MANIKIN_OPTION_FIELDS(posture::ExtraVariable, posture::for_each_extra_variable_field)
+MANIKIN_OPTION_FIELDS(posture::PostureConstraints, posture::for_each_posture_constraints_field)
+MANIKIN_OPTION_FIELDS(posture::PostureCriteria, posture::for_each_posture_criteria_field)
+MANIKIN_OPTION_FIELDS(posture::PostureOptions, posture::for_each_posture_options_field)
+MANIKIN_OPTION_FIELDS(posture::SolverOptions, posture::for_each_solver_options_field)
+#undef MANIKIN_OPTION_FIELDS
+
+template <class T, class = void>
+constexpr bool has_option_fields = false;
+template <class T>
+constexpr bool has_option_fields<T, std::void_t<decltype(option_fields<T>{})>> = true;
+template <class T>
+constexpr bool is_vector = false;
+template <class T, class A>
+constexpr bool is_vector<std::vector<T, A>> = true;
+template <class T>
+constexpr bool is_optional = false;
+template <class T>
+constexpr bool is_optional<std::optional<T>> = true;
+
+/// Two values of a field are the same: equal, NaN where the other is NaN (a result whose percent capable is
+/// NaN for a joint without strength data equals its copy), the same shape for arrays, element by element
+/// for vectors, both empty or the same for optionals, field by field for options structs.
 template <class T>
 bool same_field_value(const T& a, const T& b) {
   if constexpr (std::is_floating_point_v<T>) {
@@ -136,6 +185,19 @@ bool same_field_value(const T& a, const T& b) {
   } else if constexpr (is_eigen<T>) {
     if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
     return ((a.array() == b.array()) || (a.array().isNaN() && b.array().isNaN())).all();
+  } else if constexpr (is_vector<T>) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (!same_field_value(a[i], b[i])) return false;
+    return true;
+  } else if constexpr (is_optional<T>) {
+    return a.has_value() == b.has_value() && (!a || same_field_value(*a, *b));
+  } else if constexpr (has_option_fields<T>) {
+    bool same = true;
+    option_fields<T>::for_each([&](const char*, auto member, const char*) {
+      same = same && same_field_value(a.*member, b.*member);
+    });
+    return same;
   } else {
     return a == b;
   }
@@ -148,11 +210,13 @@ bool same_field_value(const T& a, const T& b) {
 /// - `==` / `!=`: every listed field the same (NaN equal to NaN; arrays of the same shape) but those of the
 ///   group "timing" (the wall time of a solve, which differs from run to run). The objects are compared by
 ///   value, so they are not hashable.
-template <class Result, class ForEach, class Make>
-void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) {
+template <class Result, class ForEach, class Make, class Guard>
+void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make, Guard unpicklable) {
   const std::string type = py::str(cls.attr("__name__"));
   cls.def(py::pickle(
-      [for_each](const Result& r) {
+      [for_each, unpicklable, type](const Result& r) {
+        if (const std::string why = unpicklable(r); !why.empty())
+          throw py::type_error("this " + type + " cannot be pickled: " + why);
         py::dict state;
         for_each([&](const char* name, auto member, auto, const char*, const char*) {
           using T = std::decay_t<decltype(std::declval<Result>().*member)>;
@@ -197,6 +261,11 @@ void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) 
   cls.def("__eq__", same, py::is_operator());
   cls.def("__ne__", [same](const Result& a, const Result& b) { return !same(a, b); }, py::is_operator());
   cls.attr("__hash__") = py::none();
+}
+
+template <class Result, class ForEach, class Make>
+void bind_value_semantics(py::class_<Result>& cls, ForEach for_each, Make make) {
+  bind_value_semantics(cls, for_each, make, [](const Result&) { return std::string(); });
 }
 
 /// Binds every field of a result class from its one field list (for_each); `make()` gives the empty result
@@ -248,28 +317,46 @@ void bind_result_fields(py::class_<Result>& cls, ForEach for_each) {
   bind_result_fields<Table>(cls, for_each, [] { return Result(); });
 }
 
-/// Binds every field of an options or input struct (default-constructible) from its one field list:
-/// read-write attributes with their docs, `fields`, pickling, copies and equality (bind_value_semantics), and
-/// a repr that shows every field.
-template <class Options, class ForEach>
-void bind_option_fields(py::class_<Options>& cls, ForEach for_each) {
+/// Binds every field of an options or input struct (default-constructible) from its one field list
+/// (option_fields<Options>: name, member, meaning): read-write attributes with their docs, `fields` (name,
+/// meaning), pickling, copies and equality (bind_value_semantics; `unpicklable(o)` says why an object cannot
+/// be pickled, "" when it can: a Python callable it holds stays in its process), and a repr of every field.
+template <class Options, class Guard>
+void bind_option_fields(py::class_<Options>& cls, Guard unpicklable) {
+  using List = option_fields<Options>;
+  cls.def(py::init<>(), "every field at its default");
   py::list fields;
-  for_each([&](const char* name, auto member, auto layout, const char* group, const char* doc) {
+  List::for_each([&](const char* name, auto member, const char* doc) {
     cls.def_readwrite(name, member, doc);
-    fields.append(py::make_tuple(name, layout_name(layout), group, doc));
+    fields.append(py::make_tuple(name, doc));
   });
   cls.attr("fields") = py::tuple(fields);
-  bind_value_semantics(cls, for_each, [] { return Options(); });
+  auto five = [](auto&& visit) {  // the list in the results' form, for bind_value_semantics
+    List::for_each([&](const char* name, auto member, const char* doc) { visit(name, member, 0, "", doc); });
+  };
+  bind_value_semantics(cls, five, [] { return Options(); }, unpicklable);
   const std::string type = py::str(cls.attr("__name__"));
-  cls.def("__repr__", [for_each, type](py::object self) {
+  cls.def("__repr__", [type](py::object self) {
     std::string out = type + "(";
     bool first = true;
-    for_each([&](const char* name, auto, auto, const char*, const char*) {
+    List::for_each([&](const char* name, auto, const char*) {
       out += (first ? "" : ", ") + std::string(name) + "=" + py::repr(self.attr(name)).cast<std::string>();
       first = false;
     });
     return out + ")";
   });
+}
+
+template <class Options>
+void bind_option_fields(py::class_<Options>& cls) {
+  bind_option_fields(cls, [](const Options&) { return std::string(); });
+}
+
+/// bind_option_fields on the class `name` already defined in `m` (its constructors and methods bound there).
+template <class Options, class... Guard>
+void bind_option_fields_of(py::module_& m, const char* name, Guard... unpicklable) {
+  auto cls = py::reinterpret_borrow<py::class_<Options>>(m.attr(name));
+  bind_option_fields(cls, unpicklable...);
 }
 
 /// The table of a Python sequence of results (`results`, each of class Result) laid out by their field list.

@@ -122,47 +122,75 @@ class TrajectoryLoad:
     def __init__(self, segment: typing.SupportsInt | typing.SupportsIndex, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], force: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], moment: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class Foot:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('heel_x', 'the heel behind the ankle, m (< 0)'), ('ball_x', 'the ball of the foot ahead of the ankle, m'), ('toe_x', 'the toe tip ahead of the ankle, m (>= ball_x)'), ('sole_y', 'the sole below the ankle, m (< 0)'), ('com_x', "the foot's centre of mass ahead of the ankle, m"), ('com_y', "the foot's centre of mass above the ankle, m"), ('mass', 'kg'))
+    def __eq__(self, arg0: Foot) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: Foot) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def ball_x(self) -> float:
-        ...
+        """
+        the ball of the foot ahead of the ankle, m
+        """
     @ball_x.setter
     def ball_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def com_x(self) -> float:
-        ...
+        """
+        the foot's centre of mass ahead of the ankle, m
+        """
     @com_x.setter
     def com_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def com_y(self) -> float:
-        ...
+        """
+        the foot's centre of mass above the ankle, m
+        """
     @com_y.setter
     def com_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def heel_x(self) -> float:
-        ...
+        """
+        the heel behind the ankle, m (< 0)
+        """
     @heel_x.setter
     def heel_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def mass(self) -> float:
-        ...
+        """
+        kg
+        """
     @mass.setter
     def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sole_y(self) -> float:
-        ...
+        """
+        the sole below the ankle, m (< 0)
+        """
     @sole_y.setter
     def sole_y(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def toe_x(self) -> float:
-        ...
+        """
+        the toe tip ahead of the ankle, m (>= ball_x)
+        """
     @toe_x.setter
     def toe_x(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -299,29 +327,51 @@ class WorkerStatics:
         the right leg's share of the upper-body load
         """
 class LowBackModel:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('l5s1', 'L5/S1 from the hip joint along the torso, m'), ('pelvis_mass', "the torso's mass below L5/S1, kg"), ('pelvis_com', "that mass's centre from the hip joint along the torso, m"), ('muscle_arm', "the single equivalent muscle's moment arm, m"))
+    def __eq__(self, arg0: LowBackModel) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: LowBackModel) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def l5s1(self) -> float:
-        ...
+        """
+        L5/S1 from the hip joint along the torso, m
+        """
     @l5s1.setter
     def l5s1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def muscle_arm(self) -> float:
-        ...
+        """
+        the single equivalent muscle's moment arm, m
+        """
     @muscle_arm.setter
     def muscle_arm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pelvis_com(self) -> float:
-        ...
+        """
+        that mass's centre from the hip joint along the torso, m
+        """
     @pelvis_com.setter
     def pelvis_com(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def pelvis_mass(self) -> float:
-        ...
+        """
+        the torso's mass below L5/S1, kg
+        """
     @pelvis_mass.setter
     def pelvis_mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -374,49 +424,107 @@ class LowBackLoad:
         shear across the trunk (forward +), N
         """
 class StrengthCurve:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('c1', 'the peak strength per weight times height'), ('c1_sd', 'its standard deviation'), ('c2', "the curve's width, 1/rad"), ('c3', 'the angle of the peak, rad'))
+    def __eq__(self, arg0: StrengthCurve) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c1_sd: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: StrengthCurve) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def c1(self) -> float:
+        """
+        the peak strength per weight times height
+        """
+    @c1.setter
+    def c1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def c1_sd(self) -> float:
+        """
+        its standard deviation
+        """
+    @c1_sd.setter
+    def c1_sd(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def c2(self) -> float:
+        """
+        the curve's width, 1/rad
+        """
+    @c2.setter
+    def c2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def c3(self) -> float:
+        """
+        the angle of the peak, rad
+        """
+    @c3.setter
+    def c3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class JointStrength:
     """
     One joint's strength curves and how their angle follows from the posture.
     """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('joint', 'the joint (WorkerJoint)'), ('positive', 'the curve for a counter-clockwise moment on the distal segment'), ('negative', 'the curve for a clockwise one'), ('segment', 'the segment whose angle the curves read (WorkerSegment)'), ('reference', 'the segment it is measured from; -1: the floor'), ('angle_scale', "the curves' angle per angle difference"), ('angle_offset', 'added to it, rad'), ('heel_raise_scale', "the curves' angle per heel raise"))
+    def __eq__(self, arg0: JointStrength) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: JointStrength) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def angle_offset(self) -> float:
         """
-        rad
+        added to it, rad
         """
     @angle_offset.setter
     def angle_offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def angle_scale(self) -> float:
-        ...
+        """
+        the curves' angle per angle difference
+        """
     @angle_scale.setter
     def angle_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def heel_raise_scale(self) -> float:
-        ...
+        """
+        the curves' angle per heel raise
+        """
     @heel_raise_scale.setter
     def heel_raise_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def joint(self) -> int:
-        ...
+        """
+        the joint (WorkerJoint)
+        """
     @joint.setter
     def joint(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -439,14 +547,16 @@ class JointStrength:
     @property
     def reference(self) -> int:
         """
-        -1: the floor
+        the segment it is measured from; -1: the floor
         """
     @reference.setter
     def reference(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def segment(self) -> int:
-        ...
+        """
+        the segment whose angle the curves read (WorkerSegment)
+        """
     @segment.setter
     def segment(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
@@ -454,13 +564,26 @@ class PostureAssessmentModel:
     """
     What an ergonomic assessment needs besides the posture.
     """
-    low_back: LowBackModel
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('low_back', 'where the low back is (LowBackModel)'), ('strength', "the joints' strength curves (JointStrength)"), ('weight_height', "the subject's weight times standing height, N·m"), ('design_percent', 'the share that must be strong enough for acceptable, %'), ('action_limit', 'the compression above which the verdict is caution, N'), ('maximum_limit', 'the compression above which the verdict is unacceptable, N'))
+    def __eq__(self, arg0: PostureAssessmentModel) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: PostureAssessmentModel) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def action_limit(self) -> float:
         """
-        N
+        the compression above which the verdict is caution, N
         """
     @action_limit.setter
     def action_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -468,29 +591,39 @@ class PostureAssessmentModel:
     @property
     def design_percent(self) -> float:
         """
-        %
+        the share that must be strong enough for acceptable, %
         """
     @design_percent.setter
     def design_percent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def low_back(self) -> LowBackModel:
+        """
+        where the low back is (LowBackModel)
+        """
+    @low_back.setter
+    def low_back(self, arg0: LowBackModel) -> None:
+        ...
+    @property
     def maximum_limit(self) -> float:
         """
-        N
+        the compression above which the verdict is unacceptable, N
         """
     @maximum_limit.setter
     def maximum_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength(self) -> list[JointStrength]:
-        ...
+        """
+        the joints' strength curves (JointStrength)
+        """
     @strength.setter
     def strength(self, arg0: collections.abc.Sequence[JointStrength]) -> None:
         ...
     @property
     def weight_height(self) -> float:
         """
-        N·m
+        the subject's weight times standing height, N·m
         """
     @weight_height.setter
     def weight_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
@@ -719,13 +852,15 @@ class LiftingTask:
     One lift at one end of a lifting task (SI: kg, m, rad).
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[tuple] = (('load', 'value', 'task', "the object's mass, kg"), ('horizontal', 'value', 'task', 'H: the hands from the midpoint between the ankles, m'), ('vertical', 'value', 'task', 'V: the hands above the floor, m'), ('travel', 'value', 'task', 'D: the vertical travel of the lift, m'), ('asymmetry', 'value', 'task', 'A: the asymmetry angle, rad'), ('lifts_per_minute', 'value', 'task', 'F: the frequency, lifts/min'), ('duration', 'value', 'task', 'the work duration (short, moderate, long)'), ('coupling', 'value', 'task', 'the hand-to-object coupling (good, fair, poor)'))
+    fields: typing.ClassVar[tuple] = (('load', "the object's mass, kg"), ('horizontal', 'H: the hands from the midpoint between the ankles, m'), ('vertical', 'V: the hands above the floor, m'), ('travel', 'D: the vertical travel of the lift, m'), ('asymmetry', 'A: the asymmetry angle, rad'), ('lifts_per_minute', 'F: the frequency, lifts/min'), ('duration', 'the work duration (short, moderate, long)'), ('coupling', 'the hand-to-object coupling (good, fair, poor)'))
     def __eq__(self, arg0: LiftingTask) -> bool:
         ...
     def __getstate__(self) -> dict:
         ...
     def __init__(self) -> None:
-        ...
+        """
+        every field at its default
+        """
     def __ne__(self, arg0: LiftingTask) -> bool:
         ...
     def __repr__(self) -> str:
@@ -915,292 +1050,623 @@ class CompositeLifting:
         per task, the single-task RWL, kg
         """
 class PostureTask:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('hand_height', 'the right hand above the floor, m'), ('left_hand_offset', '(2,) the left hand less the right hand, m'), ('hand_distance', 'the right hand ahead of the right ankle, m; None: the feet are free'), ('load_r', '(2,) force on the right hand, N (x forward, y up)'), ('load_l', '(2,) force on the left hand, N'), ('heel_raise', 'both heels raised by this angle, rad in [0, pi/2); 0: feet flat'))
+    def __eq__(self, arg0: PostureTask) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: PostureTask) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def hand_distance(self) -> float | None:
-        ...
+        """
+        the right hand ahead of the right ankle, m; None: the feet are free
+        """
     @hand_distance.setter
     def hand_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex | None) -> None:
         ...
     @property
     def hand_height(self) -> float:
-        ...
+        """
+        the right hand above the floor, m
+        """
     @hand_height.setter
     def hand_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def heel_raise(self) -> float:
-        ...
+        """
+        both heels raised by this angle, rad in [0, pi/2); 0: feet flat
+        """
     @heel_raise.setter
     def heel_raise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def left_hand_offset(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        (2,) the left hand less the right hand, m
+        """
     @left_hand_offset.setter
     def left_hand_offset(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def load_l(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        (2,) force on the left hand, N
+        """
     @load_l.setter
     def load_l(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
     @property
     def load_r(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
-        ...
+        """
+        (2,) force on the right hand, N (x forward, y up)
+        """
     @load_r.setter
     def load_r(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
         ...
 class JointRange:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('name', "the range's name (rows range_of_motion.<name>.lower/.upper)"), ('segment', 'the segment whose angle is limited (WorkerSegment)'), ('reference', 'the segment it is measured from; -1: the floor'), ('offset', 'added to the angle difference, rad'), ('lower', 'the lowest angle, rad'), ('upper', 'the highest angle, rad'))
+    def __eq__(self, arg0: JointRange) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, name: str, segment: typing.SupportsInt | typing.SupportsIndex, reference: typing.SupportsInt | typing.SupportsIndex, offset: typing.SupportsFloat | typing.SupportsIndex, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: JointRange) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def lower(self) -> float:
+        """
+        the lowest angle, rad
+        """
+    @lower.setter
+    def lower(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def name(self) -> str:
+        """
+        the range's name (rows range_of_motion.<name>.lower/.upper)
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
         ...
     @property
     def offset(self) -> float:
+        """
+        added to the angle difference, rad
+        """
+    @offset.setter
+    def offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def reference(self) -> int:
+        """
+        the segment it is measured from; -1: the floor
+        """
+    @reference.setter
+    def reference(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def segment(self) -> int:
+        """
+        the segment whose angle is limited (WorkerSegment)
+        """
+    @segment.setter
+    def segment(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def upper(self) -> float:
+        """
+        the highest angle, rad
+        """
+    @upper.setter
+    def upper(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class CoupledAngle:
     """
     weight · (θ_segment − θ_reference + offset), rad (reference −1: the floor)
     """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('segment', 'the segment (WorkerSegment)'), ('reference', 'the segment it is measured from; -1: the floor'), ('offset', 'added to the angle difference, rad'), ('weight', "the angle's weight in the sum"))
+    def __eq__(self, arg0: CoupledAngle) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, segment: typing.SupportsInt | typing.SupportsIndex, reference: typing.SupportsInt | typing.SupportsIndex, offset: typing.SupportsFloat | typing.SupportsIndex, weight: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: CoupledAngle) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def offset(self) -> float:
+        """
+        added to the angle difference, rad
+        """
+    @offset.setter
+    def offset(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def reference(self) -> int:
+        """
+        the segment it is measured from; -1: the floor
+        """
+    @reference.setter
+    def reference(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def segment(self) -> int:
+        """
+        the segment (WorkerSegment)
+        """
+    @segment.setter
+    def segment(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def weight(self) -> float:
+        """
+        the angle's weight in the sum
+        """
+    @weight.setter
+    def weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class JointCoupling:
     """
     a two-joint range: Σ weight · angle ≤ upper (rad)
     """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('name', "the coupling's name (row range_of_motion.<name>)"), ('angles', 'the weighted angles whose sum is bounded'), ('upper', "the sum's bound, rad"))
+    def __eq__(self, arg0: JointCoupling) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, name: str, angles: collections.abc.Sequence[CoupledAngle], upper: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: JointCoupling) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def angles(self) -> list[CoupledAngle]:
+        """
+        the weighted angles whose sum is bounded
+        """
+    @angles.setter
+    def angles(self, arg0: collections.abc.Sequence[CoupledAngle]) -> None:
         ...
     @property
     def name(self) -> str:
+        """
+        the coupling's name (row range_of_motion.<name>)
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
         ...
     @property
     def upper(self) -> float:
+        """
+        the sum's bound, rad
+        """
+    @upper.setter
+    def upper(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class BodySphere:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('name', "the volume's name"), ('segment', 'the segment that carries it (WorkerSegment)'), ('fraction', 'its centre along the segment from the proximal joint, fraction of length'), ('radius', 'm'))
+    def __eq__(self, arg0: BodySphere) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, name: str, segment: typing.SupportsInt | typing.SupportsIndex, fraction: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: BodySphere) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def fraction(self) -> float:
+        """
+        its centre along the segment from the proximal joint, fraction of length
+        """
+    @fraction.setter
+    def fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def name(self) -> str:
+        """
+        the volume's name
+        """
+    @name.setter
+    def name(self, arg0: str) -> None:
         ...
     @property
     def radius(self) -> float:
+        """
+        m
+        """
+    @radius.setter
+    def radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def segment(self) -> int:
+        """
+        the segment that carries it (WorkerSegment)
+        """
+    @segment.setter
+    def segment(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class SphereContact:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('a', 'a sphere (index into PostureConstraints.spheres)'), ('b', 'the other sphere'))
+    def __eq__(self, arg0: SphereContact) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    @typing.overload
     def __init__(self, a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @typing.overload
+    def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: SphereContact) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def a(self) -> int:
+        """
+        a sphere (index into PostureConstraints.spheres)
+        """
+    @a.setter
+    def a(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def b(self) -> int:
+        """
+        the other sphere
+        """
+    @b.setter
+    def b(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
 class PostureConstraints:
-    feet_on_floor: bool
-    hands: bool
-    line_of_sight: bool
-    range_of_motion: bool
-    stability: bool
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('feet_on_floor', "the left ankle at the right ankle's height"), ('hands', "the hands at the task's position"), ('range_of_motion', 'the joint ranges and couplings'), ('ranges', 'the joint ranges of motion (JointRange)'), ('couplings', 'the two-joint ranges (JointCoupling)'), ('lower', "(10,) lower bounds of the absolute segment angles, rad; empty: the thesis's"), ('upper', "(10,) upper bounds of the absolute segment angles, rad; empty: the thesis's"), ('stability', 'the centre of pressure within the base of support'), ('stability_margin', "the margin kept from the base's ends, m"), ('stability_smoothing', "the smoothing of the base's ends, m"), ('line_of_sight', 'the hands inside the visual cone'), ('sight_up', 'the cone above the line of sight, rad'), ('sight_down', 'the cone below the line of sight, rad'), ('eye_fraction', 'the eye along the neck_head segment, fraction of its length'), ('eye_forward', "the eye ahead of the neck_head's axis, m"), ('spheres', "the body's volumes (BodySphere)"), ('contacts', 'the pairs of volumes that must not overlap (SphereContact)'))
+    def __eq__(self, arg0: PostureConstraints) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: PostureConstraints) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def contacts(self) -> list[SphereContact]:
-        ...
+        """
+        the pairs of volumes that must not overlap (SphereContact)
+        """
     @contacts.setter
     def contacts(self, arg0: collections.abc.Sequence[SphereContact]) -> None:
         ...
     @property
     def couplings(self) -> list[JointCoupling]:
-        ...
+        """
+        the two-joint ranges (JointCoupling)
+        """
     @couplings.setter
     def couplings(self, arg0: collections.abc.Sequence[JointCoupling]) -> None:
         ...
     @property
     def eye_forward(self) -> float:
-        ...
+        """
+        the eye ahead of the neck_head's axis, m
+        """
     @eye_forward.setter
     def eye_forward(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def eye_fraction(self) -> float:
-        ...
+        """
+        the eye along the neck_head segment, fraction of its length
+        """
     @eye_fraction.setter
     def eye_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+    def feet_on_floor(self) -> bool:
+        """
+        the left ankle at the right ankle's height
+        """
+    @feet_on_floor.setter
+    def feet_on_floor(self, arg0: bool) -> None:
         ...
+    @property
+    def hands(self) -> bool:
+        """
+        the hands at the task's position
+        """
+    @hands.setter
+    def hands(self, arg0: bool) -> None:
+        ...
+    @property
+    def line_of_sight(self) -> bool:
+        """
+        the hands inside the visual cone
+        """
+    @line_of_sight.setter
+    def line_of_sight(self, arg0: bool) -> None:
+        ...
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        (10,) lower bounds of the absolute segment angles, rad; empty: the thesis's
+        """
     @lower.setter
     def lower(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
-    def ranges(self) -> list[JointRange]:
+    def range_of_motion(self) -> bool:
+        """
+        the joint ranges and couplings
+        """
+    @range_of_motion.setter
+    def range_of_motion(self, arg0: bool) -> None:
         ...
+    @property
+    def ranges(self) -> list[JointRange]:
+        """
+        the joint ranges of motion (JointRange)
+        """
     @ranges.setter
     def ranges(self, arg0: collections.abc.Sequence[JointRange]) -> None:
         ...
     @property
     def sight_down(self) -> float:
-        ...
+        """
+        the cone below the line of sight, rad
+        """
     @sight_down.setter
     def sight_down(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def sight_up(self) -> float:
-        ...
+        """
+        the cone above the line of sight, rad
+        """
     @sight_up.setter
     def sight_up(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def spheres(self) -> list[BodySphere]:
-        ...
+        """
+        the body's volumes (BodySphere)
+        """
     @spheres.setter
     def spheres(self, arg0: collections.abc.Sequence[BodySphere]) -> None:
         ...
     @property
-    def stability_margin(self) -> float:
+    def stability(self) -> bool:
+        """
+        the centre of pressure within the base of support
+        """
+    @stability.setter
+    def stability(self, arg0: bool) -> None:
         ...
+    @property
+    def stability_margin(self) -> float:
+        """
+        the margin kept from the base's ends, m
+        """
     @stability_margin.setter
     def stability_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def stability_smoothing(self) -> float:
-        ...
+        """
+        the smoothing of the base's ends, m
+        """
     @stability_smoothing.setter
     def stability_smoothing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        (10,) upper bounds of the absolute segment angles, rad; empty: the thesis's
+        """
     @upper.setter
     def upper(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
 class PostureCriteria:
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('squared_moments', 'weight of the sum of squared joint moments'), ('moment_weights', "(12,) each joint's weight in it; empty: the thesis's"), ('balance', "weight of the thesis's balance term"), ('total_torque', "weight of Dysart's total torque"), ('torque_smoothing', "the total torque's smoothing, N·m"), ('strength', "weight of Dysart's percent strength"), ('strength_positive', '(12,) counter-clockwise strengths, N·m (0: none)'), ('strength_negative', '(12,) clockwise strengths, N·m (0: none)'), ('strength_temperature', "the smooth maximum's temperature"), ('strength_smoothing', "the ratios' smoothing, N·m"), ('strength_curves', 'strengths that follow the posture (JointStrength)'), ('strength_weight_height', "the curves' weight times height, N·m"), ('strength_floor', "the curves' smooth floor, N·m"))
+    def __eq__(self, arg0: PostureCriteria) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: PostureCriteria) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     @property
     def balance(self) -> float:
-        ...
+        """
+        weight of the thesis's balance term
+        """
     @balance.setter
     def balance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def moment_weights(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        (12,) each joint's weight in it; empty: the thesis's
+        """
     @moment_weights.setter
     def moment_weights(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def squared_moments(self) -> float:
-        ...
+        """
+        weight of the sum of squared joint moments
+        """
     @squared_moments.setter
     def squared_moments(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength(self) -> float:
-        ...
+        """
+        weight of Dysart's percent strength
+        """
     @strength.setter
     def strength(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength_curves(self) -> list[JointStrength]:
-        ...
+        """
+        strengths that follow the posture (JointStrength)
+        """
     @strength_curves.setter
     def strength_curves(self, arg0: collections.abc.Sequence[JointStrength]) -> None:
         ...
     @property
     def strength_floor(self) -> float:
         """
-        N·m
+        the curves' smooth floor, N·m
         """
     @strength_floor.setter
     def strength_floor(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength_negative(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        (12,) clockwise strengths, N·m (0: none)
+        """
     @strength_negative.setter
     def strength_negative(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def strength_positive(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        (12,) counter-clockwise strengths, N·m (0: none)
+        """
     @strength_positive.setter
     def strength_positive(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def strength_smoothing(self) -> float:
-        ...
+        """
+        the ratios' smoothing, N·m
+        """
     @strength_smoothing.setter
     def strength_smoothing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength_temperature(self) -> float:
-        ...
+        """
+        the smooth maximum's temperature
+        """
     @strength_temperature.setter
     def strength_temperature(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def strength_weight_height(self) -> float:
         """
-        N·m
+        the curves' weight times height, N·m
         """
     @strength_weight_height.setter
     def strength_weight_height(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def torque_smoothing(self) -> float:
-        ...
+        """
+        the total torque's smoothing, N·m
+        """
     @torque_smoothing.setter
     def torque_smoothing(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def total_torque(self) -> float:
-        ...
+        """
+        weight of Dysart's total torque
+        """
     @total_torque.setter
     def total_torque(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
 class PostureOptions:
-    constraints: PostureConstraints
-    criteria: PostureCriteria
-    optimize_split: bool
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('criteria', 'the objective (PostureCriteria)'), ('constraints', 'the constraints (PostureConstraints)'), ('extra_variables', 'variables of custom terms and constraints (ExtraVariable)'), ('split', "the right leg's share of the upper-body load"), ('optimize_split', 'the split is a variable in [0, 1]'), ('gravity', 'm/s²'), ('assessment', 'the assessment each result carries (PostureAssessmentModel); None: none'))
+    def __eq__(self, arg0: PostureOptions) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: PostureOptions) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
         ...
     def add_custom_constraint(self, arg0: str, arg1: typing.SupportsInt | typing.SupportsIndex, arg2: bool, arg3: collections.abc.Callable, arg4: bool) -> None:
         ...
@@ -1211,20 +1677,56 @@ class PostureOptions:
     @property
     def assessment(self) -> PostureAssessmentModel | None:
         """
-        the ergonomic assessment of the result (None: none)
+        the assessment each result carries (PostureAssessmentModel); None: none
         """
     @assessment.setter
     def assessment(self, arg0: PostureAssessmentModel | None) -> None:
         ...
     @property
-    def gravity(self) -> float:
+    def constraints(self) -> PostureConstraints:
+        """
+        the constraints (PostureConstraints)
+        """
+    @constraints.setter
+    def constraints(self, arg0: PostureConstraints) -> None:
         ...
+    @property
+    def criteria(self) -> PostureCriteria:
+        """
+        the objective (PostureCriteria)
+        """
+    @criteria.setter
+    def criteria(self, arg0: PostureCriteria) -> None:
+        ...
+    @property
+    def extra_variables(self) -> list[...]:
+        """
+        variables of custom terms and constraints (ExtraVariable)
+        """
+    @extra_variables.setter
+    def extra_variables(self, arg0: collections.abc.Sequence[...]) -> None:
+        ...
+    @property
+    def gravity(self) -> float:
+        """
+        m/s²
+        """
     @gravity.setter
     def gravity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def split(self) -> float:
+    def optimize_split(self) -> bool:
+        """
+        the split is a variable in [0, 1]
+        """
+    @optimize_split.setter
+    def optimize_split(self, arg0: bool) -> None:
         ...
+    @property
+    def split(self) -> float:
+        """
+        the right leg's share of the upper-body load
+        """
     @split.setter
     def split(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
@@ -1274,93 +1776,163 @@ class PostureAlgorithm:
     def value(self) -> int:
         ...
 class SolverOptions:
-    algorithm: PostureAlgorithm
-    defer_ranges: bool
-    project_starts: bool
-    tie_arms: bool
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('algorithm', 'the local solver (slsqp, auglag_lbfgs)'), ('starts', 'local solves: the initial point, then seeded draws (at most max_starts)'), ('seed', "the draws' seed: same seed, same answer"), ('initial', "the first start (problem variables); empty: the thesis's initial posture"), ('max_evaluations', 'per start'), ('max_time', 'per task over all starts, s'), ('ftol_rel', "NLopt's relative tolerance on the objective"), ('xtol_rel', "NLopt's relative tolerance on the variables"), ('objective_scale', 'the objective is divided by this for NLopt; 0: automatic'), ('feasibility_tolerance', 'the largest violation of a feasible posture (m, rad)'), ('same_optimum', 'two optima closer than this in every angle are one, rad'), ('best_tolerance', 'relative: starts this close to the best objective reach it'), ('stop_at_best', 'stop once this many starts reached the best (0: run all)'), ('min_starts', 'the starts that always run'), ('project_starts', 'put random starts on the hand and feet closures'), ('tie_arms', 'solve for one arm when the hands coincide (exact)'), ('defer_ranges', 'hand a range row to NLopt only near its limit (exact)'), ('closure_steps', 'Gauss-Newton steps toward the closures before a solve'))
+    def __eq__(self, arg0: SolverOptions) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
     def __init__(self) -> None:
+        """
+        every field at its default
+        """
+    def __ne__(self, arg0: SolverOptions) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def algorithm(self) -> PostureAlgorithm:
+        """
+        the local solver (slsqp, auglag_lbfgs)
+        """
+    @algorithm.setter
+    def algorithm(self, arg0: PostureAlgorithm) -> None:
         ...
     @property
     def best_tolerance(self) -> float:
-        ...
+        """
+        relative: starts this close to the best objective reach it
+        """
     @best_tolerance.setter
     def best_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def closure_steps(self) -> int:
-        ...
+        """
+        Gauss-Newton steps toward the closures before a solve
+        """
     @closure_steps.setter
     def closure_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def feasibility_tolerance(self) -> float:
+    def defer_ranges(self) -> bool:
+        """
+        hand a range row to NLopt only near its limit (exact)
+        """
+    @defer_ranges.setter
+    def defer_ranges(self, arg0: bool) -> None:
         ...
+    @property
+    def feasibility_tolerance(self) -> float:
+        """
+        the largest violation of a feasible posture (m, rad)
+        """
     @feasibility_tolerance.setter
     def feasibility_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def ftol_rel(self) -> float:
-        ...
+        """
+        NLopt's relative tolerance on the objective
+        """
     @ftol_rel.setter
     def ftol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def initial(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
-        ...
+        """
+        the first start (problem variables); empty: the thesis's initial posture
+        """
     @initial.setter
     def initial(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> None:
         ...
     @property
     def max_evaluations(self) -> int:
-        ...
+        """
+        per start
+        """
     @max_evaluations.setter
     def max_evaluations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def max_time(self) -> float:
-        ...
+        """
+        per task over all starts, s
+        """
     @max_time.setter
     def max_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def min_starts(self) -> int:
-        ...
+        """
+        the starts that always run
+        """
     @min_starts.setter
     def min_starts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def objective_scale(self) -> float:
-        ...
+        """
+        the objective is divided by this for NLopt; 0: automatic
+        """
     @objective_scale.setter
     def objective_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def same_optimum(self) -> float:
+    def project_starts(self) -> bool:
+        """
+        put random starts on the hand and feet closures
+        """
+    @project_starts.setter
+    def project_starts(self, arg0: bool) -> None:
         ...
+    @property
+    def same_optimum(self) -> float:
+        """
+        two optima closer than this in every angle are one, rad
+        """
     @same_optimum.setter
     def same_optimum(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def seed(self) -> int:
-        ...
+        """
+        the draws' seed: same seed, same answer
+        """
     @seed.setter
     def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def starts(self) -> int:
-        ...
+        """
+        local solves: the initial point, then seeded draws (at most max_starts)
+        """
     @starts.setter
     def starts(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
     def stop_at_best(self) -> int:
-        ...
+        """
+        stop once this many starts reached the best (0: run all)
+        """
     @stop_at_best.setter
     def stop_at_best(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @property
-    def xtol_rel(self) -> float:
+    def tie_arms(self) -> bool:
+        """
+        solve for one arm when the hands coincide (exact)
+        """
+    @tie_arms.setter
+    def tie_arms(self, arg0: bool) -> None:
         ...
+    @property
+    def xtol_rel(self) -> float:
+        """
+        NLopt's relative tolerance on the variables
+        """
     @xtol_rel.setter
     def xtol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...

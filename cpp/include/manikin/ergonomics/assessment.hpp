@@ -44,6 +44,32 @@ struct PostureAssessmentModel {
   double maximum_limit = niosh_maximum_permissible_limit;
 };
 
+/// Every field of JointStrength, once: name, member, meaning (units); the binding reads this list.
+template <class Visit>
+void for_each_joint_strength_field(Visit&& visit) {
+  using T = JointStrength;
+  visit("joint", &T::joint, "the joint (WorkerJoint)");
+  visit("positive", &T::positive, "the curve for a counter-clockwise moment on the distal segment");
+  visit("negative", &T::negative, "the curve for a clockwise one");
+  visit("segment", &T::segment, "the segment whose angle the curves read (WorkerSegment)");
+  visit("reference", &T::reference, "the segment it is measured from; -1: the floor");
+  visit("angle_scale", &T::angle_scale, "the curves' angle per angle difference");
+  visit("angle_offset", &T::angle_offset, "added to it, rad");
+  visit("heel_raise_scale", &T::heel_raise_scale, "the curves' angle per heel raise");
+}
+
+/// Every field of PostureAssessmentModel, once: name, member, meaning (units); the binding reads this list.
+template <class Visit>
+void for_each_posture_assessment_model_field(Visit&& visit) {
+  using T = PostureAssessmentModel;
+  visit("low_back", &T::low_back, "where the low back is (LowBackModel)");
+  visit("strength", &T::strength, "the joints' strength curves (JointStrength)");
+  visit("weight_height", &T::weight_height, "the subject's weight times standing height, N·m");
+  visit("design_percent", &T::design_percent, "the share that must be strong enough for acceptable, %");
+  visit("action_limit", &T::action_limit, "the compression above which the verdict is caution, N");
+  visit("maximum_limit", &T::maximum_limit, "the compression above which the verdict is unacceptable, N");
+}
+
 /// The assessment's figures; NaN (and "" for text) where not assessed.
 struct PostureAssessment {
   Eigen::Vector2d l5s1{NAN, NAN};  ///< the L5/S1 point, m

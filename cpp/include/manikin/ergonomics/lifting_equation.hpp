@@ -50,21 +50,19 @@ struct LiftingResult {
   std::string outside;  ///< the variables outside the equation's range (a multiplier of 0), "" if none
 };
 
-/// Every field of LiftingTask, once, with its meaning (units): the binding's attributes, pickling and repr
-/// read this list (an input: its layout is a value each).
+/// Every field of LiftingTask, once: name, member, meaning (units); the binding's attributes, pickling and
+/// repr read this list.
 template <class Visit>
 void for_each_lifting_task_field(Visit&& visit) {
   using T = LiftingTask;
-  using L = FieldLayout;
-  visit("load", &T::load, L::value, "task", "the object's mass, kg");
-  visit("horizontal", &T::horizontal, L::value, "task",
-        "H: the hands from the midpoint between the ankles, m");
-  visit("vertical", &T::vertical, L::value, "task", "V: the hands above the floor, m");
-  visit("travel", &T::travel, L::value, "task", "D: the vertical travel of the lift, m");
-  visit("asymmetry", &T::asymmetry, L::value, "task", "A: the asymmetry angle, rad");
-  visit("lifts_per_minute", &T::lifts_per_minute, L::value, "task", "F: the frequency, lifts/min");
-  visit("duration", &T::duration, L::value, "task", "the work duration (short, moderate, long)");
-  visit("coupling", &T::coupling, L::value, "task", "the hand-to-object coupling (good, fair, poor)");
+  visit("load", &T::load, "the object's mass, kg");
+  visit("horizontal", &T::horizontal, "H: the hands from the midpoint between the ankles, m");
+  visit("vertical", &T::vertical, "V: the hands above the floor, m");
+  visit("travel", &T::travel, "D: the vertical travel of the lift, m");
+  visit("asymmetry", &T::asymmetry, "A: the asymmetry angle, rad");
+  visit("lifts_per_minute", &T::lifts_per_minute, "F: the frequency, lifts/min");
+  visit("duration", &T::duration, "the work duration (short, moderate, long)");
+  visit("coupling", &T::coupling, "the hand-to-object coupling (good, fair, poor)");
 }
 
 /// Every field of LiftingResult, once, with its layout, group and meaning (units): the binding's attributes,

@@ -32,6 +32,16 @@ struct LowBackModel {
   double muscle_arm = 0.05;  ///< m: the single equivalent muscle's moment arm about L5/S1
 };
 
+/// Every field of LowBackModel, once: name, member, meaning (units); the binding reads this list.
+template <class Visit>
+void for_each_low_back_model_field(Visit&& visit) {
+  using T = LowBackModel;
+  visit("l5s1", &T::l5s1, "L5/S1 from the hip joint along the torso, m");
+  visit("pelvis_mass", &T::pelvis_mass, "the torso's mass below L5/S1, kg");
+  visit("pelvis_com", &T::pelvis_com, "that mass's centre from the hip joint along the torso, m");
+  visit("muscle_arm", &T::muscle_arm, "the single equivalent muscle's moment arm, m");
+}
+
 /// The low back's load in one posture.
 struct LowBackLoad {
   Eigen::Vector2d l5s1 = Eigen::Vector2d::Zero();   ///< the point, m

@@ -16,6 +16,16 @@ struct StrengthCurve {
   double c1 = 0.0, c1_sd = 0.0, c2 = 1.0, c3 = 0.0;
 };
 
+/// Every field of StrengthCurve, once: name, member, meaning (Anderson et al. 2007's coefficients).
+template <class Visit>
+void for_each_strength_curve_field(Visit&& visit) {
+  using T = StrengthCurve;
+  visit("c1", &T::c1, "the peak strength per weight times height");
+  visit("c1_sd", &T::c1_sd, "its standard deviation");
+  visit("c2", &T::c2, "the curve's width, 1/rad");
+  visit("c3", &T::c3, "the angle of the peak, rad");
+}
+
 /// The mean isometric strength at `angle` (rad, the curve's convention), N·m, of a subject whose weight
 /// times height is `weight_height` (N·m). Throws InvalidArgument for a non-finite input, c2 <= 0, a
 /// negative c1, c1_sd or weight_height.

@@ -212,6 +212,127 @@ struct PostureOptions {
   std::optional<ergonomics::PostureAssessmentModel> assessment;
 };
 
+// ---- the options' fields, each declared once: name, member, meaning (units). The binding's attributes,
+// docs, pickling, equality and repr read these lists (python/bindings/result_fields.hpp, bind_option_fields).
+
+template <class Visit>
+void for_each_posture_task_field(Visit&& visit) {
+  using T = PostureTask;
+  visit("hand_height", &T::hand_height, "the right hand above the floor, m");
+  visit("left_hand_offset", &T::left_hand_offset, "(2,) the left hand less the right hand, m");
+  visit("hand_distance", &T::hand_distance,
+        "the right hand ahead of the right ankle, m; None: the feet are free");
+  visit("load_r", &T::load_r, "(2,) force on the right hand, N (x forward, y up)");
+  visit("load_l", &T::load_l, "(2,) force on the left hand, N");
+  visit("heel_raise", &T::heel_raise, "both heels raised by this angle, rad in [0, pi/2); 0: feet flat");
+}
+
+template <class Visit>
+void for_each_joint_range_field(Visit&& visit) {
+  using T = JointRange;
+  visit("name", &T::name, "the range's name (rows range_of_motion.<name>.lower/.upper)");
+  visit("segment", &T::segment, "the segment whose angle is limited (WorkerSegment)");
+  visit("reference", &T::reference, "the segment it is measured from; -1: the floor");
+  visit("offset", &T::offset, "added to the angle difference, rad");
+  visit("lower", &T::lower, "the lowest angle, rad");
+  visit("upper", &T::upper, "the highest angle, rad");
+}
+
+template <class Visit>
+void for_each_coupled_angle_field(Visit&& visit) {
+  using T = CoupledAngle;
+  visit("segment", &T::segment, "the segment (WorkerSegment)");
+  visit("reference", &T::reference, "the segment it is measured from; -1: the floor");
+  visit("offset", &T::offset, "added to the angle difference, rad");
+  visit("weight", &T::weight, "the angle's weight in the sum");
+}
+
+template <class Visit>
+void for_each_joint_coupling_field(Visit&& visit) {
+  using T = JointCoupling;
+  visit("name", &T::name, "the coupling's name (row range_of_motion.<name>)");
+  visit("angles", &T::angles, "the weighted angles whose sum is bounded");
+  visit("upper", &T::upper, "the sum's bound, rad");
+}
+
+template <class Visit>
+void for_each_body_sphere_field(Visit&& visit) {
+  using T = BodySphere;
+  visit("name", &T::name, "the volume's name");
+  visit("segment", &T::segment, "the segment that carries it (WorkerSegment)");
+  visit("fraction", &T::fraction, "its centre along the segment from the proximal joint, fraction of length");
+  visit("radius", &T::radius, "m");
+}
+
+template <class Visit>
+void for_each_sphere_contact_field(Visit&& visit) {
+  using T = SphereContact;
+  visit("a", &T::a, "a sphere (index into PostureConstraints.spheres)");
+  visit("b", &T::b, "the other sphere");
+}
+
+template <class Visit>
+void for_each_extra_variable_field(Visit&& visit) {
+  using T = ExtraVariable;
+  visit("name", &T::name, "the variable's name");
+  visit("lower", &T::lower, "its lower bound");
+  visit("upper", &T::upper, "its upper bound");
+  visit("initial", &T::initial, "its first value");
+}
+
+template <class Visit>
+void for_each_posture_constraints_field(Visit&& visit) {
+  using T = PostureConstraints;
+  visit("feet_on_floor", &T::feet_on_floor, "the left ankle at the right ankle's height");
+  visit("hands", &T::hands, "the hands at the task's position");
+  visit("range_of_motion", &T::range_of_motion, "the joint ranges and couplings");
+  visit("ranges", &T::ranges, "the joint ranges of motion (JointRange)");
+  visit("couplings", &T::couplings, "the two-joint ranges (JointCoupling)");
+  visit("lower", &T::lower, "(10,) lower bounds of the absolute segment angles, rad; empty: the thesis's");
+  visit("upper", &T::upper, "(10,) upper bounds of the absolute segment angles, rad; empty: the thesis's");
+  visit("stability", &T::stability, "the centre of pressure within the base of support");
+  visit("stability_margin", &T::stability_margin, "the margin kept from the base's ends, m");
+  visit("stability_smoothing", &T::stability_smoothing, "the smoothing of the base's ends, m");
+  visit("line_of_sight", &T::line_of_sight, "the hands inside the visual cone");
+  visit("sight_up", &T::sight_up, "the cone above the line of sight, rad");
+  visit("sight_down", &T::sight_down, "the cone below the line of sight, rad");
+  visit("eye_fraction", &T::eye_fraction, "the eye along the neck_head segment, fraction of its length");
+  visit("eye_forward", &T::eye_forward, "the eye ahead of the neck_head's axis, m");
+  visit("spheres", &T::spheres, "the body's volumes (BodySphere)");
+  visit("contacts", &T::contacts, "the pairs of volumes that must not overlap (SphereContact)");
+}
+
+template <class Visit>
+void for_each_posture_criteria_field(Visit&& visit) {
+  using T = PostureCriteria;
+  visit("squared_moments", &T::squared_moments, "weight of the sum of squared joint moments");
+  visit("moment_weights", &T::moment_weights, "(12,) each joint's weight in it; empty: the thesis's");
+  visit("balance", &T::balance, "weight of the thesis's balance term");
+  visit("total_torque", &T::total_torque, "weight of Dysart's total torque");
+  visit("torque_smoothing", &T::torque_smoothing, "the total torque's smoothing, N·m");
+  visit("strength", &T::strength, "weight of Dysart's percent strength");
+  visit("strength_positive", &T::strength_positive, "(12,) counter-clockwise strengths, N·m (0: none)");
+  visit("strength_negative", &T::strength_negative, "(12,) clockwise strengths, N·m (0: none)");
+  visit("strength_temperature", &T::strength_temperature, "the smooth maximum's temperature");
+  visit("strength_smoothing", &T::strength_smoothing, "the ratios' smoothing, N·m");
+  visit("strength_curves", &T::strength_curves, "strengths that follow the posture (JointStrength)");
+  visit("strength_weight_height", &T::strength_weight_height, "the curves' weight times height, N·m");
+  visit("strength_floor", &T::strength_floor, "the curves' smooth floor, N·m");
+}
+
+template <class Visit>
+void for_each_posture_options_field(Visit&& visit) {
+  using T = PostureOptions;
+  visit("criteria", &T::criteria, "the objective (PostureCriteria)");
+  visit("constraints", &T::constraints, "the constraints (PostureConstraints)");
+  visit("extra_variables", &T::extra_variables, "variables of custom terms and constraints (ExtraVariable)");
+  visit("split", &T::split, "the right leg's share of the upper-body load");
+  visit("optimize_split", &T::optimize_split, "the split is a variable in [0, 1]");
+  visit("gravity", &T::gravity, "m/s²");
+  visit("assessment", &T::assessment,
+        "the assessment each result carries (PostureAssessmentModel); None: none");
+}
+
 /// Thrown by PostureProblem::evaluate once its deadline has passed (set by the solver for max_time; never
 /// thrown without one).
 class DeadlineReached : public Error {

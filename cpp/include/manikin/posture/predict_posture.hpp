@@ -70,6 +70,31 @@ struct SolverOptions {
   int closure_steps = 2;
 };
 
+/// Every field of SolverOptions, once: name, member, meaning (units); the binding reads this list.
+template <class Visit>
+void for_each_solver_options_field(Visit&& visit) {
+  using T = SolverOptions;
+  visit("algorithm", &T::algorithm, "the local solver (slsqp, auglag_lbfgs)");
+  visit("starts", &T::starts, "local solves: the initial point, then seeded draws (at most max_starts)");
+  visit("seed", &T::seed, "the draws' seed: same seed, same answer");
+  visit("initial", &T::initial, "the first start (problem variables); empty: the thesis's initial posture");
+  visit("max_evaluations", &T::max_evaluations, "per start");
+  visit("max_time", &T::max_time, "per task over all starts, s");
+  visit("ftol_rel", &T::ftol_rel, "NLopt's relative tolerance on the objective");
+  visit("xtol_rel", &T::xtol_rel, "NLopt's relative tolerance on the variables");
+  visit("objective_scale", &T::objective_scale, "the objective is divided by this for NLopt; 0: automatic");
+  visit("feasibility_tolerance", &T::feasibility_tolerance,
+        "the largest violation of a feasible posture (m, rad)");
+  visit("same_optimum", &T::same_optimum, "two optima closer than this in every angle are one, rad");
+  visit("best_tolerance", &T::best_tolerance, "relative: starts this close to the best objective reach it");
+  visit("stop_at_best", &T::stop_at_best, "stop once this many starts reached the best (0: run all)");
+  visit("min_starts", &T::min_starts, "the starts that always run");
+  visit("project_starts", &T::project_starts, "put random starts on the hand and feet closures");
+  visit("tie_arms", &T::tie_arms, "solve for one arm when the hands coincide (exact)");
+  visit("defer_ranges", &T::defer_ranges, "hand a range row to NLopt only near its limit (exact)");
+  visit("closure_steps", &T::closure_steps, "Gauss-Newton steps toward the closures before a solve");
+}
+
 /// The answer for one task. Positions in the right ankle's frame (x = 0 at the right ankle, y = 0 the
 /// floor), m; moments N·m; angles rad.
 /// The answer for one task. Its ergonomic assessment (the base's fields: ergonomics::PostureAssessment) is

@@ -70,6 +70,19 @@ struct Foot {
   double mass = 1.34;       ///< kg
 };
 
+/// Every field of Foot, once: name, member, meaning (units); the binding reads this list.
+template <class Visit>
+void for_each_foot_field(Visit&& visit) {
+  using T = Foot;
+  visit("heel_x", &T::heel_x, "the heel behind the ankle, m (< 0)");
+  visit("ball_x", &T::ball_x, "the ball of the foot ahead of the ankle, m");
+  visit("toe_x", &T::toe_x, "the toe tip ahead of the ankle, m (>= ball_x)");
+  visit("sole_y", &T::sole_y, "the sole below the ankle, m (< 0)");
+  visit("com_x", &T::com_x, "the foot's centre of mass ahead of the ankle, m");
+  visit("com_y", &T::com_y, "the foot's centre of mass above the ankle, m");
+  visit("mass", &T::mass, "kg");
+}
+
 /// One side's segments (both sides are equal) and the foot.
 struct WorkerBody {
   body::Segment shank, thigh, torso, upper_arm, forearm, neck_head;
