@@ -44,6 +44,7 @@ add_library(manikin
   cpp/src/dynamics/newton_euler.cpp
   cpp/src/dynamics/segmentwise.cpp
   cpp/src/ergonomics/assessment.cpp
+  cpp/src/ergonomics/force_polygon.cpp
   cpp/src/ergonomics/lifting_equation.cpp
   cpp/src/ergonomics/low_back.cpp
   cpp/src/ergonomics/strength.cpp

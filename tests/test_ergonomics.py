@@ -597,3 +597,32 @@ def test_percent_strength_follows_the_strength_model_with_an_exact_gradient():
         mp.predict(body, task, criteria=mp.PercentStrength(strength={"knee_r": 100.0}, model=me.Strength()))
     with pytest.raises(TypeError, match="Strength"):
         mp.predict(body, task, criteria=mp.PercentStrength(model="anderson"))
+
+
+def test_the_native_half_plane_intersection_agrees_with_scipy():
+    """The force polygon's geometry (ergonomics/force_polygon.hpp) against SciPy's half-space intersection on
+    random bounded sets of half-planes: the same vertices, counter-clockwise, each edge on its limit's line."""
+    from scipy.spatial import ConvexHull, HalfspaceIntersection
+
+    from manikin import _core
+
+    rng = np.random.default_rng(7)
+    for trial in range(200):
+        n = int(rng.integers(3, 25))
+        angles = rng.uniform(0, 2 * np.pi, n)
+        g = np.column_stack([np.cos(angles), np.sin(angles)])
+        a = rng.uniform(0.5, 3.0, n)  # the origin strictly inside every limit
+        g = np.vstack([g, [[-1, 0], [1, 0], [0, -1], [0, 1]]])  # a clip box, as force_polygon adds
+        a = np.concatenate([a, [50.0] * 4])
+        poly = _core.half_plane_polygon(a, g, 1e-9 * 50)
+        v = np.asarray(poly.vertices)
+        # SciPy's form: A x + b <= 0, i.e. -g · F - a <= 0
+        hs = HalfspaceIntersection(np.column_stack([-g, -a]), np.zeros(2))
+        ref = hs.intersections[ConvexHull(hs.intersections).vertices]
+        assert len(v) == len(ref), trial
+        assert all(np.min(np.linalg.norm(ref - p, axis=1)) < 1e-7 for p in v), trial
+        e, f = np.roll(v, -1, axis=0) - v, np.roll(v, -2, axis=0) - np.roll(v, -1, axis=0)
+        assert np.all(e[:, 0] * f[:, 1] - e[:, 1] * f[:, 0] > -1e-9), trial  # counter-clockwise, convex
+        for k, row in enumerate(poly.edge_limits):  # each edge lies on its limit's boundary line
+            for p in (v[k], v[(k + 1) % len(v)]):
+                assert abs(a[row] + g[row] @ p) < 1e-6, (trial, k)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "manikin/ergonomics/assessment.hpp"
+#include "manikin/ergonomics/force_polygon.hpp"
 #include "manikin/ergonomics/lifting_equation.hpp"
 #include "manikin/ergonomics/low_back.hpp"
 #include "test_util.hpp"
@@ -140,4 +141,32 @@ TEST(LiftingEquation, MultipliersRangeAndCompositeIndex) {
   const auto job = composite_lifting_index({t});
   EXPECT_NEAR(job.cli, job.stli[0], 1e-15);
   EXPECT_THROW(composite_lifting_index({}), manikin::InvalidArgument);
+}
+
+TEST(ForcePolygon, TheIntersectionOfHalfPlanesByHand) {
+  using manikin::ergonomics::half_plane_polygon;
+  // |Fx| <= 2, |Fy| <= 1 (unit normals: a + g · F >= 0), and a redundant Fx <= 5
+  Eigen::VectorXd a(5);
+  a << 2.0, 2.0, 1.0, 1.0, 5.0;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> g(5, 2);
+  g << 1.0, 0.0, -1.0, 0.0, 0.0, 1.0, 0.0, -1.0, -1.0, 0.0;
+  const auto box = half_plane_polygon(a, g, 1e-9);
+  ASSERT_EQ(box.vertices.rows(), 4);
+  // counter-clockwise from the third quadrant: (-2, -1), (2, -1), (2, 1), (-2, 1)
+  EXPECT_EQ(box.vertices(0, 0), -2.0);
+  EXPECT_EQ(box.vertices(0, 1), -1.0);
+  EXPECT_EQ(box.vertices(1, 0), 2.0);
+  EXPECT_EQ(box.vertices(2, 1), 1.0);
+  EXPECT_EQ(box.vertices(3, 0), -2.0);
+  // the edges: bottom (Fy >= -1: row 2), right (Fx <= 2: row 1), top (row 3), left (row 0)
+  EXPECT_EQ(box.edge_limits, (std::vector<int>{2, 1, 3, 0}));
+  // a limit no force meets (Fx >= 3 with Fx <= 2): empty
+  Eigen::VectorXd b(5);
+  b << 2.0, 2.0, 1.0, 1.0, -3.0;
+  Eigen::Matrix<double, Eigen::Dynamic, 2> h = g;
+  h.row(4) << 1.0, 0.0;
+  EXPECT_EQ(half_plane_polygon(b, h, 1e-9).vertices.rows(), 0);
+  EXPECT_THROW(half_plane_polygon(a, g.topRows(3), 1e-9), manikin::InvalidArgument);
+  a[0] = std::nan("");
+  EXPECT_THROW(half_plane_polygon(a, g, 1e-9), manikin::InvalidArgument);
 }

@@ -3,6 +3,7 @@
 // (lifting_equation.hpp).
 #include "manikin/core/check.hpp"
 #include "manikin/ergonomics/assessment.hpp"
+#include "manikin/ergonomics/force_polygon.hpp"
 #include "manikin/ergonomics/lifting_equation.hpp"
 #include "manikin/ergonomics/low_back.hpp"
 #include "manikin/ergonomics/strength.hpp"
@@ -96,6 +97,10 @@ void bind_ergonomics(py::module_& m) {
         return df;
       },
       "A row per task (firwl, strwl kg; fili, stli; stli_rank: 0 the most stressful); attrs['cli'].");
+  py::class_<HalfPlanePolygon>(m, "HalfPlanePolygon", "The intersection of half-planes (force_polygon.hpp).")
+      .def_readonly("vertices", &HalfPlanePolygon::vertices, "(k, 2) N, counter-clockwise")
+      .def_readonly("edge_limits", &HalfPlanePolygon::edge_limits, "per vertex: the limit along its edge");
+  m.def("half_plane_polygon", &half_plane_polygon, py::arg("a"), py::arg("g"), py::arg("tolerance"));
   m.def("frequency_multiplier", &frequency_multiplier, py::arg("lifts_per_minute"), py::arg("duration"),
         py::arg("low"), py::arg("interpolate") = false);
   m.def("coupling_multiplier", &coupling_multiplier, py::arg("coupling"), py::arg("low"));

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'Foot', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'assess_posture', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'composite_lifting_index', 'coupling_multiplier', 'default_gravity', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'lifting_equation', 'load_table_csv', 'low_back_load', 'max_threads', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
+__all__: list[str] = ['AnthropometricTable', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'Foot', 'HalfPlanePolygon', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'assess_posture', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'composite_lifting_index', 'coupling_multiplier', 'default_gravity', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'half_plane_polygon', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'lifting_equation', 'load_table_csv', 'low_back_load', 'max_threads', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -1048,6 +1048,20 @@ class CompositeLifting:
     def strwl(self) -> list[float]:
         """
         per task, the single-task RWL, kg
+        """
+class HalfPlanePolygon:
+    """
+    The intersection of half-planes (force_polygon.hpp).
+    """
+    @property
+    def edge_limits(self) -> list[int]:
+        """
+        per vertex: the limit along its edge
+        """
+    @property
+    def vertices(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]"]:
+        """
+        (k, 2) N, counter-clockwise
         """
 class PostureTask:
     __hash__: typing.ClassVar[None] = None
@@ -2571,6 +2585,8 @@ def differentiate(x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 
 def filtfilt(b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     ...
 def frequency_multiplier(lifts_per_minute: typing.SupportsFloat | typing.SupportsIndex, duration: LiftingDuration, low: bool, interpolate: bool = False) -> float:
+    ...
+def half_plane_polygon(a: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], g: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 2]", "flags.f_contiguous"], tolerance: typing.SupportsFloat | typing.SupportsIndex) -> HalfPlanePolygon:
     ...
 def heel_raised(model: WorkerModel, heel_raise: typing.SupportsFloat | typing.SupportsIndex) -> WorkerModel:
     ...

@@ -193,7 +193,8 @@ def force_polygon(body, posture, *, capable_percent=50.0, friction=None, joint_l
                   model: Strength = Strength(), clip=1e5) -> ForcePolygon:
     """The feasible set of hand forces of a held posture (Kerk 1992's force-capability polygon), exact: the
     intersection of the half-planes of :func:`largest_hand_force`'s limits (same arguments), found from the
-    pairwise intersections of their boundary lines. ``clip`` (N) closes an unbounded set."""
+    pairwise intersections of their boundary lines (natively: ``ergonomics/force_polygon.hpp``). ``clip`` (N)
+    closes an unbounded set."""
     c = real_number(clip, "clip")
     if not (math.isfinite(c) and 0 < c <= 1e9):
         raise ValueError(f"clip is {c} N; it must be a force in (0, 1e9] N")
@@ -207,28 +208,11 @@ def force_polygon(body, posture, *, capable_percent=50.0, friction=None, joint_l
     g = np.vstack([g[keep], [[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]]])
     scale = np.linalg.norm(g, axis=1)
     a, g = a / scale, g / scale[:, None]  # unit normals: a + g · F is the distance inside, N
-    tol = 1e-9 * c
-    points = []
-    n = len(a)
-    for i in range(n):
-        for j in range(i + 1, n):
-            m = np.array([g[i], g[j]])
-            if abs(np.linalg.det(m)) < 1e-12:
-                continue
-            f = np.linalg.solve(m, -np.array([a[i], a[j]]))
-            if np.all(a + g @ f >= -tol):
-                points.append(f)
-    if not points:
+    polygon = _core.half_plane_polygon(a, g, 1e-9 * c)  # the pairwise intersections, ordered (force_polygon.hpp)
+    if len(polygon.vertices) == 0:
         return ForcePolygon(np.zeros((0, 2)), (), True, bool(np.all(a >= 0)), c)
-    pts = np.unique(np.round(np.array(points), 9), axis=0)
-    centre = pts.mean(axis=0)
-    order = np.argsort(np.arctan2(pts[:, 1] - centre[1], pts[:, 0] - centre[0]))
-    pts = pts[order]
-    edges = []
-    for k in range(len(pts)):
-        mid = 0.5 * (pts[k] + pts[(k + 1) % len(pts)])
-        slack = a + g @ mid
-        edges.append(names[int(np.argmin(slack))])
+    pts = np.array(polygon.vertices)
+    edges = [names[i] for i in polygon.edge_limits]
     bounded = "clip" not in edges
     return ForcePolygon(pts, tuple(edges), bounded, bool(np.all(a[:-4] >= 0)), c)
 
