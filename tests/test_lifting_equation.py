@@ -118,7 +118,7 @@ def test_the_composite_lifting_index_of_a_job():
     single = [me.lifting_equation(t) for t in (b, a, c)]
     assert job.strwl == pytest.approx([s.rwl for s in single]) and job.firwl == pytest.approx([s.firwl for s in single])
     assert job.stli == pytest.approx([s.li for s in single])
-    assert job.fili == pytest.approx([t.load / s.firwl for t, s in zip((b, a, c), single)])
+    assert job.fili == pytest.approx([t.mass / s.firwl for t, s in zip((b, a, c), single)])
     order = sorted(range(3), key=lambda i: -job.stli[i])
     assert list(job.order) == order
     # CLI = STLI1 + FILI2 (1/FM(F1+F2) - 1/FM(F1)) + FILI3 (1/FM(F1+F2+F3) - 1/FM(F1+F2)), by hand from Table 5
@@ -145,7 +145,18 @@ def test_the_lifting_task_of_a_predicted_posture():
     hands = (r.hand_r + r.hand_l) / 2
     ankles = (r.distal["shank_r"] + r.ankle_l) / 2
     assert t.horizontal == pytest.approx(abs(hands[0] - ankles[0])) and t.vertical == pytest.approx(0.6)
-    assert t.load == pytest.approx(120.0 / 9.81) and t.travel == 0.4
-    with pytest.raises(ValueError, match="load="):
+    assert t.mass == pytest.approx(120.0 / 9.81) and t.travel == 0.4
+    with pytest.raises(ValueError, match="mass="):
         me.lifting_task_from_posture(mp.predict(body, mp.Task(1.0, (30.0, 0.0))))
-    assert me.lifting_task_from_posture(mp.predict(body, mp.Task(1.0, (30.0, 0.0))), load=5.0).load == 5.0
+    assert me.lifting_task_from_posture(mp.predict(body, mp.Task(1.0, (30.0, 0.0))), mass=5.0).mass == 5.0
+
+
+def test_the_lifting_mass_is_called_mass():
+    """``load`` is a force in N everywhere in manikin; the lifting equation's object is a ``mass`` in kg, and the
+    old ``load=`` says how to migrate."""
+    assert me.lifting_task(15.0, horizontal=0.4, vertical=0.3).mass == 15.0
+    with pytest.raises(TypeError, match=r"lifting_task\(load=\) is now lifting_task\(mass=\), in kg"):
+        me.lifting_task(horizontal=0.4, vertical=0.3, mass=None, load=15.0)
+    r = mp.predict(mp.thesis_body(), mp.Task(1.0, (0.0, -50.0)), starts=1)
+    with pytest.raises(TypeError, match=r"lifting_task_from_posture\(load=\) is now"):
+        me.lifting_task_from_posture(r, load=5.0)

@@ -113,10 +113,10 @@ def test_python_terms_match_native_ones(body):
     w = np.array([0.0 if j in ("hip_r", "hip_l") else 1.0 for j in mp.JOINTS])
 
     def sq(state):
-        return float(np.sum(w * state.moments**2))
+        return float(np.sum(w * state.moment**2))
 
     def sq_grad(state):
-        return 2 * (w * state.moments) @ state.moments_dx
+        return 2 * (w * state.moment) @ state.moment_dx
 
     native = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.Balance(), starts=1)
     py = mp.predict(body, task, criteria=mp.PythonTerm(sq, gradient=sq_grad) + mp.Balance(), starts=1)
@@ -124,6 +124,36 @@ def test_python_terms_match_native_ones(body):
     assert py.objective == pytest.approx(native.objective, rel=1e-9)
     assert np.abs(py.theta - native.theta).max() < 1e-4  # same optimum; iterates differ by rounding
     assert fd.objective == pytest.approx(native.objective, rel=1e-5)
+
+
+def test_a_python_balance_term_from_the_heel_and_ball_moments_matches_the_native_one(body):
+    """The state's heel_moment and ball_moment (right, left) and their derivatives give the thesis's balance
+    term, (Σ heel and ball moments)², and its native answer; the old spellings say what they are now."""
+    task = mp.Task(1.0, (20.0, -50.0))
+
+    def balance(state):
+        return float((state.heel_moment.sum() + state.ball_moment.sum()) ** 2)
+
+    def balance_grad(state):
+        total = state.heel_moment.sum() + state.ball_moment.sum()
+        return 2 * total * (state.heel_moment_dx.sum(axis=0) + state.ball_moment_dx.sum(axis=0))
+
+    native = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.Balance(), starts=1)
+    py = mp.predict(body, task, criteria=mp.SquaredMoments() + mp.PythonTerm(balance, gradient=balance_grad),
+                    starts=1)
+    assert py.objective == pytest.approx(native.objective, rel=1e-9)
+    assert np.abs(py.theta - native.theta).max() < 1e-4
+    seen = []
+
+    def old(state):
+        for name in ("moments", "heel_ball"):
+            with pytest.raises(AttributeError, match=f"PostureState.{name} is now"):
+                getattr(state, name)
+        seen.append(True)
+        return 0.0
+
+    mp.predict(body, task, criteria=mp.thesis_criteria() + mp.PythonTerm(old), starts=1, max_evaluations=2)
+    assert seen
 
 
 def test_python_constraints_and_extra_variables(body):

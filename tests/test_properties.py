@@ -378,24 +378,24 @@ def _posture_arrays(r):
     }
 
 
-ERGONOMICS_NAMES = ["load", "horizontal", "vertical", "travel", "asymmetry_deg", "lifts_per_minute", "duration",
+ERGONOMICS_NAMES = ["mass", "load", "horizontal", "vertical", "travel", "asymmetry_deg", "lifts_per_minute", "duration",
                     "coupling", "units", "direction_deg", "capable_percent", "friction", "clip", "max_load",
                     "tolerance", "grid", "compression_limit", "hand_height", "design_percent", "heels"]
 
 
 @SETTINGS
 @given(
-    load=POSITIVE, horizontal=POSITIVE, vertical=POSITIVE, travel=st.one_of(st.floats(0, 2), WILD),
+    mass=POSITIVE, horizontal=POSITIVE, vertical=POSITIVE, travel=st.one_of(st.floats(0, 2), WILD),
     asymmetry=st.one_of(st.floats(0, 180), WILD), frequency=st.one_of(st.floats(0, 20), WILD),
     duration=st.sampled_from(["short", "moderate", "long", "hours", 1]),
     coupling=st.sampled_from(["good", "fair", "poor", "ok", None]), units=st.sampled_from(["metric", "us", "si"]),
 )
-def test_lifting_equation_family(load, horizontal, vertical, travel, asymmetry, frequency, duration, coupling, units):
+def test_lifting_equation_family(mass, horizontal, vertical, travel, asymmetry, frequency, duration, coupling, units):
     """lifting_task / lifting_equation / composite_lifting_index: finite multipliers and RWL in [0, 23 kg] (an LI
     that is infinite only with an RWL of 0, and then says why), or an error naming the argument."""
 
     def call():
-        t = manikin.ergonomics.lifting_task(load, horizontal=horizontal, vertical=vertical, travel=travel,
+        t = manikin.ergonomics.lifting_task(mass, horizontal=horizontal, vertical=vertical, travel=travel,
                                             asymmetry_deg=asymmetry, lifts_per_minute=frequency, duration=duration,
                                             coupling=coupling)
         r = manikin.ergonomics.lifting_equation(t, units=units)

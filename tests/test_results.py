@@ -91,7 +91,7 @@ def test_equality_sees_a_difference():
     assert s != t and s._native != t._native
     lt = me.lifting_task(15.0, horizontal=0.4, vertical=0.3)
     other = pickle.loads(pickle.dumps(lt))
-    other.load = 16.0
+    other.mass = 16.0
     assert other != lt
     assert (a == "a posture") is False  # another type is simply not equal
 

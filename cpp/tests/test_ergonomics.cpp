@@ -111,7 +111,7 @@ TEST(Assessment, CombinesTheLowBackAndEachJointsStrength) {
 TEST(LiftingEquation, MultipliersRangeAndCompositeIndex) {
   using namespace manikin::ergonomics;
   LiftingTask t;
-  t.load = 12.0;
+  t.mass = 12.0;
   t.horizontal = 0.40;
   t.vertical = 0.30;
   t.travel = 0.50;

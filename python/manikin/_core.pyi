@@ -852,7 +852,7 @@ class LiftingTask:
     One lift at one end of a lifting task (SI: kg, m, rad).
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[tuple] = (('load', "the object's mass, kg"), ('horizontal', 'H: the hands from the midpoint between the ankles, m'), ('vertical', 'V: the hands above the floor, m'), ('travel', 'D: the vertical travel of the lift, m'), ('asymmetry', 'A: the asymmetry angle, rad'), ('lifts_per_minute', 'F: the frequency, lifts/min'), ('duration', 'the work duration (short, moderate, long)'), ('coupling', 'the hand-to-object coupling (good, fair, poor)'))
+    fields: typing.ClassVar[tuple] = (('mass', "the object's mass, kg"), ('horizontal', 'H: the hands from the midpoint between the ankles, m'), ('vertical', 'V: the hands above the floor, m'), ('travel', 'D: the vertical travel of the lift, m'), ('asymmetry', 'A: the asymmetry angle, rad'), ('lifts_per_minute', 'F: the frequency, lifts/min'), ('duration', 'the work duration (short, moderate, long)'), ('coupling', 'the hand-to-object coupling (good, fair, poor)'))
     def __eq__(self, arg0: LiftingTask) -> bool:
         ...
     def __getstate__(self) -> dict:
@@ -908,12 +908,12 @@ class LiftingTask:
     def lifts_per_minute(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
-    def load(self) -> float:
+    def mass(self) -> float:
         """
         the object's mass, kg
         """
-    @load.setter
-    def load(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def travel(self) -> float:
@@ -2043,7 +2043,7 @@ class PostureResult:
     The native answer for one task (manikin.posture.PostureResult wraps it).
     """
     __hash__: typing.ClassVar[None] = None
-    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('at_range_limit', 'value', 'result', 'the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated'), ('active_constraints', 'value', 'result', 'the active stability, line-of-sight, body-contact and custom inequalities (within 1e-4 of their limit), comma-separated'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_ball', 'array', 'balance', "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'), ('l5s1', 'point', 'assessment', '(2,) the L5/S1 point, m'), ('l5s1_moment', 'value', 'assessment', 'moment on the upper body at L5/S1, N·m (> 0: extensor)'), ('l5s1_muscle_force', 'value', 'assessment', "the single equivalent muscle's pull, N"), ('l5s1_compression', 'value', 'assessment', 'L5/S1 disc compression, N'), ('l5s1_shear', 'value', 'assessment', 'L5/S1 shear across the trunk (forward +), N'), ('strength', 'per_joint', 'assessment', "(12,) mean strength in the moment's direction, N·m (NaN: no strength data)"), ('strength_sd', 'per_joint', 'assessment', '(12,) its SD across the population, N·m'), ('percent_capable', 'per_joint', 'assessment', "(12,) % of the population strong enough for the joint's moment (NaN: no strength data)"), ('population_percent_capable', 'value', 'assessment', 'the smallest percent_capable over the measured joints, %'), ('limiting_joint', 'value', 'assessment', 'the joint of population_percent_capable'), ('verdict', 'value', 'assessment', "acceptable, caution, unacceptable or infeasible ('' when not assessed)"), ('verdict_reason', 'value', 'assessment', 'the limits that decide the verdict'))
+    fields: typing.ClassVar[tuple] = (('success', 'value', 'result', 'a feasible posture was found'), ('reason', 'value', 'result', 'why not, when not success; on success empty unless time_limited (then what the limit cut short)'), ('time_limited', 'value', 'result', 'max_time stopped a local solve or skipped starts: the same seed may give another answer untimed'), ('status', 'value', 'solver', "NLopt's result of the best start"), ('objective', 'value', 'result', "the objective (the criteria's units)"), ('x', 'array', 'solver', "the problem's variables (angles rad, then split, extras)"), ('theta', 'segment_angle', 'angles', '(10,) absolute segment angles, rad, counter-clockwise from +x'), ('split', 'value', 'balance', "the right leg's share of the upper-body load"), ('max_violation', 'value', 'solver', "the largest constraint violation of the posture (m, rad or a custom constraint's units)"), ('worst_constraint', 'value', 'solver', 'the most violated constraint (empty if none)'), ('at_range_limit', 'value', 'result', 'the range-of-motion limits and segment bounds the posture is at or within 1 degree of, comma-separated'), ('active_constraints', 'value', 'result', 'the active stability, line-of-sight, body-contact and custom inequalities (within 1e-4 of their limit), comma-separated'), ('terms', 'per_term', 'result', "each objective term's value (unweighted), in term_names order"), ('term_names', 'array', 'result', "the objective terms' names"), ('moment', 'per_joint', 'moments', '(12,) joint moments on the distal segment, N·m'), ('force', 'array', 'moments', '(12, 2) joint forces on the distal segment, N'), ('proximal', 'array', 'points', "(10, 2) each segment's proximal joint, m"), ('distal', 'array', 'points', "(10, 2) each segment's distal joint, m"), ('heel_moment_r', 'value', 'balance', "Kerk's moment about the right heel, N·m"), ('ball_moment_r', 'value', 'balance', "Kerk's moment about the right ball, N·m"), ('heel_moment_l', 'value', 'balance', "Kerk's moment about the left heel, N·m"), ('ball_moment_l', 'value', 'balance', "Kerk's moment about the left ball, N·m"), ('com', 'point', 'balance', '(2,) centre of mass, m'), ('cop', 'point', 'balance', '(2,) centre of pressure of both feet, m'), ('hand_r', 'point', 'points', '(2,) right hand, m'), ('hand_l', 'point', 'points', '(2,) left hand, m'), ('ankle_l', 'point', 'points', '(2,) left ankle, m (the right one is at x = 0)'), ('hip', 'point', 'points', '(2,) hip joint, m'), ('reaction_r', 'point', 'balance', '(2,) ground reaction on the right foot, N'), ('reaction_l', 'point', 'balance', '(2,) ground reaction on the left foot, N'), ('balance_margin', 'value', 'balance', 'distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)'), ('evaluations', 'value', 'solver', 'objective evaluations over all starts'), ('starts', 'value', 'solver', 'local solves run'), ('starts_feasible', 'value', 'solver', 'local solves that ended feasible'), ('n_starts_at_best', 'value', 'solver', 'starts within best_tolerance of the best objective'), ('n_local_optima', 'value', 'solver', 'distinct feasible optima among the starts (postures differing by same_optimum in some angle)'), ('solver_variables', 'value', 'solver', "variables NLopt solved for (the problem's, less the tied arm's two; 0: no solve was needed)"), ('solve_time_s', 'value', 'timing', 'wall time of the native solve, s'), ('l5s1', 'point', 'assessment', '(2,) the L5/S1 point, m'), ('l5s1_moment', 'value', 'assessment', 'moment on the upper body at L5/S1, N·m (> 0: extensor)'), ('l5s1_muscle_force', 'value', 'assessment', "the single equivalent muscle's pull, N"), ('l5s1_compression', 'value', 'assessment', 'L5/S1 disc compression, N'), ('l5s1_shear', 'value', 'assessment', 'L5/S1 shear across the trunk (forward +), N'), ('strength', 'per_joint', 'assessment', "(12,) mean strength in the moment's direction, N·m (NaN: no strength data)"), ('strength_sd', 'per_joint', 'assessment', '(12,) its SD across the population, N·m'), ('percent_capable', 'per_joint', 'assessment', "(12,) % of the population strong enough for the joint's moment (NaN: no strength data)"), ('population_percent_capable', 'value', 'assessment', 'the smallest percent_capable over the measured joints, %'), ('limiting_joint', 'value', 'assessment', 'the joint of population_percent_capable'), ('verdict', 'value', 'assessment', "acceptable, caution, unacceptable or infeasible ('' when not assessed)"), ('verdict_reason', 'value', 'assessment', 'the limits that decide the verdict'))
     def __eq__(self, arg0: PostureResult) -> bool:
         ...
     def __getstate__(self) -> dict:
@@ -2075,6 +2075,16 @@ class PostureResult:
     def balance_margin(self) -> float:
         """
         distance of the centre of pressure from the nearer end of the base of support, m (< 0: outside)
+        """
+    @property
+    def ball_moment_l(self) -> float:
+        """
+        Kerk's moment about the left ball, N·m
+        """
+    @property
+    def ball_moment_r(self) -> float:
+        """
+        Kerk's moment about the right ball, N·m
         """
     @property
     def com(self) -> numpy.ndarray:
@@ -2112,9 +2122,14 @@ class PostureResult:
         (2,) right hand, m
         """
     @property
-    def heel_ball(self) -> numpy.ndarray:
+    def heel_moment_l(self) -> float:
         """
-        (4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m
+        Kerk's moment about the left heel, N·m
+        """
+    @property
+    def heel_moment_r(self) -> float:
+        """
+        Kerk's moment about the right heel, N·m
         """
     @property
     def hip(self) -> numpy.ndarray:

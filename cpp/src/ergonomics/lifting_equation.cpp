@@ -53,7 +53,7 @@ int column(LiftingDuration d, bool low) {
 
 void check_task(const LiftingTask& t) {
   for (auto [v, name] :
-       {std::pair{t.load, "load"}, std::pair{t.horizontal, "horizontal"}, std::pair{t.vertical, "vertical"},
+       {std::pair{t.mass, "mass"}, std::pair{t.horizontal, "horizontal"}, std::pair{t.vertical, "vertical"},
         std::pair{t.travel, "travel"}, std::pair{t.asymmetry, "asymmetry"},
         std::pair{t.lifts_per_minute, "lifts_per_minute"}}) {
     check_finite(v, name);
@@ -116,7 +116,7 @@ LiftingResult lifting_equation(const LiftingTask& t, LiftingUnits units, bool in
   const double lc = us ? 51.0 * pound : 23.0;  // kg
   r.firwl = lc * r.hm * r.vm * r.dm * r.am * r.cm;
   r.rwl = r.firwl * r.fm;
-  r.li = r.rwl > 0 ? t.load / r.rwl : std::numeric_limits<double>::infinity();
+  r.li = r.rwl > 0 ? t.mass / r.rwl : std::numeric_limits<double>::infinity();
   r.outside = outside;
   return r;
 }
@@ -138,7 +138,7 @@ CompositeLifting composite_lifting_index(const std::vector<LiftingTask>& tasks, 
     out.strwl.push_back(st.rwl);
     out.stli.push_back(st.li);
     out.firwl.push_back(st.firwl);
-    out.fili.push_back(st.firwl > 0 ? one.load / st.firwl : std::numeric_limits<double>::infinity());
+    out.fili.push_back(st.firwl > 0 ? one.mass / st.firwl : std::numeric_limits<double>::infinity());
   }
   out.order.resize(n);
   std::iota(out.order.begin(), out.order.end(), 0);

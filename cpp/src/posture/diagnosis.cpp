@@ -37,7 +37,10 @@ void fill(PostureResult& r, const PostureProblem& p) {
   r.force = s.force;
   r.proximal = s.proximal.leftCols(worker_segment_count);
   r.distal = s.distal.leftCols(worker_segment_count);
-  r.heel_ball << s.heel_moment_r, s.ball_moment_r, s.heel_moment_l, s.ball_moment_l;
+  r.heel_moment_r = s.heel_moment_r;
+  r.ball_moment_r = s.ball_moment_r;
+  r.heel_moment_l = s.heel_moment_l;
+  r.ball_moment_l = s.ball_moment_l;
   r.com = s.com;
   r.cop = s.cop;
   r.hand_r = s.hand_r;

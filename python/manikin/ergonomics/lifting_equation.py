@@ -17,16 +17,25 @@ _COUPLINGS = {"good": _core.Coupling.good, "fair": _core.Coupling.fair, "poor": 
 _UNITS = {"metric": _core.LiftingUnits.metric, "us": _core.LiftingUnits.us}
 
 
-def lifting_task(load, *, horizontal, vertical, travel=0.0, asymmetry_deg=0.0, lifts_per_minute=0.2,
-                 duration="short", coupling="good") -> _core.LiftingTask:
-    """One lift (at its origin or destination) for the revised NIOSH lifting equation, in SI: ``load`` kg,
+def _renamed_load(load, function: str) -> None:
+    """``load=`` was the object's mass in kg here, where ``load`` is a force in N everywhere else."""
+    if load is not None:
+        raise TypeError(f"{function}(load=) is now {function}(mass=), in kg (a load is a force in N elsewhere "
+                        "in manikin): pass mass=" + repr(load))
+
+
+def lifting_task(mass, *, horizontal, vertical, travel=0.0, asymmetry_deg=0.0, lifts_per_minute=0.2,
+                 duration="short", coupling="good", load=None) -> _core.LiftingTask:
+    """One lift (at its origin or destination) for the revised NIOSH lifting equation, in SI: ``mass`` kg (the
+    object's; ``load=`` is refused with its migration),
     ``horizontal`` (H: the hands from the midpoint between the ankles), ``vertical`` (V: the hands above the
     floor) and ``travel`` (D: the lift's vertical travel) m, ``asymmetry_deg`` (A), ``lifts_per_minute`` (F,
     averaged over 15 minutes; below 0.2 counts as 0.2), ``duration`` (``"short"``: 1 h or less of lifting then
     recovery, ``"moderate"``: 1-2 h, ``"long"``: 2-8 h; the manual's), ``coupling`` (``"good"``, ``"fair"``,
     ``"poor"``)."""
+    _renamed_load(load, "lifting_task")
     t = _core.LiftingTask()
-    for name, value in (("load", load), ("horizontal", horizontal), ("vertical", vertical), ("travel", travel),
+    for name, value in (("mass", mass), ("horizontal", horizontal), ("vertical", vertical), ("travel", travel),
                         ("lifts_per_minute", lifts_per_minute)):
         v = real_number(value, name)
         if not (math.isfinite(v) and v >= 0):
@@ -70,24 +79,25 @@ def composite_lifting_index(tasks, *, units="metric", interpolate_frequency=Fals
                                          flag(interpolate_frequency, "interpolate_frequency"))
 
 
-def lifting_task_from_posture(result, *, load=None, travel=0.0, asymmetry_deg=0.0, lifts_per_minute=0.2,
-                              duration="short", coupling="good") -> _core.LiftingTask:
+def lifting_task_from_posture(result, *, mass=None, travel=0.0, asymmetry_deg=0.0, lifts_per_minute=0.2,
+                              duration="short", coupling="good", load=None) -> _core.LiftingTask:
     """The lifting equation's task at a predicted posture (a :class:`manikin.posture.PostureResult`): H from
     the hands' midpoint to the midpoint between the ankles, V the hands' midpoint above the floor, both
-    horizontal in the sagittal plane; ``load`` kg (default: the object whose weight the task's downward
+    horizontal in the sagittal plane; ``mass`` kg (default: the object whose weight the task's downward
     hand loads hold, −(Fy_r + Fy_l) / g, :data:`manikin.GRAVITY`; a task without a downward load needs it
     given)."""
     if not isinstance(result, HeldPosture):
         raise TypeError(f"result must be a manikin.posture.PostureResult, not {type(result).__name__}")
+    _renamed_load(load, "lifting_task_from_posture")
     t = result.task
-    if load is None:
+    if mass is None:
         down = -(t.load_r[1] + t.load_l[1])
         if not down > 0:
-            raise ValueError("the task's hand loads hold no weight (no downward load); give load= in kg")
-        load = down / GRAVITY
+            raise ValueError("the task's hand loads hold no weight (no downward load); give mass= in kg")
+        mass = down / GRAVITY
     hands = 0.5 * (np.asarray(result.hand_r) + np.asarray(result.hand_l))
     right_ankle = np.asarray(result.distal["shank_r"])
     ankles = 0.5 * (right_ankle + np.asarray(result.ankle_l))
-    return lifting_task(load, horizontal=abs(float(hands[0] - ankles[0])), vertical=float(hands[1]), travel=travel,
+    return lifting_task(mass, horizontal=abs(float(hands[0] - ankles[0])), vertical=float(hands[1]), travel=travel,
                         asymmetry_deg=asymmetry_deg, lifts_per_minute=lifts_per_minute, duration=duration,
                         coupling=coupling)

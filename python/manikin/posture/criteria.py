@@ -41,14 +41,20 @@ def _raw_points(raw) -> dict:
     return {k: np.asarray(raw[k]) for k in ("com", "cop", "hand_r", "hand_l", "hip", "ankle_l")}
 
 
+_RENAMED_STATE = {"moments": "moment", "moments_dx": "moment_dx",
+                  "heel_ball": "heel_moment and ball_moment, (right, left) each",
+                  "heel_ball_dx": "heel_moment_dx and ball_moment_dx"}
+
+
 @dataclass(frozen=True)
 class PostureState:
     """What a :class:`PythonTerm` or :class:`~manikin.posture.PythonConstraint` sees at one point x.
 
     ``x``: the variables (the ten angles in rad, then the split when optimised, then the extra variables);
-    ``theta``: the ten absolute angles (rad); ``extra``: dict of the extra variables; ``moments``: (12,)
-    joint moments (N·m, :data:`~manikin.posture.JOINTS` order) and ``moments_dx`` (12, n) their derivatives;
-    ``heel_ball``: (4,) heel/ball moments (right heel, right ball, left heel, left ball) and ``heel_ball_dx``;
+    ``theta``: the ten absolute angles (rad); ``extra``: dict of the extra variables; ``moment``: (12,)
+    joint moments (N·m, :data:`~manikin.posture.JOINTS` order) and ``moment_dx`` (12, n) their derivatives;
+    ``heel_moment``, ``ball_moment``: (2,) Kerk's moments about the heels and the balls (right, left; N·m, as
+    :attr:`PostureResult.heel_moment`) and ``heel_moment_dx``, ``ball_moment_dx`` (2, n);
     ``com``: (2,) whole-body COM and ``com_dx`` (2, n); ``hand_r``, ``hand_l``, ``hip``, ``ankle_l``, ``cop``:
     (2,) points (m, the right ankle at x = 0, the floor at y = 0); ``proximal``, ``distal``: (10, 2).
     """
@@ -57,10 +63,12 @@ class PostureState:
     theta: np.ndarray
     split: float
     extra: dict
-    moments: np.ndarray
-    moments_dx: np.ndarray
-    heel_ball: np.ndarray
-    heel_ball_dx: np.ndarray
+    moment: np.ndarray
+    moment_dx: np.ndarray
+    heel_moment: np.ndarray
+    heel_moment_dx: np.ndarray
+    ball_moment: np.ndarray
+    ball_moment_dx: np.ndarray
     com: np.ndarray
     com_dx: np.ndarray
     hand_r: np.ndarray
@@ -70,6 +78,11 @@ class PostureState:
     cop: np.ndarray
     proximal: np.ndarray
     distal: np.ndarray
+
+    def __getattr__(self, name):  # only reached for names the class does not define
+        if name in _RENAMED_STATE:
+            raise AttributeError(f"PostureState.{name} is now {_RENAMED_STATE[name]} (one name per quantity)")
+        raise AttributeError(f"PostureState has no attribute {name!r}")
 
     @classmethod
     def _from_raw(cls, raw, split_index, extra_names):
@@ -89,10 +102,13 @@ class PostureState:
             theta=x[:10],
             split=float(raw["split"]),
             extra={name: float(x[start + i]) for i, name in enumerate(extra_names)},
-            moments=np.asarray(raw["moment"]),
-            moments_dx=to_x(np.asarray(raw["dmoment"]), 11),
-            heel_ball=np.asarray(raw["heel_ball"]),
-            heel_ball_dx=to_x(np.asarray(raw["dheel_ball"]), 11),
+            moment=np.asarray(raw["moment"]),
+            moment_dx=to_x(np.asarray(raw["dmoment"]), 11),
+            # the native stack is heel_r, ball_r, heel_l, ball_l
+            heel_moment=np.asarray(raw["heel_ball"])[[0, 2]],
+            heel_moment_dx=to_x(np.asarray(raw["dheel_ball"]), 11)[[0, 2]],
+            ball_moment=np.asarray(raw["heel_ball"])[[1, 3]],
+            ball_moment_dx=to_x(np.asarray(raw["dheel_ball"]), 11)[[1, 3]],
             com_dx=to_x(np.asarray(raw["dcom"]), 10),
             **_raw_points(raw),
             proximal=np.asarray(raw["proximal"]),

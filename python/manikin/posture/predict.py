@@ -283,7 +283,7 @@ _NATIVE_FIELDS = {name: (layout, group, doc) for name, layout, group, doc in _co
 _GROUPS = {group for _, group, _ in _NATIVE_FIELDS.values()}  # the tables' groups of fields
 # Native fields that the Python result presents by name instead (dicts by joint or segment, or pairs).
 _PRESENTED = {"moment": "joint_moments", "force": "joint_forces", "proximal": "proximal", "distal": "distal",
-              "heel_ball": "heel_moment, ball_moment", "terms": "terms", "term_names": "terms"}
+              "terms": "terms", "term_names": "terms"}
 
 
 class PostureResult(NativeView):
@@ -325,11 +325,15 @@ class PostureResult(NativeView):
     ankle_l: np.ndarray
     at_range_limit: str
     balance_margin: float
+    ball_moment_l: float
+    ball_moment_r: float
     com: np.ndarray
     cop: np.ndarray
     evaluations: int
     hand_l: np.ndarray
     hand_r: np.ndarray
+    heel_moment_l: float
+    heel_moment_r: float
     hip: np.ndarray
     l5s1: np.ndarray
     l5s1_compression: float
@@ -413,14 +417,12 @@ class PostureResult(NativeView):
     @property
     def heel_moment(self) -> tuple:
         """Kerk's moments about the heel of each foot (right, left), N·m."""
-        hb = self._native.heel_ball
-        return float(hb[0]), float(hb[2])
+        return self._native.heel_moment_r, self._native.heel_moment_l
 
     @property
     def ball_moment(self) -> tuple:
         """Kerk's moments about the ball of each foot (right, left), N·m."""
-        hb = self._native.heel_ball
-        return float(hb[1]), float(hb[3])
+        return self._native.ball_moment_r, self._native.ball_moment_l
 
     @property
     def terms(self) -> dict:

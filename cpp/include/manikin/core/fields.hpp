@@ -12,7 +12,7 @@ enum class FieldLayout {
   per_joint,      ///< (12,) by worker joint (worker_joint_names): columns <joint>_<name>
   segment_angle,  ///< (10,) absolute worker segment angles, rad: columns <segment>_deg, in degrees
   per_term,       ///< the objective terms' values: columns term_<name> (names from term_names)
-  array           ///< other arrays (x, term_names, force, proximal, distal, heel_ball): not tabulated
+  array           ///< other arrays (x, term_names, force, proximal, distal): not tabulated
 };
 
 }  // namespace manikin

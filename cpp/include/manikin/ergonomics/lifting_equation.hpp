@@ -32,7 +32,7 @@ enum class LiftingUnits { metric, us };
 
 /// One lift at one end (origin or destination) of a lifting task.
 struct LiftingTask {
-  double load = 0.0;              ///< the object's mass, kg
+  double mass = 0.0;              ///< the object's mass, kg
   double horizontal = 0.25;       ///< H: the hands from the midpoint between the ankles, m
   double vertical = 0.75;         ///< V: the hands above the floor, m
   double travel = 0.25;           ///< D: the vertical travel of the lift, origin to destination, m
@@ -55,7 +55,7 @@ struct LiftingResult {
 template <class Visit>
 void for_each_lifting_task_field(Visit&& visit) {
   using T = LiftingTask;
-  visit("load", &T::load, "the object's mass, kg");
+  visit("mass", &T::mass, "the object's mass, kg");
   visit("horizontal", &T::horizontal, "H: the hands from the midpoint between the ankles, m");
   visit("vertical", &T::vertical, "V: the hands above the floor, m");
   visit("travel", &T::travel, "D: the vertical travel of the lift, m");

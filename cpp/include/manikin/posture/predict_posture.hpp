@@ -120,7 +120,8 @@ struct PostureResult : ergonomics::PostureAssessment {
   Eigen::Matrix<double, worker_joint_count, 1> moment = Eigen::Matrix<double, worker_joint_count, 1>::Zero();
   Eigen::Matrix<double, 2, worker_joint_count> force = Eigen::Matrix<double, 2, worker_joint_count>::Zero();
   Eigen::Matrix<double, 2, worker_segment_count> proximal, distal;
-  Eigen::Vector4d heel_ball = Eigen::Vector4d::Zero();  ///< heel_r, ball_r, heel_l, ball_l moments
+  /// Kerk's moments about the heel and ball of each foot, N·m (as WorkerStatics's)
+  double heel_moment_r = 0.0, ball_moment_r = 0.0, heel_moment_l = 0.0, ball_moment_l = 0.0;
   Eigen::Vector2d com = Eigen::Vector2d::Zero(), cop = Eigen::Vector2d::Zero(),
                   hand_r = Eigen::Vector2d::Zero(), hand_l = Eigen::Vector2d::Zero(),
                   ankle_l = Eigen::Vector2d::Zero(), hip = Eigen::Vector2d::Zero();
@@ -171,8 +172,14 @@ void for_each_posture_result_field(Visit&& visit) {
   visit("force", &R::force, FieldLayout::array, "moments", "(12, 2) joint forces on the distal segment, N");
   visit("proximal", &R::proximal, FieldLayout::array, "points", "(10, 2) each segment's proximal joint, m");
   visit("distal", &R::distal, FieldLayout::array, "points", "(10, 2) each segment's distal joint, m");
-  visit("heel_ball", &R::heel_ball, FieldLayout::array, "balance",
-        "(4,) Kerk's heel and ball moments: heel_r, ball_r, heel_l, ball_l, N·m");
+  visit("heel_moment_r", &R::heel_moment_r, FieldLayout::value, "balance",
+        "Kerk's moment about the right heel, N·m");
+  visit("ball_moment_r", &R::ball_moment_r, FieldLayout::value, "balance",
+        "Kerk's moment about the right ball, N·m");
+  visit("heel_moment_l", &R::heel_moment_l, FieldLayout::value, "balance",
+        "Kerk's moment about the left heel, N·m");
+  visit("ball_moment_l", &R::ball_moment_l, FieldLayout::value, "balance",
+        "Kerk's moment about the left ball, N·m");
   visit("com", &R::com, FieldLayout::point, "balance", "(2,) centre of mass, m");
   visit("cop", &R::cop, FieldLayout::point, "balance", "(2,) centre of pressure of both feet, m");
   visit("hand_r", &R::hand_r, FieldLayout::point, "points", "(2,) right hand, m");
