@@ -59,3 +59,21 @@ def test_the_old_spellings_are_gone():
     sources = [p for p in (ROOT / "python" / "manikin").rglob("*.py") if p.name != "constants.py"]
     literal = [str(p.relative_to(ROOT)) for p in sources if re.search(r"(?<![\d.])9\.81(?!\d)", p.read_text())]
     assert not literal, f"9.81 written out (use manikin.GRAVITY): {literal}"
+
+
+def test_keyword_defaults_are_the_native_structs():
+    """The solver and reach keywords' defaults are read from the native options (declared once, in C++), not
+    written again in Python: a planted change of the native default would show here."""
+    solver, reach = _core.SolverOptions(), _core.ReachOptions()
+    posture_kw = inspect.signature(mp.predict).parameters
+    for name in ("max_evaluations", "max_time", "project_starts", "tie_arms", "defer_ranges", "closure_steps"):
+        assert posture_kw[name].default == getattr(solver, name), name
+    prepare_kw = inspect.signature(mp.predict.__globals__["_prepare"]).parameters
+    for name in ("max_evaluations", "max_time", "project_starts", "tie_arms", "defer_ranges", "closure_steps"):
+        assert prepare_kw[name].default == getattr(solver, name), name
+    reach_kw = inspect.signature(mr.predict).parameters
+    for name in ("steps", "tolerance", "reach_tolerance", "max_iterations", "nullspace_gain", "max_step",
+                 "trunk_relations"):
+        assert reach_kw[name].default == getattr(reach, name), name
+    source = (ROOT / "python" / "manikin" / "reach.py").read_text()
+    assert "_options(steps, 1e-4" not in source  # the envelope's positional copy of the defaults is gone

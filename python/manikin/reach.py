@@ -384,19 +384,23 @@ def _targets(target, hand):
     return (t * mirror if hand == "left" else t), single, mirror
 
 
+#: The native reach options' defaults (``ReachOptions`` in ``predict_reach.hpp``): the keywords' defaults read them.
+_NATIVE_DEFAULTS = _core.ReachOptions()
+
+
 def predict(
     body: ReachBody,
     target,
     *,
     hand: str = "right",
-    steps: int = 10,
+    steps: int = _NATIVE_DEFAULTS.steps,
     trunk: str = "two-segment",
-    tolerance: float = 1e-4,
-    reach_tolerance: float = 1e-3,
-    max_iterations: int = 30,
-    nullspace_gain: float = 1.0,
-    max_step: float = 0.2,
-    trunk_relations: bool = True,
+    tolerance: float = _NATIVE_DEFAULTS.tolerance,
+    reach_tolerance: float = _NATIVE_DEFAULTS.reach_tolerance,
+    max_iterations: int = _NATIVE_DEFAULTS.max_iterations,
+    nullspace_gain: float = _NATIVE_DEFAULTS.nullspace_gain,
+    max_step: float = _NATIVE_DEFAULTS.max_step,
+    trunk_relations: bool = _NATIVE_DEFAULTS.trunk_relations,
     ranges_deg: Optional[Mapping] = None,
     weights: Optional[Mapping] = None,
     centres_deg: Optional[Mapping] = None,
@@ -463,7 +467,7 @@ def envelope(
     trunk: str = "two-segment",
     resolution: float = 1e-3,
     threads: int = 1,
-    steps: int = 10,
+    steps: int = _NATIVE_DEFAULTS.steps,
     ranges_deg: Optional[Mapping] = None,
     weights: Optional[Mapping] = None,
     motion_weights: Optional[Mapping] = None,
@@ -487,7 +491,9 @@ def envelope(
         for j in DOFS[:5]:
             ranges_deg[j] = (start[DOFS.index(j)], start[DOFS.index(j)])
         relations = False
-    options = _options(steps, 1e-4, 1e-3, 30, 1.0, 0.2, relations, ranges_deg, weights, motion_weights, None,
+    native = _NATIVE_DEFAULTS  # the native options' defaults, declared once (predict_reach.hpp)
+    options = _options(steps, native.tolerance, native.reach_tolerance, native.max_iterations,
+                       native.nullspace_gain, native.max_step, relations, ranges_deg, weights, motion_weights, None,
                        max_trunk_flexion_deg)
     threads = integer(threads, "threads", 1, _core.max_threads)
     # The resolution's bounds (finite, >= _LIMITS["min_envelope_resolution"]) are checked natively.

@@ -562,6 +562,11 @@ def _options(body, criteria, constraints, split, optimize_split, extra_variables
 _ALGORITHMS = {"slsqp": _core.PostureAlgorithm.slsqp, "auglag_lbfgs": _core.PostureAlgorithm.auglag_lbfgs}
 
 
+#: The native solver options' defaults (``SolverOptions`` in ``predict_posture.hpp``): the keywords' defaults
+#: read them.
+_SOLVER_DEFAULTS = _core.SolverOptions()
+
+
 def predict(
     body: WorkerBody,
     tasks: Union[Task, Sequence[Task]],
@@ -578,13 +583,13 @@ def predict(
     warm_start: bool = False,
     initial=None,
     algorithm: str = "slsqp",
-    max_evaluations: int = 3000,
-    max_time: float = 30.0,
+    max_evaluations: int = _SOLVER_DEFAULTS.max_evaluations,
+    max_time: float = _SOLVER_DEFAULTS.max_time,
     gravity: float = GRAVITY,
-    project_starts: bool = True,
-    tie_arms: bool = True,
-    defer_ranges: bool = True,
-    closure_steps: int = 2,
+    project_starts: bool = _SOLVER_DEFAULTS.project_starts,
+    tie_arms: bool = _SOLVER_DEFAULTS.tie_arms,
+    defer_ranges: bool = _SOLVER_DEFAULTS.defer_ranges,
+    closure_steps: int = _SOLVER_DEFAULTS.closure_steps,
     heel_raise_deg=None,
     assessment=_DEFAULT_ASSESSMENT,
 ):
@@ -707,11 +712,15 @@ ADAPTIVE_STARTS = (200, 20, 5)
 
 
 def _prepare(*, body=None, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=None,
-             stop_at_best=None, seed=0, initial=None, algorithm="slsqp", max_evaluations=3000, max_time=30.0,
-             gravity=GRAVITY, project_starts=True, tie_arms=True, defer_ranges=True, closure_steps=2, assessment=None):
+             stop_at_best=None, seed=0, initial=None, algorithm="slsqp",
+             max_evaluations=_SOLVER_DEFAULTS.max_evaluations, max_time=_SOLVER_DEFAULTS.max_time, gravity=GRAVITY,
+             project_starts=_SOLVER_DEFAULTS.project_starts, tie_arms=_SOLVER_DEFAULTS.tie_arms,
+             defer_ranges=_SOLVER_DEFAULTS.defer_ranges, closure_steps=_SOLVER_DEFAULTS.closure_steps,
+             assessment=None):
     """The native options and solver options of :func:`predict`'s keywords (validated), and the names of
     the extra variables; also the path of studies, which solve the same way. ``body`` (default the
     thesis's) sizes the body shape's spheres and eye."""
+    # (the solver's defaults are the native struct's, SolverOptions in predict_posture.hpp, declared once there)
     choice(algorithm, "algorithm", _ALGORITHMS)
     # The native core's documented bounds (predict_posture.hpp, core/parallel.hpp), checked here so that
     # an integer too large for C++ is a ValueError naming it, not a conversion error.
