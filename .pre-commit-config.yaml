@@ -1,13 +1,17 @@
-# `pip install pre-commit && pre-commit install` runs these on every commit; the test suite runs the same checks
-# (tests/test_lint.py), with the same pinned versions (pyproject.toml's test extras).
+# `pip install pre-commit && pre-commit install` runs these on every commit. They are local hooks: they run the
+# ruff and clang-format that the test extras install (pyproject.toml pins both), the same the suite checks with
+# (tests/test_lint.py), so that there is one version of each.
 repos:
-  - repo: https://github.com/astral-sh/ruff-pre-commit
-    rev: v0.17.8
+  - repo: local
     hooks:
       - id: ruff
-        args: [--fix]
-  - repo: https://github.com/pre-commit/mirrors-clang-format
-    rev: v19.1.7
-    hooks:
+        name: ruff (the test extras' version)
+        entry: ruff check --fix
+        language: system
+        types: [python]
+        exclude: ^python/manikin/_core\.pyi$
       - id: clang-format
+        name: clang-format (the test extras' version)
+        entry: clang-format -i
+        language: system
         types_or: [c++]
