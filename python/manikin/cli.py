@@ -14,7 +14,7 @@ import math
 import os
 import sys
 
-from . import anthropometry, ergonomics
+from . import anthropometry
 from . import ergonomics as me
 from . import posture as mp
 from . import study as ms
@@ -98,7 +98,7 @@ def _demo(args) -> int:
         + (f"{args.starts} starts per task" if args.starts else "adaptive multistart (the global answer)")
     )
 
-    assessment = ergonomics.Assessment(design_percent=args.design_percent)
+    assessment = me.Assessment(design_percent=args.design_percent)
     results = [
         mp.predict(body, t, starts=args.starts, seed=args.seed, assessment=assessment)
         for t in tqdm(tasks, desc="predicting", unit="task")
@@ -114,7 +114,7 @@ def _demo(args) -> int:
     for i, r in enumerate(results, 1):
         a = r.angles_deg
         joint, m = r.peak_moment
-        zone = "" if r.l5s1_compression <= ergonomics.NIOSH_ACTION_LIMIT else "*"
+        zone = "" if r.l5s1_compression <= me.NIOSH_ACTION_LIMIT else "*"
         capable = f"{r.population_percent_capable:5.1f}% {r.limiting_joint}"
         print(
             f"{i:>4} {r.task.hand_height:>6.2f} {r.task.load_r[0]:>7.1f} {r.task.load_r[1]:>7.1f}  "
