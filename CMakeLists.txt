@@ -31,10 +31,37 @@ if(MANIKIN_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# ---- the data the library ships -------------------------------------------------------------------------
+# The tables the default model reads (manikin::shipped_data, core/shipped_data.hpp), compiled into the
+# library from python/manikin/data/ (the one copy, which the Python package also ships) and installed under
+# share/manikin/ for a reader.
+set(MANIKIN_DATA_DIR ${CMAKE_CURRENT_SOURCE_DIR}/python/manikin/data)
+set(MANIKIN_SHIPPED_DATA
+  anthropometry/dempster_winter.csv
+  anthropometry/deleva_male.csv
+  anthropometry/deleva_female.csv
+  anthropometry/dendamrongvit2002.csv
+  anthropometry/dendamrongvit2002_foot.csv
+  posture/joint_ranges.csv
+  strength/anderson2007.csv
+  thickness/ansur2.csv
+  thickness/ansur2_lengths.csv)
+set(MANIKIN_SHIPPED_DATA_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_data_files.cpp)
+list(TRANSFORM MANIKIN_SHIPPED_DATA PREPEND ${MANIKIN_DATA_DIR}/ OUTPUT_VARIABLE MANIKIN_SHIPPED_DATA_PATHS)
+add_custom_command(OUTPUT ${MANIKIN_SHIPPED_DATA_CPP}
+  COMMAND ${CMAKE_COMMAND} -DDATA_DIR=${MANIKIN_DATA_DIR} "-DFILES=${MANIKIN_SHIPPED_DATA}"
+          -DOUT=${MANIKIN_SHIPPED_DATA_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/shipped_data.cmake
+  DEPENDS ${MANIKIN_SHIPPED_DATA_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/shipped_data.cmake
+  COMMENT "Compiling the shipped data tables into the library" VERBATIM)
+
 # ---- core library ---------------------------------------------------------------------------------------
 add_library(manikin
   cpp/src/core/error.cpp
   cpp/src/core/interrupt.cpp
+  cpp/src/core/csv.cpp
+  cpp/src/core/shipped_data.cpp
+  ${MANIKIN_SHIPPED_DATA_CPP}
+  cpp/src/body/ansur2.cpp
   cpp/src/body/segment.cpp
   cpp/src/body/anthropometry.cpp
   cpp/src/kinematics/planar_tree.cpp
@@ -64,6 +91,9 @@ add_library(manikin
   cpp/src/posture/diagnosis.cpp
   cpp/src/posture/starts.cpp
   cpp/src/posture/predict_posture.cpp
+  cpp/src/posture/measured_ranges.cpp
+  cpp/src/posture/body_shape.cpp
+  cpp/src/posture/default_model.cpp
   cpp/src/reach/reach_model.cpp
   cpp/src/reach/predict_reach.cpp
 )
@@ -132,8 +162,12 @@ if(MANIKIN_INSTALL)
   install(DIRECTORY cpp/include/manikin DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT cpp)
   install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/manikin/version.hpp
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/manikin COMPONENT cpp)
-  install(DIRECTORY python/manikin/data/anthropometry DESTINATION ${CMAKE_INSTALL_DATADIR}/manikin
-          COMPONENT cpp FILES_MATCHING PATTERN "*.csv")
+  foreach(rel IN LISTS MANIKIN_SHIPPED_DATA)  # the tables compiled into the library, for a reader
+    get_filename_component(dir ${rel} DIRECTORY)
+    install(FILES ${MANIKIN_DATA_DIR}/${rel} DESTINATION ${CMAKE_INSTALL_DATADIR}/manikin/${dir} COMPONENT cpp)
+  endforeach()
+  install(FILES ${MANIKIN_DATA_DIR}/posture/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/manikin/posture
+          COMPONENT cpp)
   set(MANIKIN_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/manikin)
   install(EXPORT manikinTargets NAMESPACE manikin:: DESTINATION ${MANIKIN_CMAKE_DIR} COMPONENT cpp)
   if(MANIKIN_NLOPT_BUNDLED)

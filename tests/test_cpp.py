@@ -11,7 +11,10 @@ import os
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
+
+import manikin.posture as mp
 
 pytestmark = [
     pytest.mark.slow,
@@ -73,6 +76,21 @@ def test_external_consumer_links_an_installed_copy(root, tmp_path, preset):
     out = run([str(consumer / "scaled_arm")], root)
     assert "consistent" in out and "INCONSISTENT" not in out
     assert "upper_arm" in out
+    # The default model from C++ (an installed library, its data compiled in) is Python's predict().
+    assert (prefix / "share" / "manikin" / "posture" / "joint_ranges.csv").is_file(), "the data are installed for a reader"
+    out = run([str(consumer / "default_posture")], root)
+    lines = [line.split() for line in out.splitlines() if line.startswith("task ")]
+    assert len(lines) == 3, out
+
+    for words in lines:
+        height, fx, fy = (float(v) for v in words[1:4])
+        python = mp.predict(mp.thesis_body(), mp.Task(height, (fx, fy)))
+        values = dict(zip(words[4:12:2], words[5:12:2]))
+        assert values["success"] == "1" and python.success
+        assert float(values["objective"]) == pytest.approx(python.objective, rel=1e-12, abs=1e-9)
+        assert float(values["compression"]) == pytest.approx(python.l5s1_compression, rel=1e-12)
+        assert values["verdict"] == python.verdict
+        np.testing.assert_allclose([float(v) for v in words[13:]], python.theta, rtol=0, atol=1e-10)
 
 
 SANITIZED_PYTHON_SCRIPT = """

@@ -298,17 +298,17 @@ def test_the_verdict_follows_the_limits():
     assert light.verdict == "acceptable" and light.l5s1_compression < me.NIOSH_ACTION_LIMIT
     assert "within the NIOSH action limit" in light.verdict_reason
     strict = mp.predict(body, mp.Task(1.0, (0.0, -20.0)),
-                        assessment=me.Assessment(design_percent=99.99999))
+                        assessment=me.AssessmentOptions(design_percent=99.99999))
     assert light.population_percent_capable < 99.99999
     assert strict.verdict == "unacceptable" and "strong enough" in strict.verdict_reason
     # a stoop with a load: the disc above the action limit, the joints strong enough for the design share
     stoop = mp.statics(body, _posture(30.0), load=(0.0, -150.0))
-    caution = me.assess(body, stoop, assessment=me.Assessment(design_percent=1.0))
+    caution = me.assess(body, stoop, assessment=me.AssessmentOptions(design_percent=1.0))
     assert me.NIOSH_ACTION_LIMIT < caution.l5s1_compression < me.NIOSH_MAXIMUM_PERMISSIBLE_LIMIT
     assert caution.population_percent_capable > 1.0
     assert caution.verdict == "caution" and "above the NIOSH action limit" in caution.verdict_reason
     heavy = me.assess(body, mp.statics(body, _posture(10.0), load=(0.0, -400.0)),
-                      assessment=me.Assessment(design_percent=1e-9))
+                      assessment=me.AssessmentOptions(design_percent=1e-9))
     assert heavy.l5s1_compression > me.NIOSH_MAXIMUM_PERMISSIBLE_LIMIT
     assert heavy.verdict == "unacceptable" and "maximum permissible" in heavy.verdict_reason
     far = mp.predict(body, mp.Task(3.0, (0.0, -20.0)))
@@ -329,16 +329,16 @@ def test_the_verdict_follows_the_limits():
         mp.predict(short, mp.Task(0.9))
     assert mp.predict(short, mp.Task(0.9), assessment=None).verdict == ""
     with pytest.raises(ValueError, match="design_percent"):
-        me.Assessment(design_percent=100)
+        me.AssessmentOptions(design_percent=100)
     # another population's limits (the user's): the verdict and its reason follow them
-    own = me.assess(body, stoop, assessment=me.Assessment(design_percent=1.0, action_limit=2500.0,
+    own = me.assess(body, stoop, assessment=me.AssessmentOptions(design_percent=1.0, action_limit=2500.0,
                                                           maximum_limit=3500.0))
     assert own.verdict == "unacceptable" and "maximum permissible limit (3500 N)" in own.verdict_reason
     assert "NIOSH" not in own.verdict_reason
     with pytest.raises(ValueError, match="action_limit"):
-        me.Assessment(action_limit=7000.0)
+        me.AssessmentOptions(action_limit=7000.0)
     with pytest.raises(TypeError, match="Strength"):
-        me.Assessment(strength="male")
+        me.AssessmentOptions(strength="male")
 
 
 def test_raised_heels_shift_the_ankle_angle_of_the_strength_curve():
@@ -365,7 +365,7 @@ def test_the_assess_command_prints_the_apis_figures():
                          capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
     body = mp.WorkerBody.from_anthropometry("deleva_female", foot="scaled")
-    assessment = me.Assessment(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
+    assessment = me.AssessmentOptions(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
     women = mp.Constraints(shape=mp.BodyShape(sex="female"), measured_ranges=mp.MeasuredRanges(sex="female"))
     r = mp.predict(body, mp.Task(1.0, (20.0, -60.0)), assessment=assessment, constraints=women)
     assert "ranges of motion of female aged 20-44" in out.stdout
@@ -471,7 +471,7 @@ def test_the_max_acceptable_load_is_the_first_crossing_and_names_its_limit():
     afresh); the loads below it are acceptable; the limit it names is the one that fails; each limit is
     reached by a task built to reach it."""
     body = mp.thesis_body()
-    default = me.Assessment()
+    default = me.AssessmentOptions()
     # knuckle height: the disc's action limit binds
     a = mp.max_acceptable_load(body, 1.0)
     assert a.limit.startswith("L5/S1 compression") and a.result.verdict == "acceptable"
@@ -521,7 +521,7 @@ def test_a_users_strength_table_fills_the_joints_without_an_open_model(tmp_path)
         dict(joint="knee_r", direction="negative", mean=300.0, sd=1e-9),
     ])
     strength = me.Strength(table=table)
-    r = mp.predict(body, mp.Task(0.8, (0.0, -80.0)), assessment=me.Assessment(strength=strength))
+    r = mp.predict(body, mp.Task(0.8, (0.0, -80.0)), assessment=me.AssessmentOptions(strength=strength))
     m = r.joint_moments["lumbar"]
     mean, sd = (250.0, 50.0) if m >= 0 else (180.0, 40.0)
     assert r.joint_strength["lumbar"] == pytest.approx(mean, rel=1e-12)

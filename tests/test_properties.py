@@ -429,7 +429,7 @@ def test_hand_force_and_assessment_family(which, direction, capable, friction, c
         out = [h.force] if math.isfinite(h.force) else []
         poly = me.force_polygon(POSTURE_BODY, r, capable_percent=capable, friction=friction, clip=clip)
         assert len(poly.vertices) == len(poly.edges) and poly.area >= -1e-6
-        a = me.assess(POSTURE_BODY, r, assessment=me.Assessment(design_percent=design))
+        a = me.assess(POSTURE_BODY, r, assessment=me.AssessmentOptions(design_percent=design))
         assert a.verdict in ("acceptable", "caution", "unacceptable")
         return out + [poly.vertices, a.l5s1_compression, a.population_percent_capable]
 

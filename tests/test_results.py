@@ -51,7 +51,7 @@ def made():
         "WorkerBody": body,
         "Constraints": mp.Constraints(),
         "Criteria": mp.thesis_criteria(),
-        "Assessment": me.Assessment(),
+        "AssessmentOptions": me.AssessmentOptions(),
         "Strength": me.Strength(sex="female"),
         "LowBack": me.LowBack(),
         "MeasuredRanges": mp.MeasuredRanges(),
@@ -62,7 +62,7 @@ def made():
 RESULTS = ["PostureResult", "PostureResult (infeasible)", "native PostureResult", "WorkerStatics", "native WorkerStatics",
            "PostureAssessment", "LowBackLoad", "HandForce", "ForcePolygon", "AcceptableLoad", "PostureEvaluation",
            "LiftingResult", "CompositeLifting", "InverseDynamicsResult", "ContributionResult", "ReachResult"]
-OPTIONS = ["LiftingTask", "Task", "WorkerBody", "Constraints", "Criteria", "Assessment", "Strength", "LowBack",
+OPTIONS = ["LiftingTask", "Task", "WorkerBody", "Constraints", "Criteria", "AssessmentOptions", "Strength", "LowBack",
            "MeasuredRanges", "ReachBody"]
 
 

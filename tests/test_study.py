@@ -580,7 +580,7 @@ def test_a_population_of_real_survey_subjects_and_the_assessment_summary(tmp_pat
     f = next(s for s in subjects if s.sex == "female")
     body = mp.WorkerBody.from_anthropometry(f.table, mass=f.mass, stature=f.stature, foot="scaled")
     women = mp.Constraints(shape=mp.BodyShape(sex="female"), measured_ranges=mp.MeasuredRanges(sex="female"))
-    assessment = me.Assessment(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
+    assessment = me.AssessmentOptions(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
     for h in (1.0, 0.5):
         r = mp.predict(body, mp.Task(h, (0.0, -80.0)), starts=2, seed=study.seed, assessment=assessment,
                        constraints=women)

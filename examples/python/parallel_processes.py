@@ -27,7 +27,7 @@ def main():
 
     # a woman of 1.63 m and 60 kg (de Leva's proportions, the thesis's foot scaled to her), assessed as a woman
     body = mp.WorkerBody.from_anthropometry("deleva_female", stature=1.63, mass=60.0, foot="scaled")
-    assessment = me.Assessment(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
+    assessment = me.AssessmentOptions(low_back=me.LowBack(sex="female"), strength=me.Strength(sex="female"))
     tasks = [mp.Task(h, (0.0, -f)) for h in (0.6, 1.0, 1.4) for f in (30.0, 60.0)]
     context = multiprocessing.get_context("spawn")  # a fresh interpreter per process, as on macOS and Windows
     with ProcessPoolExecutor(max_workers=args.processes, mp_context=context) as pool:

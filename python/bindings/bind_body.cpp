@@ -1,5 +1,7 @@
+#include "manikin/body/ansur2.hpp"
 #include "manikin/body/anthropometry.hpp"
 #include "manikin/body/segment.hpp"
+#include "manikin/core/shipped_data.hpp"
 #include "pybind.hpp"
 
 namespace manikin::python {
@@ -45,6 +47,21 @@ void bind_body(py::module_& m) {
       .def("validate", [](const AnthropometricTable& t) { validate(t); });
 
   m.def("parse_table_csv", &parse_table_csv, py::arg("text"), py::arg("origin") = "<text>");
+  // ANSUR II ratios to stature (body/ansur2.hpp)
+  m.def("ansur2_ratio", &ansur2_ratio, py::arg("dimension"), py::arg("sex"), py::arg("statistic") = "p50");
+  m.def("ansur2_thicknesses", &ansur2_thicknesses, py::arg("sex"), py::arg("stature"),
+        py::arg("statistic") = "p50");
+  m.def("ansur2_length", &ansur2_length, py::arg("dimension"), py::arg("sex"), py::arg("stature"),
+        py::arg("statistic") = "p50");
+  // the data compiled into the library (core/shipped_data.hpp)
+  m.def("shipped_data_paths", [] {
+    std::vector<std::string> out;
+    for (const auto p : shipped_data_paths()) out.emplace_back(p);
+    return out;
+  });
+  m.def(
+      "shipped_data_text", [](const std::string& path) { return std::string(shipped_data_text(path)); },
+      py::arg("path"));
   m.def("load_table_csv", &load_table_csv, py::arg("path"));
   m.def(
       "scale",

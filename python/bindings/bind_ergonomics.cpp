@@ -16,6 +16,7 @@ void bind_ergonomics(py::module_& m) {
   using namespace manikin::ergonomics;
   m.attr("niosh_action_limit") = niosh_action_limit;
   m.attr("niosh_maximum_permissible_limit") = niosh_maximum_permissible_limit;
+  m.attr("l5s1_below_iliac_crest") = l5s1_below_iliac_crest;
   py::class_<LowBackModel>(m, "LowBackModel");
   bind_option_fields_of<LowBackModel>(m, "LowBackModel");
   py::class_<LowBackLoad> low_back(m, "LowBackLoad",
@@ -45,6 +46,25 @@ void bind_ergonomics(py::module_& m) {
                                            "The ergonomic assessment of one posture.");
   bind_result_fields(assessment, [](auto&& visit) { for_each_posture_assessment_field(visit); });
   m.def("check_assessment_model", &check_assessment_model, py::arg("model"));
+  // the default model's assessment (low_back.hpp, assessment.hpp)
+  py::class_<LowBackOptions>(m, "LowBackOptions", "where the default model places the low back");
+  bind_option_fields_of<LowBackOptions>(m, "LowBackOptions");
+  m.def(
+      "low_back_model",
+      [](const worker::WorkerModel& model, const LowBackOptions& options) {
+        return low_back_model(model.body(), options);
+      },
+      py::arg("model"), py::arg("options") = LowBackOptions{});
+  py::class_<StrengthOptions>(m, "StrengthOptions", "whose strength (Anderson et al. 2007's groups)");
+  bind_option_fields_of<StrengthOptions>(m, "StrengthOptions");
+  m.def("anderson2007_curve", &anderson2007_curve, py::arg("joint"), py::arg("direction"),
+        py::arg("options") = StrengthOptions{});
+  m.def("anderson2007_joint_strengths", &anderson2007_joint_strengths,
+        py::arg("options") = StrengthOptions{});
+  m.def("weight_height", &weight_height, py::arg("model"), py::arg("gravity") = default_gravity);
+  py::class_<AssessmentOptions>(m, "AssessmentOptions", "the default assessment's options");
+  bind_option_fields_of<AssessmentOptions>(m, "AssessmentOptions");
+  m.def("assessment_model", &assessment_model, py::arg("model"), py::arg("options") = AssessmentOptions{});
   m.def("assess_posture", &assess_posture, py::arg("model"), py::arg("statics"), py::arg("theta"),
         py::arg("heel_raise"), py::arg("assessment"));
   m.def(

@@ -150,6 +150,34 @@ void bind_posture(py::module_& m) {
   });
   py::class_<SolverOptions>(m, "SolverOptions");
   bind_option_fields_of<SolverOptions>(m, "SolverOptions");
+  // the default model (measured_ranges.hpp, body_shape.hpp, default_model.hpp)
+  py::class_<MeasuredRanges>(m, "MeasuredRanges", "whose measured ranges of motion (measured_ranges.hpp)");
+  bind_option_fields_of<MeasuredRanges>(m, "MeasuredRanges");
+  m.def("check_measured_ranges", &check_measured_ranges, py::arg("ranges"));
+  m.def("measured_joint_ranges", &measured_joint_ranges, py::arg("ranges") = MeasuredRanges{});
+  m.def("measured_couplings", &measured_couplings, py::arg("ranges") = MeasuredRanges{});
+  m.def("measured_sight_cone", &measured_sight_cone);
+  m.def("joint_range_mean_deg", &joint_range_mean_deg, py::arg("source"), py::arg("motion"), py::arg("sex"),
+        py::arg("age_group"), py::arg("condition") = "");
+  m.def("default_body_contacts", &default_body_contacts);
+  py::class_<BodyShape>(m, "BodyShape", "whose body volume and eyes (body_shape.hpp)");
+  bind_option_fields_of<BodyShape>(m, "BodyShape");
+  m.def(
+      "body_spheres",
+      [](const WorkerModel& model, const BodyShape& shape) { return body_spheres(model.body(), shape); },
+      py::arg("model"), py::arg("shape") = BodyShape{});
+  m.def(
+      "eye_placement",
+      [](const WorkerModel& model, const BodyShape& shape) {
+        const EyePlacement e = eye_placement(model.body(), shape);
+        return py::make_tuple(e.fraction, e.forward);
+      },
+      py::arg("model"), py::arg("shape") = BodyShape{});
+  py::class_<DefaultModel>(m, "DefaultModel", "the choices of the default model (default_model.hpp)");
+  bind_option_fields_of<DefaultModel>(m, "DefaultModel");
+  m.def("default_posture_options", &default_posture_options, py::arg("model"),
+        py::arg("choices") = DefaultModel{});
+  m.def("default_solver_options", &default_solver_options);
   // the arrays as read-only views of the evaluation (which they keep alive)
   auto evaluation_view = [](auto member) {
     return [member](py::object self) {

@@ -21,7 +21,26 @@ void bind_worker(py::module_& m) {
            py::arg("shank"), py::arg("thigh"), py::arg("torso"), py::arg("upper_arm"), py::arg("forearm"),
            py::arg("neck_head"), py::arg("foot"), py::arg("shoulder_attach"), py::arg("neck_attach"))
       .def_property_readonly("total_mass", &WorkerModel::total_mass)
+      .def_property_readonly("standing_height",
+                             [](const WorkerModel& w) { return standing_height(w.body()); })
+      .def_property_readonly("segments",
+                             [](const WorkerModel& w) {
+                               const WorkerBody& b = w.body();
+                               return std::vector<body::Segment>{b.shank,     b.thigh,   b.torso,
+                                                                 b.upper_arm, b.forearm, b.neck_head};
+                             })
+      .def_property_readonly("shoulder_attach", [](const WorkerModel& w) { return w.body().shoulder_attach; })
+      .def_property_readonly("neck_attach", [](const WorkerModel& w) { return w.body().neck_attach; })
       .def_property_readonly("foot", [](const WorkerModel& w) { return w.body().foot; });
+  m.def(
+      "thesis_worker_model", [] { return WorkerModel(thesis_body()); },
+      "the thesis's worker (worker::thesis_body) as a model");
+  {
+    py::list angles;  // the relative joint angles: (name, segment, reference, offset rad)
+    for (const auto& a : worker_joint_angles())
+      angles.append(py::make_tuple(a.name, a.segment, a.reference, a.offset));
+    m.attr("worker_joint_angles") = py::tuple(angles);
+  }
   m.attr("worker_segment_names") =
       py::cast(std::vector<std::string>(worker_segment_names().begin(), worker_segment_names().end()));
   m.attr("worker_joint_names") =

@@ -14,6 +14,7 @@
 #include "manikin/core/math.hpp"
 #include "manikin/ergonomics/assessment.hpp"
 #include "manikin/ergonomics/lifting_equation.hpp"
+#include "manikin/posture/default_model.hpp"
 #include "manikin/posture/predict_posture.hpp"
 #include "manikin/reach/predict_reach.hpp"
 #include "manikin/worker/worker.hpp"
@@ -160,6 +161,12 @@ MANIKIN_OPTION_FIELDS(posture::PostureConstraints, posture::for_each_posture_con
 MANIKIN_OPTION_FIELDS(posture::PostureCriteria, posture::for_each_posture_criteria_field)
 MANIKIN_OPTION_FIELDS(posture::PostureOptions, posture::for_each_posture_options_field)
 MANIKIN_OPTION_FIELDS(posture::SolverOptions, posture::for_each_solver_options_field)
+MANIKIN_OPTION_FIELDS(ergonomics::LowBackOptions, ergonomics::for_each_low_back_options_field)
+MANIKIN_OPTION_FIELDS(ergonomics::StrengthOptions, ergonomics::for_each_strength_options_field)
+MANIKIN_OPTION_FIELDS(ergonomics::AssessmentOptions, ergonomics::for_each_assessment_options_field)
+MANIKIN_OPTION_FIELDS(posture::MeasuredRanges, posture::for_each_measured_ranges_field)
+MANIKIN_OPTION_FIELDS(posture::BodyShape, posture::for_each_body_shape_field)
+MANIKIN_OPTION_FIELDS(posture::DefaultModel, posture::for_each_default_model_field)
 #undef MANIKIN_OPTION_FIELDS
 
 template <class T, class = void>
@@ -324,7 +331,40 @@ void bind_result_fields(py::class_<Result>& cls, ForEach for_each) {
 template <class Options, class Guard>
 void bind_option_fields(py::class_<Options>& cls, Guard unpicklable) {
   using List = option_fields<Options>;
-  cls.def(py::init<>(), "every field at its default");
+  const std::string type_name = py::str(cls.attr("__name__"));
+  // The keywords are the field list's: Options(name=value, ...), every other field at its default; an
+  // unknown keyword or a value of the wrong type is a TypeError naming it.
+  cls.def(py::init([type_name](const py::kwargs& kw) {
+            Options o;
+            std::size_t used = 0;
+            List::for_each([&](const char* name, auto member, const char*) {
+              if (!kw.contains(name)) return;
+              using T = std::decay_t<decltype(o.*member)>;
+              try {
+                o.*member = kw[name].template cast<T>();
+              } catch (const py::cast_error&) {
+                throw py::type_error(type_name + "." + name + " cannot be " +
+                                     std::string(py::str(py::type::of(kw[name]).attr("__name__"))) + " (" +
+                                     std::string(py::repr(kw[name])) + ")");
+              }
+              ++used;
+            });
+            if (used != py::len(kw)) {
+              std::string unknown, known;
+              List::for_each([&](const char* name, auto, const char*) {
+                known += (known.empty() ? "" : ", ") + std::string(name);
+              });
+              for (const auto& item : kw) {
+                const std::string key = py::str(item.first);
+                bool found = false;
+                List::for_each([&](const char* name, auto, const char*) { found = found || key == name; });
+                if (!found) unknown += (unknown.empty() ? "" : ", ") + key;
+              }
+              throw py::type_error(type_name + " has no field " + unknown + "; its fields are " + known);
+            }
+            return o;
+          }),
+          "every field at its default but those given by keyword (the names of `fields`)");
   py::list fields;
   List::for_each([&](const char* name, auto member, const char* doc) {
     cls.def_readwrite(name, member, doc);

@@ -7,7 +7,7 @@ import numpy
 import numpy.typing
 import os
 import typing
-__all__: list[str] = ['AnthropometricTable', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'Foot', 'HalfPlanePolygon', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'ManikinError', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'assess_posture', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'composite_lifting_index', 'coupling_multiplier', 'default_gravity', 'default_joint_ranges', 'differentiate', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'half_plane_polygon', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'lifting_equation', 'load_table_csv', 'low_back_load', 'max_threads', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
+__all__: list[str] = ['AnthropometricTable', 'AssessmentOptions', 'BodyShape', 'BodySphere', 'CompositeLifting', 'ConstraintBlock', 'CoupledAngle', 'Coupling', 'DefaultModel', 'Foot', 'HalfPlanePolygon', 'InvalidArgumentError', 'JointCoupling', 'JointRange', 'JointRanges', 'JointStrength', 'LiftingDuration', 'LiftingResult', 'LiftingTask', 'LiftingUnits', 'LowBackLoad', 'LowBackModel', 'LowBackOptions', 'ManikinError', 'MeasuredRanges', 'PlanarTree', 'PostureAlgorithm', 'PostureAssessment', 'PostureAssessmentModel', 'PostureConstraints', 'PostureCriteria', 'PostureEvaluation', 'PostureOptions', 'PostureProblem', 'PostureResult', 'PostureTask', 'ReachBody', 'ReachModel', 'ReachOptions', 'ReachResult', 'Segment', 'SolverOptions', 'SphereContact', 'StrengthCurve', 'StrengthOptions', 'TableRow', 'TrajectoryLoad', 'TrunkModel', 'WorkerModel', 'WorkerStatics', 'anderson2007_curve', 'anderson2007_joint_strengths', 'ansur2_length', 'ansur2_ratio', 'ansur2_thicknesses', 'assess_posture', 'assessment_model', 'body_spheres', 'butterworth_lowpass', 'chain_from_joints', 'check_assessment_model', 'check_measured_ranges', 'composite_lifting_index', 'coupling_multiplier', 'default_body_contacts', 'default_gravity', 'default_joint_ranges', 'default_posture_options', 'default_solver_options', 'differentiate', 'eye_placement', 'filtfilt', 'force_term_names', 'frequency_multiplier', 'half_plane_polygon', 'heel_raised', 'isometric_strength', 'isometric_strength_sd', 'joint_range_mean_deg', 'l5s1_below_iliac_crest', 'lifting_equation', 'load_table_csv', 'low_back_load', 'low_back_model', 'max_threads', 'measured_couplings', 'measured_joint_ranges', 'measured_sight_cone', 'niosh_action_limit', 'niosh_maximum_permissible_limit', 'parse_table_csv', 'percent_capable', 'posture_assessment_table', 'posture_limits', 'posture_result_table', 'predict_posture', 'predict_postures', 'predict_reach', 'predict_reaches', 'reach_envelope', 'reach_joint_names', 'reach_kinematics', 'reach_limits', 'reach_point_names', 'reach_start_posture', 'scale', 'segmentwise_inverse_dynamics', 'shipped_data_paths', 'shipped_data_text', 'thesis_initial_posture', 'thesis_joint_ranges', 'thesis_segment_bounds', 'thesis_worker_model', 'trajectory_com_jacobian', 'trajectory_inverse_dynamics', 'trajectory_kinematics', 'trajectory_point_jacobian', 'trajectory_relative_motion', 'trunk_angles', 'trunk_relations', 'weight_height', 'worker_joint_angles', 'worker_joint_names', 'worker_segment_names', 'worker_statics', 'worker_statics_table']
 class ManikinError(RuntimeError):
     pass
 class InvalidArgumentError(ValueError):
@@ -128,9 +128,9 @@ class Foot:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: Foot) -> bool:
         ...
@@ -199,6 +199,18 @@ class WorkerModel:
         ...
     @property
     def foot(self) -> Foot:
+        ...
+    @property
+    def neck_attach(self) -> float:
+        ...
+    @property
+    def segments(self) -> list[Segment]:
+        ...
+    @property
+    def shoulder_attach(self) -> float:
+        ...
+    @property
+    def standing_height(self) -> float:
         ...
     @property
     def total_mass(self) -> float:
@@ -333,9 +345,9 @@ class LowBackModel:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: LowBackModel) -> bool:
         ...
@@ -434,9 +446,9 @@ class StrengthCurve:
     def __init__(self, c1: typing.SupportsFloat | typing.SupportsIndex, c1_sd: typing.SupportsFloat | typing.SupportsIndex, c2: typing.SupportsFloat | typing.SupportsIndex, c3: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: StrengthCurve) -> bool:
         ...
@@ -486,9 +498,9 @@ class JointStrength:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: JointStrength) -> bool:
         ...
@@ -570,9 +582,9 @@ class PostureAssessmentModel:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: PostureAssessmentModel) -> bool:
         ...
@@ -706,6 +718,146 @@ class PostureAssessment:
         """
         the limits that decide the verdict
         """
+class LowBackOptions:
+    """
+    where the default model places the low back
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('sex', "the ANSUR II group of the iliac crest's height: male, female"), ('statistic', 'its statistic: mean, p5, p50, p95'), ('muscle_arm', "the single equivalent muscle's moment arm, m"))
+    def __eq__(self, arg0: LowBackOptions) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: LowBackOptions) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def muscle_arm(self) -> float:
+        """
+        the single equivalent muscle's moment arm, m
+        """
+    @muscle_arm.setter
+    def muscle_arm(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sex(self) -> str:
+        """
+        the ANSUR II group of the iliac crest's height: male, female
+        """
+    @sex.setter
+    def sex(self, arg0: str) -> None:
+        ...
+    @property
+    def statistic(self) -> str:
+        """
+        its statistic: mean, p5, p50, p95
+        """
+    @statistic.setter
+    def statistic(self, arg0: str) -> None:
+        ...
+class StrengthOptions:
+    """
+    whose strength (Anderson et al. 2007's groups)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('sex', "Anderson et al.'s group: male, female"), ('age', 'and age: 18-25, 55-65, 65+'))
+    def __eq__(self, arg0: StrengthOptions) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: StrengthOptions) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def age(self) -> str:
+        """
+        and age: 18-25, 55-65, 65+
+        """
+    @age.setter
+    def age(self, arg0: str) -> None:
+        ...
+    @property
+    def sex(self) -> str:
+        """
+        Anderson et al.'s group: male, female
+        """
+    @sex.setter
+    def sex(self, arg0: str) -> None:
+        ...
+class AssessmentOptions:
+    """
+    the default assessment's options
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('low_back', 'where the low back is (LowBackOptions)'), ('strength', 'whose strength (StrengthOptions)'), ('design_percent', 'the share that must be strong enough for acceptable, %'), ('action_limit', 'the compression above which the verdict is caution, N'), ('maximum_limit', 'the compression above which the verdict is unacceptable, N'))
+    def __eq__(self, arg0: AssessmentOptions) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: AssessmentOptions) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def action_limit(self) -> float:
+        """
+        the compression above which the verdict is caution, N
+        """
+    @action_limit.setter
+    def action_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def design_percent(self) -> float:
+        """
+        the share that must be strong enough for acceptable, %
+        """
+    @design_percent.setter
+    def design_percent(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def low_back(self) -> LowBackOptions:
+        """
+        where the low back is (LowBackOptions)
+        """
+    @low_back.setter
+    def low_back(self, arg0: LowBackOptions) -> None:
+        ...
+    @property
+    def maximum_limit(self) -> float:
+        """
+        the compression above which the verdict is unacceptable, N
+        """
+    @maximum_limit.setter
+    def maximum_limit(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def strength(self) -> StrengthOptions:
+        """
+        whose strength (StrengthOptions)
+        """
+    @strength.setter
+    def strength(self, arg0: StrengthOptions) -> None:
+        ...
 class Coupling:
     """
     Members:
@@ -857,9 +1009,9 @@ class LiftingTask:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: LiftingTask) -> bool:
         ...
@@ -1070,9 +1222,9 @@ class PostureTask:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: PostureTask) -> bool:
         ...
@@ -1139,9 +1291,9 @@ class JointRange:
     def __init__(self, name: str, segment: typing.SupportsInt | typing.SupportsIndex, reference: typing.SupportsInt | typing.SupportsIndex, offset: typing.SupportsFloat | typing.SupportsIndex, lower: typing.SupportsFloat | typing.SupportsIndex, upper: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: JointRange) -> bool:
         ...
@@ -1211,9 +1363,9 @@ class CoupledAngle:
     def __init__(self, segment: typing.SupportsInt | typing.SupportsIndex, reference: typing.SupportsInt | typing.SupportsIndex, offset: typing.SupportsFloat | typing.SupportsIndex, weight: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: CoupledAngle) -> bool:
         ...
@@ -1267,9 +1419,9 @@ class JointCoupling:
     def __init__(self, name: str, angles: collections.abc.Sequence[CoupledAngle], upper: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: JointCoupling) -> bool:
         ...
@@ -1312,9 +1464,9 @@ class BodySphere:
     def __init__(self, name: str, segment: typing.SupportsInt | typing.SupportsIndex, fraction: typing.SupportsFloat | typing.SupportsIndex, radius: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: BodySphere) -> bool:
         ...
@@ -1365,9 +1517,9 @@ class SphereContact:
     def __init__(self, a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex) -> None:
         ...
     @typing.overload
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: SphereContact) -> bool:
         ...
@@ -1398,9 +1550,9 @@ class PostureConstraints:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: PostureConstraints) -> bool:
         ...
@@ -1551,9 +1703,9 @@ class PostureCriteria:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: PostureCriteria) -> bool:
         ...
@@ -1672,9 +1824,9 @@ class PostureOptions:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: PostureOptions) -> bool:
         ...
@@ -1796,9 +1948,9 @@ class SolverOptions:
         ...
     def __getstate__(self) -> dict:
         ...
-    def __init__(self) -> None:
+    def __init__(self, **kwargs) -> None:
         """
-        every field at its default
+        every field at its default but those given by keyword (the names of `fields`)
         """
     def __ne__(self, arg0: SolverOptions) -> bool:
         ...
@@ -1949,6 +2101,138 @@ class SolverOptions:
         """
     @xtol_rel.setter
     def xtol_rel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class MeasuredRanges:
+    """
+    whose measured ranges of motion (measured_ranges.hpp)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('sex', "the CDC study's group: male, female"), ('age', 'its age group: 20-44, 45-69'), ('ankle', "the ankle's dorsiflexion: weight_bearing (with the knee coupling) or passive"))
+    def __eq__(self, arg0: MeasuredRanges) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: MeasuredRanges) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def age(self) -> str:
+        """
+        its age group: 20-44, 45-69
+        """
+    @age.setter
+    def age(self, arg0: str) -> None:
+        ...
+    @property
+    def ankle(self) -> str:
+        """
+        the ankle's dorsiflexion: weight_bearing (with the knee coupling) or passive
+        """
+    @ankle.setter
+    def ankle(self, arg0: str) -> None:
+        ...
+    @property
+    def sex(self) -> str:
+        """
+        the CDC study's group: male, female
+        """
+    @sex.setter
+    def sex(self, arg0: str) -> None:
+        ...
+class BodyShape:
+    """
+    whose body volume and eyes (body_shape.hpp)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('sex', 'the ANSUR II group: male, female'), ('statistic', 'the statistic of its ratios to stature: mean, p5, p50, p95'), ('contacts', 'the pairs of spheres kept apart (SphereContact)'))
+    def __eq__(self, arg0: BodyShape) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: BodyShape) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def contacts(self) -> list[SphereContact]:
+        """
+        the pairs of spheres kept apart (SphereContact)
+        """
+    @contacts.setter
+    def contacts(self, arg0: collections.abc.Sequence[SphereContact]) -> None:
+        ...
+    @property
+    def sex(self) -> str:
+        """
+        the ANSUR II group: male, female
+        """
+    @sex.setter
+    def sex(self, arg0: str) -> None:
+        ...
+    @property
+    def statistic(self) -> str:
+        """
+        the statistic of its ratios to stature: mean, p5, p50, p95
+        """
+    @statistic.setter
+    def statistic(self, arg0: str) -> None:
+        ...
+class DefaultModel:
+    """
+    the choices of the default model (default_model.hpp)
+    """
+    __hash__: typing.ClassVar[None] = None
+    fields: typing.ClassVar[tuple] = (('ranges', 'the ranges of motion (MeasuredRanges)'), ('shape', "the body's volume and eyes (BodyShape)"), ('assessment', 'the ergonomic assessment (AssessmentOptions)'))
+    def __eq__(self, arg0: DefaultModel) -> bool:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, **kwargs) -> None:
+        """
+        every field at its default but those given by keyword (the names of `fields`)
+        """
+    def __ne__(self, arg0: DefaultModel) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    @property
+    def assessment(self) -> AssessmentOptions:
+        """
+        the ergonomic assessment (AssessmentOptions)
+        """
+    @assessment.setter
+    def assessment(self, arg0: AssessmentOptions) -> None:
+        ...
+    @property
+    def ranges(self) -> MeasuredRanges:
+        """
+        the ranges of motion (MeasuredRanges)
+        """
+    @ranges.setter
+    def ranges(self, arg0: MeasuredRanges) -> None:
+        ...
+    @property
+    def shape(self) -> BodyShape:
+        """
+        the body's volume and eyes (BodyShape)
+        """
+    @shape.setter
+    def shape(self, arg0: BodyShape) -> None:
         ...
 class PostureEvaluation:
     """
@@ -2581,7 +2865,21 @@ class ReachResult:
         """
         (steps + 1, 4) residuals of eqs (7), (9), (8), (10), rad
         """
+def anderson2007_curve(joint: str, direction: str, options: StrengthOptions = ...) -> StrengthCurve:
+    ...
+def anderson2007_joint_strengths(options: StrengthOptions = ...) -> list[JointStrength]:
+    ...
+def ansur2_length(dimension: str, sex: str, stature: typing.SupportsFloat | typing.SupportsIndex, statistic: str = 'p50') -> float:
+    ...
+def ansur2_ratio(dimension: str, sex: str, statistic: str = 'p50') -> float:
+    ...
+def ansur2_thicknesses(sex: str, stature: typing.SupportsFloat | typing.SupportsIndex, statistic: str = 'p50') -> dict[str, float]:
+    ...
 def assess_posture(model: WorkerModel, statics: WorkerStatics, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], heel_raise: typing.SupportsFloat | typing.SupportsIndex, assessment: PostureAssessmentModel) -> PostureAssessment:
+    ...
+def assessment_model(model: WorkerModel, options: AssessmentOptions = ...) -> PostureAssessmentModel:
+    ...
+def body_spheres(model: WorkerModel, shape: BodyShape = ...) -> list[BodySphere]:
     ...
 def butterworth_lowpass(order: typing.SupportsInt | typing.SupportsIndex, cutoff_hz: typing.SupportsFloat | typing.SupportsIndex, sample_rate_hz: typing.SupportsFloat | typing.SupportsIndex) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     ...
@@ -2589,13 +2887,23 @@ def chain_from_joints(joints: typing.Annotated[numpy.typing.NDArray[numpy.float6
     ...
 def check_assessment_model(model: PostureAssessmentModel) -> None:
     ...
+def check_measured_ranges(ranges: MeasuredRanges) -> None:
+    ...
 def composite_lifting_index(tasks: collections.abc.Sequence[LiftingTask], units: LiftingUnits = ..., interpolate_frequency: bool = False) -> CompositeLifting:
     ...
 def coupling_multiplier(coupling: Coupling, low: bool) -> float:
     ...
+def default_body_contacts() -> list[SphereContact]:
+    ...
 def default_joint_ranges() -> JointRanges:
     ...
+def default_posture_options(model: WorkerModel, choices: DefaultModel = ...) -> PostureOptions:
+    ...
+def default_solver_options() -> SolverOptions:
+    ...
 def differentiate(x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], dt: typing.SupportsFloat | typing.SupportsIndex, derivative: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+    ...
+def eye_placement(model: WorkerModel, shape: BodyShape = ...) -> tuple[float, float]:
     ...
 def filtfilt(b: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], x: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     ...
@@ -2609,11 +2917,21 @@ def isometric_strength(curve: StrengthCurve, angle: typing.SupportsFloat | typin
     ...
 def isometric_strength_sd(curve: StrengthCurve, angle: typing.SupportsFloat | typing.SupportsIndex, weight_height: typing.SupportsFloat | typing.SupportsIndex) -> float:
     ...
+def joint_range_mean_deg(source: str, motion: str, sex: str, age_group: str, condition: str = '') -> float:
+    ...
 def lifting_equation(task: LiftingTask, units: LiftingUnits = ..., interpolate_frequency: bool = False) -> LiftingResult:
     ...
 def load_table_csv(path: os.PathLike | str | bytes) -> AnthropometricTable:
     ...
 def low_back_load(model: WorkerModel, statics: WorkerStatics, low_back: LowBackModel) -> LowBackLoad:
+    ...
+def low_back_model(model: WorkerModel, options: LowBackOptions = ...) -> LowBackModel:
+    ...
+def measured_couplings(ranges: MeasuredRanges = ...) -> list[JointCoupling]:
+    ...
+def measured_joint_ranges(ranges: MeasuredRanges = ...) -> list[JointRange]:
+    ...
+def measured_sight_cone() -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
     ...
 def parse_table_csv(text: str, origin: str = '<text>') -> AnthropometricTable:
     ...
@@ -2641,12 +2959,20 @@ def scale(table: AnthropometricTable, mass: typing.SupportsFloat | typing.Suppor
     ...
 def segmentwise_inverse_dynamics(joints: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], com_acceleration: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], alpha: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], mass: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], com_fraction: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], inertia: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], gravity: typing.SupportsFloat | typing.SupportsIndex, loads: collections.abc.Sequence[TrajectoryLoad]) -> dict:
     ...
+def shipped_data_paths() -> list[str]:
+    ...
+def shipped_data_text(path: str) -> str:
+    ...
 def thesis_initial_posture() -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
     ...
 def thesis_joint_ranges() -> list[JointRange]:
     ...
 def thesis_segment_bounds() -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]]:
     ...
+def thesis_worker_model() -> WorkerModel:
+    """
+    the thesis's worker (worker::thesis_body) as a model
+    """
 def trajectory_com_jacobian(tree: PlanarTree, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
     ...
 def trajectory_inverse_dynamics(tree: PlanarTree, theta: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], omega: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], alpha: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], gravity: typing.SupportsFloat | typing.SupportsIndex, base_acceleration: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], base_position: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]", "flags.c_contiguous"], loads: collections.abc.Sequence[TrajectoryLoad]) -> dict:
@@ -2661,6 +2987,8 @@ def trunk_angles(sternum: typing.Annotated[numpy.typing.ArrayLike, numpy.float64
     ...
 def trunk_relations(trunk_flexion: typing.SupportsFloat | typing.SupportsIndex, trunk_bending: typing.SupportsFloat | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 1]"]:
     ...
+def weight_height(model: WorkerModel, gravity: typing.SupportsFloat | typing.SupportsIndex = 9.81) -> float:
+    ...
 def worker_statics(model: WorkerModel, theta: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], right_ankle: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_r: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], hand_l: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"], split: typing.SupportsFloat | typing.SupportsIndex, gravity: typing.SupportsFloat | typing.SupportsIndex) -> WorkerStatics:
     ...
 def worker_statics_table(statics: collections.abc.Sequence, groups: collections.abc.Sequence[str] = []) -> dict:
@@ -2668,6 +2996,7 @@ def worker_statics_table(statics: collections.abc.Sequence, groups: collections.
 __version__: str = '0.1.0'
 default_gravity: float = 9.81
 force_term_names: list = ['gravity', 'own_tangential', 'own_normal', 'other_tangential', 'other_normal', 'coriolis', 'base', 'external', 'distal']
+l5s1_below_iliac_crest: float = 0.0366
 max_threads: int = 256
 niosh_action_limit: float = 3400.0
 niosh_maximum_permissible_limit: float = 6400.0
@@ -2675,5 +3004,6 @@ posture_limits: dict = {'starts': 1000000, 'max_evaluations': 100000000, 'max_ti
 reach_joint_names: list = ['PF', 'PB', 'LF', 'LB', 'LR', 'SF', 'SA', 'SR', 'EF', 'WF']
 reach_limits: dict = {'steps': 100000, 'max_iterations': 1000000, 'min_envelope_resolution': 1e-09, 'min_link_length': 0.001, 'max_link_length': 10.0, 'max_joint_angle': 12.566370614359172, 'regression_max_trunk_flexion': 0.9218829109034049}
 reach_point_names: list = ['hip', 'l5s1', 'sternum', 'shoulder', 'elbow', 'wrist', 'hand_tip']
+worker_joint_angles: tuple = (('ankle_r', 0, -1, 3.141592653589793), ('ankle_l', 1, -1, 3.141592653589793), ('knee_r', 2, 0, 0.0), ('knee_l', 3, 1, 0.0), ('hip_r', 4, 2, -3.141592653589793), ('hip_l', 4, 3, -3.141592653589793), ('shoulder_r', 5, 4, 0.0), ('shoulder_l', 6, 4, 0.0), ('elbow_r', 7, 5, 0.0), ('elbow_l', 8, 6, 0.0), ('neck', 9, 4, 0.0))
 worker_joint_names: list = ['ankle_r', 'ankle_l', 'knee_r', 'knee_l', 'hip_r', 'hip_l', 'lumbar', 'shoulder_r', 'shoulder_l', 'elbow_r', 'elbow_l', 'neck']
 worker_segment_names: list = ['shank_r', 'shank_l', 'thigh_r', 'thigh_l', 'torso', 'upper_arm_r', 'upper_arm_l', 'forearm_r', 'forearm_l', 'neck_head']

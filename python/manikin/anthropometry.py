@@ -15,6 +15,7 @@ the proximal landmark), ``gyration`` (radius about the COM, fraction of length),
 from __future__ import annotations
 
 import functools
+import io
 import math
 import os
 from collections.abc import Mapping, Sequence
@@ -293,8 +294,7 @@ def thickness_ratios() -> pd.DataFrame:
     diameter of a circle of the measured circumference (thigh, lower thigh, calf, flexed biceps, flexed
     forearm). Columns: ``thickness``, ``sex``, ``source_column``, ``basis``, ``mean``, ``sd``, ``p5``,
     ``p50``, ``p95``, ``n``. Derived by ``scripts/derive_ansur2_thickness.py`` (docs/anthropometry.md)."""
-    with (resources.files("manikin") / "data" / "thickness" / "ansur2.csv").open("r", encoding="utf-8") as f:
-        return pd.read_csv(f)
+    return pd.read_csv(io.StringIO(_core.shipped_data_text("thickness/ansur2.csv")))  # the library's copy
 
 
 def _stature(stature) -> float:
@@ -311,15 +311,7 @@ def length_ratios() -> pd.DataFrame:
     ``iliac_crest_above_hip`` (iliocristale − trochanterion height, standing).
     Columns: ``dimension``, ``sex``, ``source_column``, ``mean``, ``sd``, ``p5``, ``p50``, ``p95``, ``n``.
     Derived by ``scripts/derive_ansur2_thickness.py`` (docs/anthropometry.md)."""
-    with (resources.files("manikin") / "data" / "thickness" / "ansur2_lengths.csv").open("r", encoding="utf-8") as f:
-        return pd.read_csv(f)
-
-
-@functools.cache
-def _length_ratio(dimension: str, sex: str, statistic: str) -> float:
-    """One ratio of the lengths table, read once (every posture's assessment places L5/S1 by it)."""
-    t = length_ratios()
-    return float(t[(t["sex"] == sex) & (t["dimension"] == dimension)].iloc[0][statistic])
+    return pd.read_csv(io.StringIO(_core.shipped_data_text("thickness/ansur2_lengths.csv")))
 
 
 @functools.lru_cache(maxsize=1)
@@ -330,8 +322,7 @@ def _length_dimensions() -> tuple:
 def _length(dimension: str, sex: str, stature, statistic: str) -> float:
     choice(sex, "sex", ("male", "female"))
     choice(statistic, "statistic", _STATISTICS)
-    h = _stature(stature)
-    return _length_ratio(dimension, sex, statistic) * h
+    return _core.ansur2_length(dimension, sex, _stature(stature), statistic)  # body/ansur2.hpp
 
 
 def length(dimension: str, sex: str, stature: float, *, statistic: str = "p50") -> float:
@@ -364,7 +355,4 @@ def thicknesses(sex: str, stature: float, *, statistic: str = "p50") -> dict[str
     ratio, so p95 is a thick subject for their stature) times the stature (:func:`thickness_ratios`)."""
     choice(sex, "sex", ("male", "female"))
     choice(statistic, "statistic", _STATISTICS)
-    h = _stature(stature)
-    t = thickness_ratios()
-    rows = t[t["sex"] == sex]
-    return {r.thickness: float(getattr(r, statistic)) * h for r in rows.itertuples()}
+    return dict(_core.ansur2_thicknesses(sex, _stature(stature), statistic))  # body/ansur2.hpp

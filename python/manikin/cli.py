@@ -98,7 +98,7 @@ def _demo(args) -> int:
         + (f"{args.starts} starts per task" if args.starts else "adaptive multistart (the global answer)")
     )
 
-    assessment = me.Assessment(design_percent=args.design_percent)
+    assessment = me.AssessmentOptions(design_percent=args.design_percent)
     results = [
         mp.predict(body, t, starts=args.starts, seed=args.seed, assessment=assessment)
         for t in tqdm(tasks, desc="predicting", unit="task")
@@ -157,7 +157,7 @@ def _assess(args) -> int:
     except ValueError:
         raise _UsageError(f"--load is {args.load!r}; expected Fx,Fy in N, e.g. 0,-100") from None
     body = mp.WorkerBody.from_anthropometry(table, mass=args.mass, stature=args.stature, foot="scaled")
-    assessment = me.Assessment(low_back=me.LowBack(sex=args.sex), strength=me.Strength(sex=args.sex, age=args.age),
+    assessment = me.AssessmentOptions(low_back=me.LowBack(sex=args.sex), strength=me.Strength(sex=args.sex, age=args.age),
                                design_percent=args.design_percent)
     task = mp.Task(args.hand_height, (fx, fy), hand_distance=args.hand_distance)
     # the worker's sex and age in the posture too: the body's volume, the ranges of motion of the CDC study's

@@ -7,51 +7,13 @@
 #include <sstream>
 
 #include "manikin/core/check.hpp"
+#include "manikin/core/csv.hpp"
 
 namespace manikin::body {
 namespace {
 
-std::string_view trim(std::string_view s) {
-  const char* ws = " \t\r\n";
-  const auto b = s.find_first_not_of(ws);
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(ws);
-  return s.substr(b, e - b + 1);
-}
-
-/// Splits one CSV record; fields may be double-quoted with "" as an escaped quote.
-std::vector<std::string> split_csv(std::string_view line, const std::string& where) {
-  std::vector<std::string> fields;
-  std::string field;
-  bool quoted = false, was_quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"') {
-        if (i + 1 < line.size() && line[i + 1] == '"') {
-          field += '"';
-          ++i;
-        } else {
-          quoted = false;
-        }
-      } else {
-        field += c;
-      }
-    } else if (c == '"' && trim(field).empty()) {
-      quoted = was_quoted = true;
-      field.clear();
-    } else if (c == ',') {
-      fields.emplace_back(was_quoted ? field : std::string(trim(field)));
-      field.clear();
-      was_quoted = false;
-    } else {
-      field += c;
-    }
-  }
-  if (quoted) throw ParseError(where + ": unterminated quoted field");
-  fields.emplace_back(was_quoted ? field : std::string(trim(field)));
-  return fields;
-}
+using manikin::split_csv_record;
+constexpr auto trim = trim_blanks;
 
 std::optional<double> parse_number(std::string_view text, const std::string& where) {
   text = trim(text);
@@ -172,7 +134,7 @@ AnthropometricTable parse_table_csv(std::string_view text, std::string_view orig
       }
       continue;
     }
-    const auto fields = split_csv(line, where);
+    const auto fields = split_csv_record(line, where);
     if (header.empty()) {
       header = fields;
       for (std::size_t i = 0; i < header.size(); ++i) {

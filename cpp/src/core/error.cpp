@@ -38,4 +38,14 @@ void check_count(long long value, long long lo, long long hi, std::string_view n
                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
 }
 
+void check_choice(std::string_view value, std::string_view name,
+                  std::initializer_list<std::string_view> choices) {
+  for (const auto c : choices)
+    if (value == c) return;
+  std::string list;
+  for (const auto c : choices) list += (list.empty() ? "'" : ", '") + std::string(c) + "'";
+  throw InvalidArgument(std::string(name) + " is '" + std::string(value) + "'; expected one of [" + list +
+                        "]");
+}
+
 }  // namespace manikin

@@ -6,6 +6,7 @@
 
 #include "manikin/core/check.hpp"
 #include "manikin/core/math.hpp"
+#include "manikin/core/shipped_data.hpp"
 
 namespace manikin::ergonomics {
 
@@ -94,6 +95,75 @@ PostureAssessment assess_posture(const worker::WorkerModel& worker, const worker
   a.verdict = (above_mpl || weak) ? "unacceptable" : above_al ? "caution" : "acceptable";
   a.verdict_reason = reasons;
   return a;
+}
+
+StrengthCurve anderson2007_curve(std::string_view joint, std::string_view direction,
+                                 const StrengthOptions& options) {
+  check_choice(joint, "joint", {"hip", "knee", "ankle"});
+  check_choice(direction, "direction", {"extension", "flexion"});
+  check_choice(options.sex, "StrengthOptions.sex", {"male", "female"});
+  check_choice(options.age, "StrengthOptions.age", {"18-25", "55-65", "65+"});
+  const CsvTable& t = shipped_table("strength/anderson2007.csv");
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (t.cell(i, "joint") == joint && t.cell(i, "direction") == direction &&
+        t.cell(i, "sex") == options.sex && t.cell(i, "age") == options.age)
+      return StrengthCurve{t.number(i, "c1"), t.number(i, "c1_sd"), t.number(i, "c2"), t.number(i, "c3")};
+  throw InvalidArgument("strength/anderson2007.csv has no " + std::string(joint) + " " +
+                        std::string(direction) + " row for " + options.sex + " " + options.age);
+}
+
+std::vector<JointStrength> anderson2007_joint_strengths(const StrengthOptions& options) {
+  struct Measured {
+    const char* joint;     // the worker's joint (and its joint angle)
+    const char* kind;      // Anderson et al.'s joint
+    const char* positive;  // the direction of a positive (counter-clockwise) moment on the distal segment
+    const char* negative;
+    double scale, offset, heel_raise_scale;  // their angle = scale · φ + offset + heel_raise_scale · β
+  };
+  // Their angles: hip and knee flexion from full extension, ankle dorsiflexion from the foot at right angles
+  // to the shank (flexion +); their "ankle extension" is plantarflexion. The worker's knee is 0 straight,
+  // flexion + (as theirs); its hip is < 0 flexed; its ankle is the shank's inclination from the floor, so
+  // dorsiflexion = 90° − φ − β.
+  static const Measured measured[] = {
+      {"ankle_r", "ankle", "flexion", "extension", -1.0, pi / 2, -1.0},
+      {"ankle_l", "ankle", "flexion", "extension", -1.0, pi / 2, -1.0},
+      {"knee_r", "knee", "extension", "flexion", 1.0, 0.0, 0.0},
+      {"knee_l", "knee", "extension", "flexion", 1.0, 0.0, 0.0},
+      {"hip_r", "hip", "flexion", "extension", -1.0, 0.0, 0.0},
+      {"hip_l", "hip", "flexion", "extension", -1.0, 0.0, 0.0},
+  };
+  std::vector<JointStrength> out;
+  for (const auto& m : measured) {
+    const auto& angle = worker::worker_joint_angle(m.joint);
+    JointStrength j;
+    j.joint = worker::worker_joint_index(m.joint);
+    j.positive = anderson2007_curve(m.kind, m.positive, options);
+    j.negative = anderson2007_curve(m.kind, m.negative, options);
+    j.segment = angle.segment;
+    j.reference = angle.reference;
+    j.angle_scale = m.scale;
+    j.angle_offset = m.scale * angle.offset + m.offset;  // angle = scale · (θs − θr + offset) + offset'
+    j.heel_raise_scale = m.heel_raise_scale;
+    out.push_back(j);
+  }
+  return out;
+}
+
+double weight_height(const worker::WorkerModel& model, double gravity) {
+  check_positive(gravity, "gravity");
+  return model.total_mass() * gravity * worker::standing_height(model.body());
+}
+
+PostureAssessmentModel assessment_model(const worker::WorkerModel& model, const AssessmentOptions& options) {
+  PostureAssessmentModel m;
+  m.low_back = low_back_model(model.body(), options.low_back);
+  m.weight_height = weight_height(model);
+  m.strength = anderson2007_joint_strengths(options.strength);
+  m.design_percent = options.design_percent;
+  m.action_limit = options.action_limit;
+  m.maximum_limit = options.maximum_limit;
+  check_assessment_model(m);
+  return m;
 }
 
 }  // namespace manikin::ergonomics

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "manikin/body/ansur2.hpp"
 #include "manikin/core/check.hpp"
 #include "manikin/core/math.hpp"
 
@@ -39,6 +40,31 @@ LowBackLoad low_back_load(const worker::WorkerModel& model, const worker::Worker
   out.compression = out.muscle_force + out.force.dot(u);
   out.shear = out.force.dot(n);
   return out;
+}
+
+LowBackModel low_back_model(const worker::WorkerBody& body, const LowBackOptions& options) {
+  check_choice(options.sex, "LowBackOptions.sex", {"male", "female"});
+  check_choice(options.statistic, "LowBackOptions.statistic", {"mean", "p5", "p50", "p95"});
+  if (!(std::isfinite(options.muscle_arm) && options.muscle_arm > 0.0 && options.muscle_arm < 0.5))
+    throw InvalidArgument("LowBackOptions.muscle_arm is " + format_number(options.muscle_arm) +
+                          " m; expected a moment arm in (0, 0.5) m");
+  const double crest = body::ansur2_length("iliac_crest_above_hip", options.sex,
+                                           worker::standing_height(body), options.statistic);
+  const double l5s1 = crest - l5s1_below_iliac_crest;
+  if (!(l5s1 > 0.0 && l5s1 < body.torso.length))
+    throw InvalidArgument("L5/S1 is " + format_number(l5s1) + " m above the hip, outside the torso (" +
+                          format_number(body.torso.length) +
+                          " m); the body's proportions do not fit the survey's");
+  // Dempster's pelvis (L4/L5 to the greater trochanter) in Winter (2009) Table 4.1: its mass fraction of
+  // the body against the trunk's (greater trochanter to the shoulder joint), its centre's fraction of its
+  // length from its top.
+  constexpr double pelvis_mass_fraction = 0.142, trunk_mass_fraction = 0.497, pelvis_com_from_top = 0.105;
+  LowBackModel m;
+  m.l5s1 = l5s1;
+  m.pelvis_mass = body.torso.mass * pelvis_mass_fraction / trunk_mass_fraction;
+  m.pelvis_com = (1.0 - pelvis_com_from_top) * l5s1;
+  m.muscle_arm = options.muscle_arm;
+  return m;
 }
 
 }  // namespace manikin::ergonomics

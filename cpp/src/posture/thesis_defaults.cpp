@@ -6,19 +6,16 @@
 namespace manikin::posture {
 
 std::vector<JointRange> thesis_joint_ranges() {
-  return {
-      {"ankle_r", shank_r, -1, pi, 29 * deg, 153 * deg},
-      {"ankle_l", shank_l, -1, pi, 29 * deg, 153 * deg},
-      {"knee_r", thigh_r, shank_r, 0.0, 0.0, 174 * deg},
-      {"knee_l", thigh_l, shank_l, 0.0, 0.0, 174 * deg},
-      {"hip_r", torso, thigh_r, -pi, -180 * deg, 50 * deg},
-      {"hip_l", torso, thigh_l, -pi, -180 * deg, 50 * deg},
-      {"shoulder_r", upper_arm_r, torso, 0.0, -240 * deg, 10 * deg},
-      {"shoulder_l", upper_arm_l, torso, 0.0, -240 * deg, 10 * deg},
-      {"elbow_r", forearm_r, upper_arm_r, 0.0, 0.0, 180 * deg},
-      {"elbow_l", forearm_l, upper_arm_l, 0.0, 0.0, 180 * deg},
-      {"neck", neck_head, torso, 0.0, -70 * deg, 30 * deg},
-  };
+  // lower, upper (degrees) of each worker joint angle (worker_joint_angles: right, left, ..., neck)
+  static constexpr double limits[][2] = {{29, 153},  {29, 153},  {0, 174}, {0, 174}, {-180, 50}, {-180, 50},
+                                         {-240, 10}, {-240, 10}, {0, 180}, {0, 180}, {-70, 30}};
+  std::vector<JointRange> out;
+  std::size_t i = 0;
+  for (const auto& a : worker_joint_angles()) {
+    out.push_back({a.name, a.segment, a.reference, a.offset, limits[i][0] * deg, limits[i][1] * deg});
+    ++i;
+  }
+  return out;
 }
 
 void thesis_segment_bounds(Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) {

@@ -2,8 +2,10 @@
 
 #include <cmath>
 
+#include "manikin/body/anthropometry.hpp"
 #include "manikin/core/check.hpp"
 #include "manikin/core/math.hpp"
+#include "manikin/core/shipped_data.hpp"
 #include "manikin/dynamics/statics_derivatives.hpp"
 
 namespace manikin::worker {
@@ -65,6 +67,76 @@ const std::array<const char*, worker_joint_count>& worker_joint_names() {
       "ankle_r", "ankle_l",    "knee_r",     "knee_l",  "hip_r",   "hip_l",
       "lumbar",  "shoulder_r", "shoulder_l", "elbow_r", "elbow_l", "neck"};
   return n;
+}
+
+const std::array<JointAngle, worker_joint_angle_count>& worker_joint_angles() {
+  static const std::array<JointAngle, worker_joint_angle_count> a = {{
+      {"ankle_r", shank_r, -1, pi},
+      {"ankle_l", shank_l, -1, pi},
+      {"knee_r", thigh_r, shank_r, 0.0},
+      {"knee_l", thigh_l, shank_l, 0.0},
+      {"hip_r", torso, thigh_r, -pi},
+      {"hip_l", torso, thigh_l, -pi},
+      {"shoulder_r", upper_arm_r, torso, 0.0},
+      {"shoulder_l", upper_arm_l, torso, 0.0},
+      {"elbow_r", forearm_r, upper_arm_r, 0.0},
+      {"elbow_l", forearm_l, upper_arm_l, 0.0},
+      {"neck", neck_head, torso, 0.0},
+  }};
+  return a;
+}
+
+const JointAngle& worker_joint_angle(std::string_view name) {
+  for (const auto& a : worker_joint_angles())
+    if (name == a.name) return a;
+  std::string names;
+  for (const auto& a : worker_joint_angles()) names += (names.empty() ? "" : ", ") + std::string(a.name);
+  throw InvalidArgument("no joint angle '" + std::string(name) + "'; the worker's are " + names);
+}
+
+int worker_joint_index(std::string_view name) {
+  for (int j = 0; j < worker_joint_count; ++j)
+    if (name == worker_joint_names()[static_cast<std::size_t>(j)]) return j;
+  return -1;
+}
+
+double standing_height(const WorkerBody& b) {
+  return -b.foot.sole_y + b.shank.length + b.thigh.length + b.neck_attach * b.torso.length +
+         b.neck_head.length;
+}
+
+WorkerBody thesis_body() {
+  // As manikin.worker.WorkerBody.from_anthropometry("dendamrongvit2002"): the table's reference subject,
+  // its foot geometry (Table 4.3) unscaled, the foot's mass from the table's foot row.
+  static const WorkerBody b = [] {
+    const auto table = body::parse_table_csv(shipped_data_text("anthropometry/dendamrongvit2002.csv"),
+                                             "anthropometry/dendamrongvit2002.csv");
+    body::ScaleOptions options;
+    options.segments = {"shank", "thigh", "torso", "upper_arm", "forearm", "neck_head", "foot"};
+    const auto s = body::scale(table, options);
+    const CsvTable& foot = shipped_table("anthropometry/dendamrongvit2002_foot.csv");
+    auto value = [&](std::string_view quantity) {
+      for (std::size_t i = 0; i < foot.rows.size(); ++i)
+        if (foot.cell(i, "quantity") == quantity) return foot.number(i, "value_m");
+      throw InvalidArgument("anthropometry/dendamrongvit2002_foot.csv has no " + std::string(quantity));
+    };
+    WorkerBody out;
+    out.shank = s[0];
+    out.thigh = s[1];
+    out.torso = s[2];
+    out.upper_arm = s[3];
+    out.forearm = s[4];
+    out.neck_head = s[5];
+    out.foot.heel_x = -value("foot_length_back_x") * 1.0;
+    out.foot.ball_x = (value("foot_length_front_x") - value("toe_to_ball")) * 1.0;
+    out.foot.toe_x = value("foot_length_front_x") * 1.0;
+    out.foot.sole_y = -value("foot_height_y") * 1.0;
+    out.foot.com_x = value("ankle_to_com_x") * 1.0;
+    out.foot.com_y = 0.0;
+    out.foot.mass = s[6].mass;
+    return out;
+  }();
+  return b;
 }
 
 WorkerModel::WorkerModel(const WorkerBody& body)

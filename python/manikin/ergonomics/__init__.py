@@ -3,7 +3,7 @@
 - the low back's load at L5/S1 against the NIOSH limits (:func:`low_back`; ``ergonomics/low_back.hpp``);
 - the share of a population strong enough at each joint (:class:`Strength`, :func:`strength_capability`;
   ``strength.hpp``), Anderson et al.'s (2007) curves and the user's tables;
-- the assessment every predicted posture carries, with a verdict (:class:`Assessment`, :func:`assess`;
+- the assessment every predicted posture carries, with a verdict (:class:`AssessmentOptions`, :func:`assess`;
   ``assessment.hpp``);
 - the largest hand force and the force polygon of a held posture (:func:`largest_hand_force`,
   :func:`force_polygon`; Kerk 1992); the largest acceptable load of a task, which re-predicts the posture, is
@@ -27,7 +27,7 @@ Frame: the worker's (x forward, y up, m, N); a positive moment on the upper body
 
 # One module per C++ header (low_back, strength, assessment, lifting_equation) and the hand forces; the package
 # exports their public names (so ``manikin.ergonomics.low_back`` and ``.lifting_equation`` are the functions).
-from .assessment import Assessment, assess, strength_capability
+from .assessment import AssessmentOptions, assess, strength_capability
 from .hand_force import ForcePolygon, HandForce, force_polygon, largest_hand_force
 from .lifting_equation import (
     composite_lifting_index,
@@ -46,7 +46,7 @@ from .low_back import (
 from .strength import Strength, strength_table
 
 __all__ = [
-    "Assessment",
+    "AssessmentOptions",
     "L5S1_BELOW_ILIAC_CREST",
     "NIOSH_ACTION_LIMIT",
     "NIOSH_MAXIMUM_PERMISSIBLE_LIMIT",
@@ -66,3 +66,13 @@ __all__ = [
     "strength_capability",
     "strength_table",
 ]
+
+
+def __getattr__(name):  # the old names, kept for a release with a warning (CHANGELOG: the migration line)
+    if name == "Assessment":
+        import warnings
+
+        warnings.warn("manikin.ergonomics.Assessment is now AssessmentOptions (the options of an assessment; "
+                      "its result is manikin._core.PostureAssessment, as in C++)", DeprecationWarning, stacklevel=2)
+        return AssessmentOptions
+    raise AttributeError(f"module 'manikin.ergonomics' has no attribute {name!r}")

@@ -10,14 +10,13 @@ import numpy as np
 
 from .. import _core
 from .._validation import real_number
-from ..constants import GRAVITY
 from ..worker import JOINTS, HeldPosture, statics_of
 from .low_back import NIOSH_ACTION_LIMIT, NIOSH_MAXIMUM_PERMISSIBLE_LIMIT, LowBack
-from .strength import Strength, _anderson_angle_deg, _direction_names, _joint_strengths
+from .strength import Strength, _curve_angle_deg, _direction_names, _joint_strengths
 
 
 @dataclass(frozen=True)
-class Assessment:
+class AssessmentOptions:
     """How :func:`manikin.posture.predict` and :func:`assess` assess a posture: the low back (:class:`LowBack`),
     whose strength (:class:`Strength`), and ``design_percent``: the share of that population (%) that must be
     strong enough at every measured joint for the verdict "acceptable". 50 % (the median worker) is
@@ -34,39 +33,43 @@ class Assessment:
 
     def __post_init__(self):
         if not isinstance(self.low_back, LowBack):
-            raise TypeError(f"Assessment.low_back must be a LowBack, not {type(self.low_back).__name__}")
+            raise TypeError(f"AssessmentOptions.low_back must be a LowBack, not {type(self.low_back).__name__}")
         if not isinstance(self.strength, Strength):
-            raise TypeError(f"Assessment.strength must be a Strength, not {type(self.strength).__name__}")
-        p = real_number(self.design_percent, "Assessment.design_percent")
+            raise TypeError(f"AssessmentOptions.strength must be a Strength, not {type(self.strength).__name__}")
+        p = real_number(self.design_percent, "AssessmentOptions.design_percent")
         if not 0.0 < p < 100.0:
-            raise ValueError(f"Assessment.design_percent is {p}; it must lie in (0, 100)")
-        al = real_number(self.action_limit, "Assessment.action_limit")
-        mpl = real_number(self.maximum_limit, "Assessment.maximum_limit")
+            raise ValueError(f"AssessmentOptions.design_percent is {p}; it must lie in (0, 100)")
+        al = real_number(self.action_limit, "AssessmentOptions.action_limit")
+        mpl = real_number(self.maximum_limit, "AssessmentOptions.maximum_limit")
         if not (math.isfinite(al) and math.isfinite(mpl) and 0 < al <= mpl):
-            raise ValueError(f"Assessment.action_limit and maximum_limit are {al} N and {mpl} N; expected "
+            raise ValueError(f"AssessmentOptions.action_limit and maximum_limit are {al} N and {mpl} N; expected "
                              "0 < action_limit <= maximum_limit, finite")
 
+    def _native(self) -> _core.AssessmentOptions:
+        """The options as the C++ default model's (``AssessmentOptions``, ergonomics/assessment.hpp)."""
+        return _core.AssessmentOptions(low_back=self.low_back._native(), strength=self.strength._native(),
+                                       design_percent=float(self.design_percent),
+                                       action_limit=float(self.action_limit), maximum_limit=float(self.maximum_limit))
+
     def model(self, body) -> _core.PostureAssessmentModel:
-        """The native model for a :class:`manikin.posture.WorkerBody`."""
-        m = _core.PostureAssessmentModel()
-        m.low_back = self.low_back.model(body)
-        m.weight_height = body._native().total_mass * GRAVITY * body.standing_height
-        m.strength = _joint_strengths(self.strength, m.weight_height)
-        m.design_percent = float(self.design_percent)
-        m.action_limit, m.maximum_limit = float(self.action_limit), float(self.maximum_limit)
+        """The native model for a :class:`manikin.posture.WorkerBody` (``assessment_model`` in C++; a user's
+        strength table on top)."""
+        m = _core.assessment_model(body._native(), self._native())
+        if self.strength.table:
+            m.strength = _joint_strengths(self.strength, m.weight_height)
         return m
 
 
-def assess(body, posture, *, assessment: Assessment = Assessment()):
+def assess(body, posture, *, assessment: AssessmentOptions = AssessmentOptions()):
     """The ergonomic assessment (:class:`manikin._core.PostureAssessment`: ``l5s1`` (2,) m, ``l5s1_moment``
     N·m, ``l5s1_muscle_force``, ``l5s1_compression``, ``l5s1_shear`` N; per joint (12,) ``strength``,
     ``strength_sd`` N·m and ``percent_capable`` %, NaN where there is no strength data;
     ``population_percent_capable``, ``limiting_joint``, ``verdict``, ``verdict_reason``) of ``posture``: a
     :class:`manikin.posture.PostureResult` or :class:`manikin.posture.WorkerStatics` of ``body``. A predicted
     posture carries the same fields already (``predict(assessment=...)``); this assesses any posture, or
-    one posture under another :class:`Assessment`."""
-    if not isinstance(assessment, Assessment):
-        raise TypeError(f"assessment must be a manikin.ergonomics.Assessment, not {type(assessment).__name__}")
+    one posture under another :class:`AssessmentOptions`."""
+    if not isinstance(assessment, AssessmentOptions):
+        raise TypeError(f"assessment must be a manikin.ergonomics.AssessmentOptions, not {type(assessment).__name__}")
     if isinstance(posture, HeldPosture) and posture.task.heel_raise_deg:
         raise ValueError(f"assess() takes a posture with the feet flat; this one stands on heels raised "
                          f"{posture.task.heel_raise_deg} degrees: read the result's own assessment "
@@ -94,10 +97,11 @@ def strength_capability(body, posture, *, model: Strength = Strength()):
     if not isinstance(model, Strength):
         raise TypeError(f"model must be a manikin.ergonomics.Strength, not {type(model).__name__}")
     if posture.task.heel_raise_deg == 0 or model != Strength():
-        a = assess(body, posture, assessment=Assessment(strength=model))
+        a = assess(body, posture, assessment=AssessmentOptions(strength=model))
     else:  # predict assessed it on the raised foot with the default strength
         a = posture._native
     angles, moments = posture.joint_angles_deg, posture.joint_moments
+    strengths = {JOINTS[j.joint]: j for j in _joint_strengths(model, 1.0)}  # (only their angle maps are read)
     user = {j for j, _, _, _ in (model.table or ())}
     rows = []
     for i, joint in enumerate(JOINTS):
@@ -107,9 +111,10 @@ def strength_capability(body, posture, *, model: Strength = Strength()):
                              strength=np.nan, strength_sd=np.nan, percent_capable=np.nan))
             continue
         positive, negative = _direction_names(joint) if joint not in user else ("positive", "negative")
-        # the curve's angle: Anderson et al.'s for their joints, the joint angle (JOINT_ANGLES) for the user's
-        angle = (angles.get(joint, np.nan) if joint in user
-                 else _anderson_angle_deg(joint, angles, posture.task.heel_raise_deg))
+        # the curve's angle (Anderson et al.'s convention for their joints, the joint angle of JOINT_ANGLES for
+        # the user's), from the native strength's own map; the lumbar joint has no angle
+        angle = (np.nan if joint not in angles
+                 else _curve_angle_deg(strengths[joint], posture.theta, posture.task.heel_raise_deg))
         rows.append(dict(joint=joint, moment=m, direction=positive if m >= 0 else negative, angle_deg=angle,
                          strength=float(a.strength[i]), strength_sd=float(a.strength_sd[i]),
                          percent_capable=float(a.percent_capable[i])))

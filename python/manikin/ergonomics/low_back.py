@@ -6,7 +6,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from .. import _core, anthropometry
+from .. import _core
 from .._validation import choice, real_number
 from ..worker import statics_of
 
@@ -15,10 +15,7 @@ from ..worker import statics_of
 NIOSH_ACTION_LIMIT = _core.niosh_action_limit
 NIOSH_MAXIMUM_PERMISSIBLE_LIMIT = _core.niosh_maximum_permissible_limit
 #: m: L5/S1 below the iliac crest (which lies at the L4/L5 disc): Snyder et al. (1972), as seed 002 uses it.
-L5S1_BELOW_ILIAC_CREST = 0.0366
-# Dempster's pelvis (L4/L5 to the greater trochanter) in Winter (2009) Table 4.1: mass fraction of the body,
-# the trunk's (greater trochanter to the shoulder joint), the centre's fraction of its length from its top.
-_PELVIS_MASS, _TRUNK_MASS, _PELVIS_COM = 0.142, 0.497, 0.105
+L5S1_BELOW_ILIAC_CREST = _core.l5s1_below_iliac_crest
 
 
 @dataclass(frozen=True)
@@ -37,21 +34,14 @@ class LowBack:
         if not (math.isfinite(arm) and 0 < arm < 0.5):
             raise ValueError(f"LowBack.muscle_arm is {arm} m; expected a moment arm in (0, 0.5) m")
 
+    def _native(self) -> _core.LowBackOptions:
+        """The options as the C++ default model's (``LowBackOptions``, ergonomics/low_back.hpp)."""
+        return _core.LowBackOptions(sex=self.sex, statistic=self.statistic, muscle_arm=float(self.muscle_arm))
+
     def model(self, body) -> _core.LowBackModel:
         """The native model for a :class:`manikin.posture.WorkerBody`: L5/S1, the pelvis's mass and centre
-        on its torso (m from the hip joint, kg), the muscle's arm."""
-        crest = anthropometry.length("iliac_crest_above_hip", self.sex, body.standing_height,
-                                     statistic=self.statistic)
-        l5s1 = crest - L5S1_BELOW_ILIAC_CREST
-        if not 0 < l5s1 < body.torso.length:
-            raise ValueError(f"L5/S1 is {l5s1:.3g} m above the hip, outside the torso ({body.torso.length:.3g} m); "
-                             "the body's proportions do not fit the survey's")
-        m = _core.LowBackModel()
-        m.l5s1 = l5s1
-        m.pelvis_mass = body.torso.mass * _PELVIS_MASS / _TRUNK_MASS
-        m.pelvis_com = (1.0 - _PELVIS_COM) * l5s1
-        m.muscle_arm = float(self.muscle_arm)
-        return m
+        on its torso (m from the hip joint, kg), the muscle's arm (``low_back_model`` in C++)."""
+        return _core.low_back_model(body._native(), self._native())
 
 
 def niosh_zone(compression: float) -> str:

@@ -3,31 +3,20 @@
 
 from __future__ import annotations
 
-import functools
 import math
 from dataclasses import dataclass
-from importlib import resources
 
 from .. import _core
 from .._validation import choice, real_number
 from ..worker import JOINTS
 
 
-@functools.lru_cache(maxsize=1)
 def _strength_rows():
+    import io
+
     import pandas as pd
 
-    with (resources.files("manikin") / "data" / "strength" / "anderson2007.csv").open("r", encoding="utf-8") as f:
-        return pd.read_csv(f)
-
-
-@functools.cache
-def _anderson_curve(joint: str, direction: str, sex: str, age: str) -> tuple:
-    """(c1, c1_sd, c2, c3) of Anderson et al.'s Table 3 (looked up once per curve: the assessment of every
-    prediction reads them)."""
-    t = _strength_rows()
-    r = t[(t.joint == joint) & (t.direction == direction) & (t.sex == sex) & (t.age == age)].iloc[0]
-    return float(r.c1), float(r.c1_sd), float(r.c2), float(r.c3)
+    return pd.read_csv(io.StringIO(_core.shipped_data_text("strength/anderson2007.csv")))  # the library's copy
 
 
 def strength_table():
@@ -68,7 +57,11 @@ class Strength:
         """The native curve of ``joint`` (``"hip"``, ``"knee"``, ``"ankle"``) in ``direction``."""
         choice(joint, "joint", ("hip", "knee", "ankle"))
         choice(direction, "direction", ("extension", "flexion"))
-        return _core.StrengthCurve(*_anderson_curve(joint, direction, self.sex, self.age))
+        return _core.anderson2007_curve(joint, direction, self._native())
+
+    def _native(self) -> _core.StrengthOptions:
+        """The group, as the C++ default model's options (``StrengthOptions``; the table has no C++ form)."""
+        return _core.StrengthOptions(sex=self.sex, age=self.age)
 
 
 def _user_strength(table) -> tuple:
@@ -131,11 +124,6 @@ _MEASURED = {
     "hip_r": ("hip", "flexion"), "hip_l": ("hip", "flexion"),
 }
 _OTHER = {"extension": "flexion", "flexion": "extension"}
-# Anderson et al.'s angle from the thesis's relative joint angle φ (manikin.posture.JOINT_ANGLES) and the heel
-# raise β (rad): (scale, offset, heel-raise scale) of angle = scale · φ + offset + heel-raise scale · β. The
-# knee is 0 straight, flexion + (as theirs); the thesis's hip is < 0 flexed (the torso against the thigh); the
-# thesis's ankle is the shank's inclination from the floor, so dorsiflexion = 90° − φ − β.
-_ANGLE_MAP = {"knee": (1.0, 0.0, 0.0), "hip": (-1.0, 0.0, 0.0), "ankle": (-1.0, math.pi / 2, -1.0)}
 
 
 def _direction_names(joint: str) -> tuple:
@@ -147,29 +135,21 @@ def _direction_names(joint: str) -> tuple:
     return "positive", "negative"
 
 
-def _anderson_angle_deg(joint: str, angles: dict, heel_raise_deg: float) -> float:
-    """The worker's relative joint angle (the thesis's, :data:`manikin.posture.JOINT_ANGLES`) in Anderson
-    et al.'s convention, degrees."""
-    scale, offset, heel = _ANGLE_MAP[joint[:-2]]
-    return scale * angles[joint] + math.degrees(offset) + heel * heel_raise_deg
+def _curve_angle_deg(strength, theta, heel_raise_deg: float) -> float:
+    """The angle a native joint strength's curves read (``_core.JointStrength``: their convention), degrees,
+    at the absolute segment angles ``theta`` (rad) with the heels raised ``heel_raise_deg``."""
+    reference = theta[strength.reference] if strength.reference >= 0 else 0.0
+    angle = (strength.angle_scale * (theta[strength.segment] - reference) + strength.angle_offset
+             + strength.heel_raise_scale * math.radians(heel_raise_deg))
+    return math.degrees(angle)
 
 
 def _joint_strengths(model: Strength, weight_height: float):
     """The native per-joint strength of ``model`` on the worker: Anderson et al.'s measured joints, then the
     user's table (which replaces them where both give a joint)."""
     ranges = {r.name: r for r in _core.thesis_joint_ranges()}
-    out = {}
-    for joint, (kind, positive) in _MEASURED.items():
-        r = ranges[joint]
-        scale, offset, heel = _ANGLE_MAP[kind]
-        j = _core.JointStrength()
-        j.joint = JOINTS.index(joint)
-        j.positive = model.curve(kind, positive)
-        j.negative = model.curve(kind, _OTHER[positive])
-        j.segment, j.reference = r.segment, r.reference
-        # angle = scale · (θs − θr + range offset) + offset + heel · β
-        j.angle_scale, j.angle_offset, j.heel_raise_scale = scale, scale * r.offset + offset, heel
-        out[joint] = j
+    # Anderson et al.'s joints: the C++ default model's (anderson2007_joint_strengths, ergonomics/assessment.hpp)
+    out = {JOINTS[j.joint]: j for j in _core.anderson2007_joint_strengths(model._native())}
     for joint in dict.fromkeys(j for j, _, _, _ in (model.table or ())):
         j = _core.JointStrength()
         j.joint = JOINTS.index(joint)

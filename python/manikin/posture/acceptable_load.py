@@ -1,5 +1,5 @@
 """The largest acceptable load of a task: the posture re-predicted at each load (:func:`~manikin.posture.predict`)
-and assessed (:class:`manikin.ergonomics.Assessment`) until the task stops being acceptable."""
+and assessed (:class:`manikin.ergonomics.AssessmentOptions`) until the task stops being acceptable."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ import numpy as np
 from .._native_view import ValueResult
 from .._validation import integer, real_number
 from ..constants import GRAVITY
-from ..ergonomics import Assessment
+from ..ergonomics import AssessmentOptions
 from ..ergonomics.hand_force import _direction_deg
 from .predict import Task, predict
 
@@ -59,14 +59,14 @@ def _unacceptable(result, compression_limit, design_percent):
 
 
 def max_acceptable_load(body, hand_height, *, direction_deg=270.0, hand_distance=None,
-                        assessment: Assessment = Assessment(), compression_limit=None, max_load=2000.0,
+                        assessment: AssessmentOptions = AssessmentOptions(), compression_limit=None, max_load=2000.0,
                         tolerance=1.0, grid=8, **predict_options) -> AcceptableLoad:
     """The largest load on each hand (N, in ``direction_deg``: 270 a weight held, 0 a push on the hands,
     90 a pull up) that keeps the task acceptable, the posture re-predicted at each load
     (:func:`manikin.posture.predict` with ``predict_options``): a posture is found, the L5/S1 compression
     is within ``compression_limit`` (default the assessment's action limit, NIOSH's 3400 N) and every
     measured joint is strong enough for ``assessment.design_percent`` % of the population
-    (:class:`Assessment`).
+    (:class:`AssessmentOptions`).
 
     The search is nested: a scan of ``grid`` loads from 0 to ``max_load`` finds the first unacceptable one,
     then bisection between it and the acceptable load before it narrows the answer to ``tolerance`` N. The
@@ -75,8 +75,8 @@ def max_acceptable_load(body, hand_height, *, direction_deg=270.0, hand_distance
     narrower than ``max_load / grid`` may be missed. ``max_load`` is at most 1e5 N and ``tolerance`` at least
     max_load · 1e-9, so that the search ends within 30 bisections. Returns an :class:`AcceptableLoad` (its ``load`` is
     the acceptable end of the final bracket); a task unacceptable without load gives 0 N and says why."""
-    if not isinstance(assessment, Assessment):
-        raise TypeError(f"assessment must be a manikin.ergonomics.Assessment, not {type(assessment).__name__}")
+    if not isinstance(assessment, AssessmentOptions):
+        raise TypeError(f"assessment must be a manikin.ergonomics.AssessmentOptions, not {type(assessment).__name__}")
     limit = assessment.action_limit if compression_limit is None else real_number(compression_limit, "compression_limit")
     if not (math.isfinite(limit) and limit > 0):
         raise ValueError(f"compression_limit is {limit} N; it must be a finite force > 0")

@@ -15,8 +15,8 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from .. import _core
 from .._validation import by_name, real_number
-from ..constants import GRAVITY
 from ..ergonomics.strength import Strength, _joint_strengths
 from ..worker import JOINTS
 
@@ -301,7 +301,7 @@ def _apply(criteria, native, split_index, extra_names, body=None):
             if t.model is not None:
                 if body is None:
                     raise ValueError("PercentStrength(model=) needs the body (its weight × height scales the curves)")
-                wh = body._native().total_mass * GRAVITY * body.standing_height
+                wh = _core.weight_height(body._native())  # ergonomics/assessment.hpp
                 curves = _joint_strengths(t.model, wh)
                 both = [JOINTS[k.joint] for k in curves if pos[k.joint] > 0 or neg[k.joint] > 0]
                 if both:

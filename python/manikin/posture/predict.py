@@ -17,14 +17,14 @@ from .. import _core
 from .._native_view import NativeView, ValueResult
 from .._validation import by_name, check_finite, choice, flag, float_array, integer, pair, real_number
 from ..constants import GRAVITY
-from ..ergonomics import Assessment
+from ..ergonomics import AssessmentOptions
 from ..plot import posture as _plot_posture
 from ..worker import JOINTS, SEGMENTS, HeldPosture, WorkerBody, check_body, hand_loads, thesis_body
 from .criteria import Criteria, PostureState, Term, _apply, thesis_criteria
 from .ranges import JOINT_ANGLE_DEFS, JointCoupling, MeasuredRanges
 from .volume import BodyShape
 
-_DEFAULT_ASSESSMENT = Assessment()  # predict's default: the young men's strength, the L5/S1 of the body's size
+_DEFAULT_ASSESSMENT = AssessmentOptions()  # predict's default: the young men's strength, the L5/S1 of the body's size
 
 __all__ = [
     "Constraints",
@@ -217,16 +217,16 @@ class Constraints:
             raise TypeError(f"Constraints.measured_ranges must be a manikin.posture.MeasuredRanges or None, not "
                             f"{type(measured).__name__}")
         if measured is not None or self.ranges_deg is not None:
-            limits = {} if measured is None else measured.ranges_deg()
+            # the measured ranges are the C++ default model's (measured_ranges.hpp), the user's on top
+            ranges = {r.name: r for r in (measured._native_ranges() if measured is not None
+                                           else _core.thesis_joint_ranges())}
             if self.ranges_deg is not None:
                 for _i, name, lim in by_name(self.ranges_deg, JOINT_ANGLES, "ranges_deg", "joint angle"):
-                    limits[name] = pair(lim, f"ranges_deg[{name!r}]")
-            ranges = []
-            for r in _core.thesis_joint_ranges():
-                lo, hi = limits.get(r.name, (math.degrees(r.lower), math.degrees(r.upper)))
-                ranges.append(_core.JointRange(r.name, r.segment, r.reference, r.offset, math.radians(lo),
-                                               math.radians(hi)))
-            k.ranges = ranges
+                    lo, hi = pair(lim, f"ranges_deg[{name!r}]")
+                    r = ranges[name]
+                    ranges[name] = _core.JointRange(r.name, r.segment, r.reference, r.offset, math.radians(lo),
+                                                    math.radians(hi))
+            k.ranges = list(ranges.values())
         if isinstance(self.couplings, (str, bytes)) or not isinstance(self.couplings, Sequence):
             raise TypeError(f"Constraints.couplings must be a sequence of JointCoupling, not "
                             f"{type(self.couplings).__name__}")
@@ -234,11 +234,12 @@ class Constraints:
             if not isinstance(c, JointCoupling):
                 raise TypeError(f"Constraints.couplings holds {type(c).__name__}; expected "
                                 "manikin.posture.JointCoupling")
-        couplings = [*(measured.couplings() if measured is not None else ()), *self.couplings]
+        couplings = [*(measured._native_couplings() if measured is not None else ()),
+                     *(c._native() for c in self.couplings)]
         names = [c.name for c in couplings]
         if len(set(names)) != len(names):
             raise ValueError(f"Constraints.couplings repeats a name: {names}")
-        k.couplings = [c._native() for c in couplings]
+        k.couplings = couplings
         if self.bounds_deg is not None:
             lo, hi = (np.array(v) for v in _core.thesis_segment_bounds())
             for i, name, lim in by_name(self.bounds_deg, SEGMENTS, "bounds_deg", "segment"):
@@ -251,7 +252,7 @@ class Constraints:
         if self.shape is not None and not isinstance(self.shape, BodyShape):
             raise TypeError(f"Constraints.shape must be a manikin.posture.BodyShape or None, not "
                             f"{type(self.shape).__name__}")
-        fraction, forward = (1.0, 0.0) if self.shape is None else self.shape.eye(body)
+        fraction, forward = (1.0, 0.0) if self.shape is None else self.shape.eye(body)  # body_shape.hpp
         k.eye_fraction = fraction if self.eye_fraction is None else real_number(self.eye_fraction, "eye_fraction")
         k.eye_forward = forward if self.eye_forward is None else real_number(self.eye_forward, "eye_forward")
         if self.shape is not None:
@@ -405,7 +406,7 @@ class PostureResult(NativeView):
     @property
     def joint_percent_capable(self) -> dict:
         """% of the population strong enough for each joint's moment, by joint name (NaN: no strength data
-        or not assessed; :class:`manikin.ergonomics.Assessment`)."""
+        or not assessed; :class:`manikin.ergonomics.AssessmentOptions`)."""
         return dict(zip(JOINTS, self._native.percent_capable.tolist()))
 
     @property
@@ -634,7 +635,7 @@ def predict(
             objective (the infeasible one nearest to feasible when none is). The optimiser chooses between
             feet flat and on the balls of the feet this way because the base of support jumps from heel–ball
             to ball–toe when the heels leave the floor. The result's ``task.heel_raise_deg`` says which.
-        assessment: the ergonomic assessment each result carries (:class:`manikin.ergonomics.Assessment`:
+        assessment: the ergonomic assessment each result carries (:class:`manikin.ergonomics.AssessmentOptions`:
             the L5/S1 load against the NIOSH limits, each joint's percent capable, a verdict; the fields of
             the group "assessment"); None: none (those fields NaN).
     """
@@ -707,8 +708,10 @@ def _prepared(**kw):
     return hit
 
 
-#: The adaptive multistart of predict(starts=None): (most starts, fewest starts, starts at the best to stop).
-ADAPTIVE_STARTS = (200, 20, 5)
+#: The adaptive multistart of predict(starts=None): (most starts, fewest starts, starts at the best to stop),
+#: the C++ default model's (``default_solver_options`` in ``posture/default_model.hpp``).
+_ADAPTIVE = _core.default_solver_options()
+ADAPTIVE_STARTS = (_ADAPTIVE.starts, _ADAPTIVE.min_starts, _ADAPTIVE.stop_at_best)
 
 
 def _prepare(*, body=None, criteria=None, constraints=None, split=0.5, optimize_split=False, extra_variables=(), starts=None,
@@ -738,8 +741,9 @@ def _prepare(*, body=None, criteria=None, constraints=None, split=0.5, optimize_
     body = thesis_body() if body is None else body
     options, extra_names = _options(body, criteria, constraints, split, optimize_split, extra_variables, gravity)
     if assessment is not None:
-        if not isinstance(assessment, Assessment):
-            raise TypeError(f"assessment must be a manikin.ergonomics.Assessment or None, not {type(assessment).__name__}")
+        if not isinstance(assessment, AssessmentOptions):
+            raise TypeError(f"assessment must be a manikin.ergonomics.AssessmentOptions or None, not "
+                            f"{type(assessment).__name__}")
         try:
             options.assessment = assessment.model(body)
         except ValueError as exc:

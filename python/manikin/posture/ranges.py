@@ -56,22 +56,19 @@ Choices (docs/validation.md gives the figures):
 
 from __future__ import annotations
 
-import csv
-import functools
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from importlib import resources
 
 from .. import _core
-from .._validation import by_name, choice, real_number
+from .._validation import by_name, real_number
 
 __all__ = ["JointCoupling", "MeasuredRanges", "joint_range_table"]
 
 #: The relative joint angles a range or coupling can name, with their definitions (segment, reference, offset
 #: rad: angle = θ_segment − θ_reference + offset; reference −1 the floor), in the thesis's convention; the
 #: one table of them that the posture room's Python reads (JOINT_ANGLES, joint_angles_deg, the result tables).
-JOINT_ANGLE_DEFS = {r.name: (r.segment, r.reference, r.offset) for r in _core.thesis_joint_ranges()}
+JOINT_ANGLE_DEFS = {name: (segment, reference, offset) for name, segment, reference, offset in _core.worker_joint_angles}
 
 
 def _finite(value, name: str) -> float:
@@ -114,31 +111,16 @@ class JointCoupling:
         return _core.JointCoupling(self.name, angles, math.radians(self.upper_deg))
 
 
-@functools.lru_cache(maxsize=1)
-def _rows() -> tuple:
-    with (resources.files("manikin") / "data" / "posture" / "joint_ranges.csv").open("r", encoding="utf-8") as f:
-        return tuple(csv.DictReader(f))
-
-
 def joint_range_table():
-    """The measured ranges of motion the package ships (``data/posture/joint_ranges.csv``) as a DataFrame:
-    source, motion, sex, age_group, mean_deg, ci_low_deg, ci_high_deg (the mean's 95 % interval), sd_deg (the
-    population's SD; NaN where the source prints the other), condition."""
+    """The measured ranges of motion the package ships (``data/posture/joint_ranges.csv``, the text compiled
+    into the library that the default model reads) as a DataFrame: source, motion, sex, age_group, mean_deg,
+    ci_low_deg, ci_high_deg (the mean's 95 % interval), sd_deg (the population's SD; NaN where the source
+    prints the other), condition."""
+    import io
+
     import pandas as pd
 
-    df = pd.DataFrame(list(_rows()))
-    for column in ("mean_deg", "ci_low_deg", "ci_high_deg", "sd_deg"):
-        df[column] = pd.to_numeric(df[column].replace("", float("nan")))
-    return df
-
-
-def _mean(source: str, motion: str, sex: str, age: str, condition: str = "") -> float:
-    for row in _rows():
-        if (row["source"], row["motion"], row["sex"], row["age_group"]) == (source, motion, sex, age) and (
-            condition in row["condition"]
-        ):
-            return float(row["mean_deg"])
-    raise LookupError(f"no {source} row for {motion} ({sex}, {age}, {condition!r})")  # pragma: no cover
+    return pd.read_csv(io.StringIO(_core.shipped_data_text("posture/joint_ranges.csv")))
 
 
 @dataclass(frozen=True)
@@ -155,47 +137,44 @@ class MeasuredRanges:
     ankle: str = "weight_bearing"
 
     def __post_init__(self):
-        choice(self.sex, "MeasuredRanges.sex", ("male", "female"))
-        choice(self.age, "MeasuredRanges.age", ("20-44", "45-69"))
-        choice(self.ankle, "MeasuredRanges.ankle", ("weight_bearing", "passive"))
+        _core.check_measured_ranges(self._native())  # the choices are the C++ struct's (measured_ranges.hpp)
 
-    def _cdc(self, motion: str) -> float:
-        return _mean("soucie2011", motion, self.sex, self.age)
+    def _native(self) -> _core.MeasuredRanges:
+        for name in ("sex", "age", "ankle"):
+            if not isinstance(getattr(self, name), str):
+                raise TypeError(f"MeasuredRanges.{name} must be a string, not {type(getattr(self, name)).__name__}")
+        return _core.MeasuredRanges(sex=self.sex, age=self.age, ankle=self.ankle)
 
     @property
     def sight_cone_deg(self) -> tuple:
         """The eyes' measured maximum rotation (above, below) the head's line of sight, degrees (*Eye* 2019), for
         ``Constraints(sight_cone_deg=)`` (the default cone is the comfortable one, 10°, 24°)."""
-        return (_mean("eye2019", "eye_elevation", "all", "5-91"), _mean("eye2019", "eye_depression", "all", "5-91"))
+        up, down = _core.measured_sight_cone()
+        return math.degrees(up), math.degrees(down)
 
     @property
     def dorsiflexion_deg(self) -> float:
         """The ankle's largest dorsiflexion, degrees (with the knee bent, for ``"weight_bearing"``)."""
         if self.ankle == "passive":
-            return self._cdc("ankle_dorsiflexion")
-        return _mean("baumbach2014", "ankle_dorsiflexion", "all", "18-40", "bent 75")
+            return _core.joint_range_mean_deg("soucie2011", "ankle_dorsiflexion", self.sex, self.age)
+        return _core.joint_range_mean_deg("baumbach2014", "ankle_dorsiflexion", "all", "18-40", "bent 75")
+
+    def _native_ranges(self) -> list:
+        """The native ranges (rad; ``_core.measured_joint_ranges``, the default model's in C++)."""
+        return _core.measured_joint_ranges(self._native())
 
     def ranges_deg(self) -> dict:
         """The relative joint-angle limits, name → (lower, upper), degrees (:data:`JOINT_ANGLES`)."""
-        thesis = {r.name: (math.degrees(r.lower), math.degrees(r.upper)) for r in _core.thesis_joint_ranges()}
-        ankle = (90.0 - self.dorsiflexion_deg, 90.0 + self._cdc("ankle_plantarflexion"))
-        knee = (0.0, self._cdc("knee_flexion"))
-        hip = (-self._cdc("hip_flexion"), self._cdc("hip_extension"))
-        shoulder = (thesis["shoulder_r"][0], self._cdc("shoulder_flexion") - 180.0)
-        elbow = (0.0, self._cdc("elbow_flexion"))
-        neck = (-_mean("apti2023", "cervical_flexion", "all", "18-29"), _mean("apti2023", "cervical_extension", "all",
-                                                                              "18-29"))
-        by_kind = {"ankle": ankle, "knee": knee, "hip": hip, "shoulder": shoulder, "elbow": elbow, "neck": neck}
-        return {name: by_kind[name.split("_")[0]] for name in thesis}
+        return {r.name: (math.degrees(r.lower), math.degrees(r.upper)) for r in self._native_ranges()}
+
+    def _native_couplings(self) -> list:
+        """The native two-joint limits (``_core.measured_couplings``)."""
+        return _core.measured_couplings(self._native())
 
     def couplings(self) -> list:
         """The two-joint limits (:class:`JointCoupling`): for ``"weight_bearing"``, each ankle's dorsiflexion
         ≤ 25° + (13/20) · the knee's flexion (Baumbach et al. 2014), written −ankle − (13/20) · knee ≤ 25° − 90°
-        in the thesis's angles; none for ``"passive"``."""
-        if self.ankle == "passive":
-            return []
-        straight = _mean("baumbach2014", "ankle_dorsiflexion", "all", "18-40", "straight")
-        gain = _mean("baumbach2014", "ankle_dorsiflexion_gain", "all", "18-40")
-        slope = gain / 20.0  # the gain is reached at 20° of knee flexion
-        return [JointCoupling(f"ankle_knee_{side}", {f"ankle_{side}": -1.0, f"knee_{side}": -slope}, straight - 90.0)
-                for side in ("r", "l")]
+        in the thesis's angles; none for ``"passive"``. (Computed in C++, ``measured_ranges.hpp``.)"""
+        by_definition = {definition: name for name, definition in JOINT_ANGLE_DEFS.items()}
+        return [JointCoupling(c.name, {by_definition[(a.segment, a.reference, a.offset)]: a.weight for a in c.angles},
+                              math.degrees(c.upper)) for c in self._native_couplings()]

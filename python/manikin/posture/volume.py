@@ -34,19 +34,9 @@ SPHERES = SEGMENTS
 
 #: The pairs of spheres kept apart: the neighbours that meet when a joint folds (thigh and shank behind the
 #: knee, torso and thigh in front of the hip, upper arm and forearm at the elbow, head and torso under the
-#: chin), and the trunk and head against the legs of a deep squat or stoop.
-CONTACTS = (
-    ("thigh_r", "shank_r"), ("thigh_l", "shank_l"),
-    ("torso", "thigh_r"), ("torso", "thigh_l"),
-    ("upper_arm_r", "forearm_r"), ("upper_arm_l", "forearm_l"),
-    ("neck_head", "torso"),
-    ("torso", "shank_r"), ("torso", "shank_l"),
-    ("neck_head", "thigh_r"), ("neck_head", "thigh_l"),
-    ("neck_head", "shank_r"), ("neck_head", "shank_l"),
-)
-
-# Segment (without its side) → its body part in the thickness table.
-_PART = {"shank": "calf", "torso": "abdomen", "upper_arm": "upper_arm", "forearm": "forearm", "neck_head": "head"}
+#: chin), and the trunk and head against the legs of a deep squat or stoop (``default_body_contacts`` in
+#: ``posture/body_shape.hpp``).
+CONTACTS = tuple((SPHERES[c.a], SPHERES[c.b]) for c in _core.default_body_contacts())
 
 
 @dataclass(frozen=True)
@@ -54,7 +44,8 @@ class BodyShape:
     """The worker's volume and eye, from ANSUR II for ``sex`` (``"male"``, ``"female"``) at ``statistic``
     (``"p50"``, ``"mean"``, ``"p5"``, ``"p95"``: of the ratios to stature, so ``"p95"`` is a thick person
     for their height), scaled to the body's standing height. ``contacts``: the pairs of spheres
-    (:data:`SPHERES`) kept apart (default :data:`CONTACTS`)."""
+    (:data:`SPHERES`) kept apart (default :data:`CONTACTS`). Computed in C++ (``posture/body_shape.hpp``:
+    the default model's)."""
 
     sex: str = "male"
     statistic: str = "p50"
@@ -77,36 +68,23 @@ class BodyShape:
             pairs.append((pair[0], pair[1]))
         object.__setattr__(self, "contacts", tuple(pairs))
 
+    def _native(self) -> _core.BodyShape:
+        contacts = [_core.SphereContact(SPHERES.index(a), SPHERES.index(b)) for a, b in self.contacts]
+        return _core.BodyShape(sex=self.sex, statistic=self.statistic, contacts=contacts)
+
     def thicknesses(self, body: WorkerBody) -> dict:
         """The survey's thicknesses (m) for this body's standing height."""
         return anthropometry.thicknesses(self.sex, body.standing_height, statistic=self.statistic)
 
     def spheres(self, body: WorkerBody) -> dict:
         """Sphere name → (segment, fraction of its length from its proximal joint, radius in m)."""
-        t = self.thicknesses(body)
-        out = {}
-        for name in SPHERES:
-            part = name.rsplit("_", 1)[0] if name.endswith(("_r", "_l")) else name
-            segment = getattr(body, part)
-            if part == "thigh":  # the girth from the gluteal furrow (proximal) to above the knee (distal)
-                diameter = t["thigh"] + segment.com * (t["lower_thigh"] - t["thigh"])
-            else:
-                diameter = t[_PART[part]]
-            out[name] = (SEGMENTS.index(name), float(segment.com), 0.5 * diameter)
-        return out
+        return {v.name: (v.segment, v.fraction, v.radius) for v in _core.body_spheres(body._native(), self._native())}
 
     def eye(self, body: WorkerBody) -> tuple:
         """(eye_fraction, eye_forward): the eye's place along the neck_head from the neck (fraction of its
         length) and ahead of its axis (m)."""
-        e = anthropometry.eye_position(self.sex, body.standing_height, statistic=self.statistic)
-        length = body.neck_head.length
-        if not 0 < e["below_vertex"] < length:
-            raise ValueError(f"the eye is {e['below_vertex']:.3g} m below the top of the head, but the neck_head "
-                             f"is {length:.3g} m long; the body's proportions do not fit the survey's")
-        return (length - e["below_vertex"]) / length, e["forward"]
+        return _core.eye_placement(body._native(), self._native())
 
     def _apply(self, native_constraints, body: WorkerBody) -> None:
-        spheres = self.spheres(body)
-        native_constraints.spheres = [_core.BodySphere(n, *spheres[n]) for n in SPHERES]
-        native_constraints.contacts = [_core.SphereContact(SPHERES.index(a), SPHERES.index(b))
-                                       for a, b in self.contacts]
+        native_constraints.spheres = _core.body_spheres(body._native(), self._native())
+        native_constraints.contacts = self._native().contacts

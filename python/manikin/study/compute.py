@@ -36,7 +36,7 @@ def _posture_rows(study: Study, subject: Subject, tasks, threads: int):
 
     body = _worker_body(subject.table, subject.mass, subject.stature)
     # each subject assessed as one of their sex: the L5/S1 of their survey, the strength of young adults
-    assessment = me.Assessment(low_back=me.LowBack(sex=subject.sex), strength=me.Strength(sex=subject.sex))
+    assessment = me.AssessmentOptions(low_back=me.LowBack(sex=subject.sex), strength=me.Strength(sex=subject.sex))
     options = _posture_options(study)
     # and predicted as one: their sex's body volume and eye (ANSUR II) and ranges of motion (the CDC study's,
     # ages 20-44), unless the study gives its own constraints

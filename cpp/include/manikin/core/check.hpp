@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cmath>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -23,6 +24,10 @@ void check_positive(double value, std::string_view name);
 void check_in_range(double value, double lo, double hi, std::string_view name);
 /// Throws unless the count lo <= value <= hi ("starts is 0; it must be in [1, 1000000]").
 void check_count(long long value, long long lo, long long hi, std::string_view name);
+/// Throws unless `value` is one of `choices` ("sex is 'males'; expected one of ['male', 'female']", the
+/// words of Python's message).
+void check_choice(std::string_view value, std::string_view name,
+                  std::initializer_list<std::string_view> choices);
 
 /// Throws unless every entry of `m` is finite; the message gives the first bad index ("theta[3, 1] is nan").
 template <typename Derived>

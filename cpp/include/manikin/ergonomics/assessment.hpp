@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "manikin/ergonomics/low_back.hpp"
@@ -122,6 +123,64 @@ void for_each_posture_assessment_field(Visit&& visit) {
         "acceptable, caution, unacceptable or infeasible ('' when not assessed)");
   visit("verdict_reason", &A::verdict_reason, L::value, "assessment", "the limits that decide the verdict");
 }
+
+/// Whose strength the default model assesses (Python: manikin.ergonomics.Strength without a user's table):
+/// Anderson et al.'s (2007) group, the curves of the shipped strength/anderson2007.csv (their Table 3).
+struct StrengthOptions {
+  std::string sex = "male";   ///< "male", "female"
+  std::string age = "18-25";  ///< "18-25", "55-65", "65+"
+};
+
+/// Every field of StrengthOptions, once: name, member, meaning.
+template <class Visit>
+void for_each_strength_options_field(Visit&& visit) {
+  using T = StrengthOptions;
+  visit("sex", &T::sex, "Anderson et al.'s group: male, female");
+  visit("age", &T::age, "and age: 18-25, 55-65, 65+");
+}
+
+/// Anderson et al.'s (2007, Table 3) curve of `joint` ("hip", "knee", "ankle") in `direction`
+/// ("extension", "flexion") for the group `options`; throws InvalidArgument naming a bad argument.
+StrengthCurve anderson2007_curve(std::string_view joint, std::string_view direction,
+                                 const StrengthOptions& options = {});
+
+/// The worker's joints that Anderson et al. measured (ankles, knees, hips), with their curves for
+/// `options` and their angles from the worker's (the thesis's) joint angles: knee flexion as the worker's
+/// knee angle, hip flexion its negative hip angle (the thigh against the torso), ankle dorsiflexion 90° −
+/// the ankle angle − the heel raise. A positive (counter-clockwise) moment on the distal segment is
+/// resisted by ankle flexion (dorsiflexion), knee extension and hip flexion.
+std::vector<JointStrength> anderson2007_joint_strengths(const StrengthOptions& options = {});
+
+/// The body's weight times standing height, N·m (the strength curves' scale): total mass · g · height.
+double weight_height(const worker::WorkerModel& model, double gravity = default_gravity);
+
+/// The default assessment's options (Python: manikin.ergonomics.AssessmentOptions, whose user strength
+/// table has no C++ counterpart: give PostureAssessmentModel::strength directly).
+struct AssessmentOptions {
+  LowBackOptions low_back;
+  StrengthOptions strength;
+  /// % of the population that must be strong enough at every measured joint for "acceptable": 50 (the
+  /// median worker) is manikin's default, a design choice, not a published limit.
+  double design_percent = 50.0;
+  double action_limit = niosh_action_limit;                ///< N (NIOSH 1981)
+  double maximum_limit = niosh_maximum_permissible_limit;  ///< N (NIOSH 1981)
+};
+
+/// Every field of AssessmentOptions, once: name, member, meaning (units).
+template <class Visit>
+void for_each_assessment_options_field(Visit&& visit) {
+  using T = AssessmentOptions;
+  visit("low_back", &T::low_back, "where the low back is (LowBackOptions)");
+  visit("strength", &T::strength, "whose strength (StrengthOptions)");
+  visit("design_percent", &T::design_percent, "the share that must be strong enough for acceptable, %");
+  visit("action_limit", &T::action_limit, "the compression above which the verdict is caution, N");
+  visit("maximum_limit", &T::maximum_limit, "the compression above which the verdict is unacceptable, N");
+}
+
+/// The assessment model of `options` for the worker `model` (its low back, Anderson et al.'s strength, its
+/// weight × height at the default gravity); checked (check_assessment_model).
+PostureAssessmentModel assessment_model(const worker::WorkerModel& model,
+                                        const AssessmentOptions& options = {});
 
 /// Checks a model (finite, in range, one entry per joint at most); throws InvalidArgument naming the bad
 /// value.

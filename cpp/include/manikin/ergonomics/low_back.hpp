@@ -13,6 +13,7 @@
 /// with the worker facing +x a positive moment on the upper body is an extensor moment.
 
 #include <Eigen/Core>
+#include <string>
 
 #include "manikin/core/fields.hpp"
 #include "manikin/worker/worker.hpp"
@@ -41,6 +42,33 @@ void for_each_low_back_model_field(Visit&& visit) {
   visit("pelvis_com", &T::pelvis_com, "that mass's centre from the hip joint along the torso, m");
   visit("muscle_arm", &T::muscle_arm, "the single equivalent muscle's moment arm, m");
 }
+
+/// Where the default model places the low back on a worker (Python: manikin.ergonomics.LowBack): L5/S1 lies
+/// l5s1_below_iliac_crest below the iliac crest (Snyder et al. 1972, as seed 002 uses it), the crest at
+/// ANSUR II's iliac_crest_above_hip (body/ansur2.hpp) of `sex` at `statistic` for the body's standing height;
+/// the pelvis below it is Dempster's (Winter 2009, Table 4.1: 0.142 of the body's mass against the trunk's
+/// 0.497, its centre 0.105 of its length from its top).
+struct LowBackOptions {
+  std::string sex = "male";       ///< "male", "female"
+  std::string statistic = "p50";  ///< "mean", "p5", "p50", "p95" of the ANSUR II ratio
+  double muscle_arm = 0.05;       ///< m, the single equivalent muscle's moment arm, in (0, 0.5)
+};
+
+/// Every field of LowBackOptions, once: name, member, meaning (units).
+template <class Visit>
+void for_each_low_back_options_field(Visit&& visit) {
+  using T = LowBackOptions;
+  visit("sex", &T::sex, "the ANSUR II group of the iliac crest's height: male, female");
+  visit("statistic", &T::statistic, "its statistic: mean, p5, p50, p95");
+  visit("muscle_arm", &T::muscle_arm, "the single equivalent muscle's moment arm, m");
+}
+
+/// m: L5/S1 below the iliac crest (which lies at the L4/L5 disc): Snyder et al. (1972).
+inline constexpr double l5s1_below_iliac_crest = 0.0366;
+
+/// The low back of `body` placed by `options`; throws InvalidArgument naming a bad option, or when L5/S1
+/// falls outside the torso (the body's proportions do not fit the survey's).
+LowBackModel low_back_model(const worker::WorkerBody& body, const LowBackOptions& options = {});
 
 /// The low back's load in one posture.
 struct LowBackLoad {

@@ -19,6 +19,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string_view>
 
 #include "manikin/core/fields.hpp"
 #include "manikin/core/math.hpp"
@@ -90,6 +91,34 @@ struct WorkerBody {
   double shoulder_attach = 1.0;  ///< fraction of the torso's length at which the shoulders sit
   double neck_attach = 1.0;      ///< fraction of the torso's length at which the neck sits
 };
+
+/// The height of the upright figure, m: sole to ankle, shank, thigh, torso to the neck, neck_head to the top
+/// of the head (the stature the anthropometric ratios of the default model scale with; Python:
+/// WorkerBody.standing_height).
+double standing_height(const WorkerBody& body);
+
+/// The thesis's worker (Dendamrongvit 2002, Tables 4.1–4.3): the shipped table anthropometry/
+/// dendamrongvit2002.csv at its reference subject and its foot geometry (dendamrongvit2002_foot.csv);
+/// Python: manikin.worker.thesis_body().
+WorkerBody thesis_body();
+
+/// A relative joint angle of the worker, in the thesis's sense (Table 3.2):
+/// θ_segment − θ_reference + offset, rad (reference −1: the floor, θ = 0). Named as its joint
+/// (WorkerJoint); the lumbar joint has none (the thesis's torso is one segment from the hip).
+struct JointAngle {
+  const char* name;
+  int segment, reference;
+  double offset;
+};
+inline constexpr int worker_joint_angle_count = 11;
+/// ankle θ_shank + π (90° upright), knee θ_thigh − θ_shank (0 straight, > 0 flexed), hip θ_torso − θ_thigh −
+/// π (0 upright, < 0 flexed), shoulder θ_upper_arm − θ_torso (−180° hanging), elbow θ_forearm − θ_upper_arm
+/// (0 straight), neck θ_neck_head − θ_torso; right before left.
+const std::array<JointAngle, worker_joint_angle_count>& worker_joint_angles();
+/// The angle named `name` (worker_joint_angles); throws InvalidArgument listing the names.
+const JointAngle& worker_joint_angle(std::string_view name);
+/// The joint (WorkerJoint) of an angle's name, or −1.
+int worker_joint_index(std::string_view name);
 
 /// Immutable model: the upper-body tree and the two leg chains built from a WorkerBody.
 class WorkerModel {

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// Measured ranges of joint motion for the worker, the default model's (Python:
+/// manikin.posture.MeasuredRanges), from the shipped posture/joint_ranges.csv (its provenance in the
+/// folder's README; docs/validation.md):
+///
+/// - the CDC Normal Joint Range of Motion Study (Soucie et al. 2011; passive, goniometer, 674 people aged
+///   2–69), by sex and age group (20–44, 45–69): hip flexion and extension, knee flexion, ankle
+///   plantarflexion, shoulder flexion, elbow flexion;
+/// - the neck (Apti, Kuru Çolak & Akçay 2023; 300 adults aged 18–29): cervical flexion and extension;
+/// - the standing ankle (Baumbach et al. 2014; weight-bearing, 20 adults aged 18–40): dorsiflexion 39° with
+///   the knee bent, and the two-joint limit dorsiflexion ≤ 25° + (13/20) · knee flexion (linear between the
+///   measured knee angles: manikin's reading);
+/// - the eyes (Eye 2019, 261 people aged 5–91): their maximum rotation, elevation 27.9°, depression 47.1°.
+///
+/// Mapped onto the worker's joint angles (worker::worker_joint_angles, the thesis's signs): ankle
+/// [90° − dorsiflexion, 90° + plantarflexion], knee [0, flexion], hip [−flexion, extension], shoulder
+/// [the thesis's −240°, flexion − 180°], elbow [0, flexion], neck [−flexion, extension].
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "manikin/posture/posture_problem.hpp"
+
+namespace manikin::posture {
+
+/// Whose ranges: the CDC study's group and the ankle's condition.
+struct MeasuredRanges {
+  std::string sex = "male";   ///< "male", "female"
+  std::string age = "20-44";  ///< "20-44", "45-69"
+  /// "weight_bearing" (Baumbach et al. 2014, with the knee–ankle coupling: the worker stands on its feet)
+  /// or "passive" (the CDC's non-weight-bearing dorsiflexion, no coupling).
+  std::string ankle = "weight_bearing";
+};
+
+/// Every field of MeasuredRanges, once: name, member, meaning.
+template <class Visit>
+void for_each_measured_ranges_field(Visit&& visit) {
+  using T = MeasuredRanges;
+  visit("sex", &T::sex, "the CDC study's group: male, female");
+  visit("age", &T::age, "its age group: 20-44, 45-69");
+  visit("ankle", &T::ankle, "the ankle's dorsiflexion: weight_bearing (with the knee coupling) or passive");
+}
+
+/// Throws InvalidArgument naming a field that is not one of its choices.
+void check_measured_ranges(const MeasuredRanges& ranges);
+
+/// The ranges of motion of every worker joint angle, rad (in worker_joint_angles order).
+std::vector<JointRange> measured_joint_ranges(const MeasuredRanges& ranges = {});
+
+/// The two-joint limits: for "weight_bearing", each ankle's dorsiflexion ≤ 25° + (13/20) · its knee's
+/// flexion, written −ankle − (13/20) · knee ≤ 25° − 90° in the worker's angles (ankle_knee_r, ankle_knee_l);
+/// none for "passive".
+std::vector<JointCoupling> measured_couplings(const MeasuredRanges& ranges = {});
+
+/// The eyes' measured maximum rotation (above, below) the head's line of sight, rad (Eye 2019): for
+/// PostureConstraints::sight_up / sight_down (the default cone stays the comfortable one, 10° and 24°).
+Eigen::Vector2d measured_sight_cone();
+
+/// One mean of the shipped table, degrees: the first row of `source`, `motion`, `sex` and `age_group`
+/// whose condition contains `condition`; throws InvalidArgument when there is none.
+double joint_range_mean_deg(std::string_view source, std::string_view motion, std::string_view sex,
+                            std::string_view age_group, std::string_view condition = "");
+
+}  // namespace manikin::posture

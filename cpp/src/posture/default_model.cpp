@@ -1,0 +1,22 @@
+#include "manikin/posture/default_model.hpp"
+
+namespace manikin::posture {
+
+PostureOptions default_posture_options(const WorkerModel& model, const DefaultModel& choices) {
+  PostureOptions options;  // the thesis's objective and constraints
+  options.constraints.ranges = measured_joint_ranges(choices.ranges);
+  options.constraints.couplings = measured_couplings(choices.ranges);
+  apply_body_shape(options.constraints, model.body(), choices.shape);
+  options.assessment = ergonomics::assessment_model(model, choices.assessment);
+  return options;
+}
+
+SolverOptions default_solver_options() {
+  SolverOptions solver;
+  solver.starts = 200;
+  solver.min_starts = 20;
+  solver.stop_at_best = 5;
+  return solver;
+}
+
+}  // namespace manikin::posture

@@ -1,0 +1,92 @@
+#include "manikin/posture/measured_ranges.hpp"
+
+#include "manikin/core/check.hpp"
+#include "manikin/core/shipped_data.hpp"
+
+namespace manikin::posture {
+
+void check_measured_ranges(const MeasuredRanges& r) {
+  check_choice(r.sex, "MeasuredRanges.sex", {"male", "female"});
+  check_choice(r.age, "MeasuredRanges.age", {"20-44", "45-69"});
+  check_choice(r.ankle, "MeasuredRanges.ankle", {"weight_bearing", "passive"});
+}
+
+double joint_range_mean_deg(std::string_view source, std::string_view motion, std::string_view sex,
+                            std::string_view age_group, std::string_view condition) {
+  const CsvTable& t = shipped_table("posture/joint_ranges.csv");
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    if (t.cell(i, "source") == source && t.cell(i, "motion") == motion && t.cell(i, "sex") == sex &&
+        t.cell(i, "age_group") == age_group && t.cell(i, "condition").find(condition) != std::string::npos)
+      return t.number(i, "mean_deg");
+  throw InvalidArgument("posture/joint_ranges.csv has no " + std::string(source) + " row for " +
+                        std::string(motion) + " (" + std::string(sex) + ", " + std::string(age_group) +
+                        ", '" + std::string(condition) + "')");
+}
+
+namespace {
+
+double cdc(const MeasuredRanges& r, std::string_view motion) {
+  return joint_range_mean_deg("soucie2011", motion, r.sex, r.age);
+}
+
+double dorsiflexion_deg(const MeasuredRanges& r) {
+  if (r.ankle == "passive") return cdc(r, "ankle_dorsiflexion");
+  return joint_range_mean_deg("baumbach2014", "ankle_dorsiflexion", "all", "18-40", "bent 75");
+}
+
+}  // namespace
+
+std::vector<JointRange> measured_joint_ranges(const MeasuredRanges& r) {
+  check_measured_ranges(r);
+  struct Limits {
+    double lower, upper;  // degrees
+  };
+  const Limits ankle{90.0 - dorsiflexion_deg(r), 90.0 + cdc(r, "ankle_plantarflexion")};
+  const Limits knee{0.0, cdc(r, "knee_flexion")};
+  const Limits hip{-cdc(r, "hip_flexion"), cdc(r, "hip_extension")};
+  // Shoulder extension is not in the CDC study: the thesis's −240° (60° of extension) stays.
+  const Limits shoulder{-240.0, cdc(r, "shoulder_flexion") - 180.0};
+  const Limits elbow{0.0, cdc(r, "elbow_flexion")};
+  // The neck's values are young adults' (18–29) for every group.
+  const Limits neck{-joint_range_mean_deg("apti2023", "cervical_flexion", "all", "18-29"),
+                    joint_range_mean_deg("apti2023", "cervical_extension", "all", "18-29")};
+  std::vector<JointRange> out;
+  for (const auto& a : worker_joint_angles()) {
+    const std::string name = a.name;
+    const std::string kind = name.substr(0, name.find('_'));
+    const Limits& l = kind == "ankle"      ? ankle
+                      : kind == "knee"     ? knee
+                      : kind == "hip"      ? hip
+                      : kind == "shoulder" ? shoulder
+                      : kind == "elbow"    ? elbow
+                                           : neck;
+    out.push_back({name, a.segment, a.reference, a.offset, l.lower * deg, l.upper * deg});
+  }
+  return out;
+}
+
+std::vector<JointCoupling> measured_couplings(const MeasuredRanges& r) {
+  check_measured_ranges(r);
+  if (r.ankle == "passive") return {};
+  const double straight =
+      joint_range_mean_deg("baumbach2014", "ankle_dorsiflexion", "all", "18-40", "straight");
+  const double gain = joint_range_mean_deg("baumbach2014", "ankle_dorsiflexion_gain", "all", "18-40");
+  const double slope = gain / 20.0;  // the gain is reached at 20° of knee flexion
+  std::vector<JointCoupling> out;
+  for (const char* side : {"r", "l"}) {
+    const auto& ankle = worker_joint_angle(std::string("ankle_") + side);
+    const auto& knee = worker_joint_angle(std::string("knee_") + side);
+    out.push_back({std::string("ankle_knee_") + side,
+                   {{ankle.segment, ankle.reference, ankle.offset, -1.0},
+                    {knee.segment, knee.reference, knee.offset, -slope}},
+                   (straight - 90.0) * deg});
+  }
+  return out;
+}
+
+Eigen::Vector2d measured_sight_cone() {
+  return {joint_range_mean_deg("eye2019", "eye_elevation", "all", "5-91") * deg,
+          joint_range_mean_deg("eye2019", "eye_depression", "all", "5-91") * deg};
+}
+
+}  // namespace manikin::posture

@@ -1,0 +1,103 @@
+"""The default model lives in C++ (posture/default_model.hpp): Python's predict(body, task) assembles the same
+options from the same native pieces, so a C++ program gets the same answer (the slow tier also runs the C++
+example, tests/test_cpp.py)."""
+
+import pickle
+import warnings
+from importlib import resources
+
+import numpy as np
+import pytest
+
+import manikin.ergonomics as me
+import manikin.posture as mp
+from manikin import _core
+from manikin.posture.predict import _DEFAULT_ASSESSMENT, _prepare
+
+BODIES = {
+    "thesis": mp.thesis_body(),
+    "de Leva's woman": mp.WorkerBody.from_anthropometry("deleva_female", mass=62.0, stature=1.64, foot="scaled"),
+}
+
+
+@pytest.mark.parametrize("name", list(BODIES))
+def test_predicts_default_options_are_the_cpp_default_models(name):
+    body = BODIES[name]
+    options, solver, _ = _prepare(body=body, assessment=_DEFAULT_ASSESSMENT)
+    assert options == _core.default_posture_options(body._native())
+    assert solver == _core.default_solver_options()
+    assert (solver.starts, solver.min_starts, solver.stop_at_best) == mp.predict.__globals__["ADAPTIVE_STARTS"]
+    # not vacuous: another choice differs
+    other = _core.DefaultModel(ranges=_core.MeasuredRanges(sex="female"))
+    assert options != _core.default_posture_options(body._native(), other)
+
+
+def test_a_cpp_solve_of_the_default_model_is_pythons_predict_bit_for_bit():
+    body = mp.thesis_body()
+    model = body._native()
+    options, solver = _core.default_posture_options(model), _core.default_solver_options()
+    for task in (mp.Task(1.0, (0.0, -49.05)), mp.Task(0.5, (0.0, -98.1)), mp.Task(1.5, (35.35, 35.35))):
+        python = mp.predict(body, task)
+        native = _core.predict_posture(model, task._native(), options, solver)
+        assert python.success and native.success
+        np.testing.assert_array_equal(python.theta, native.theta)
+        assert python.objective == native.objective
+        assert python.l5s1_compression == native.l5s1_compression
+        assert python.verdict == native.verdict
+
+
+def test_the_cpp_thesis_body_is_pythons():
+    native, python = _core.thesis_worker_model(), mp.thesis_body()._native()
+    assert native.foot == python.foot
+    assert [(s.name, s.length, s.mass, s.com, s.gyration) for s in native.segments] == [
+        (s.name, s.length, s.mass, s.com, s.gyration) for s in python.segments]
+    assert native.standing_height == mp.thesis_body().standing_height
+
+
+def test_the_data_compiled_into_the_library_is_the_packages_copy():
+    paths = _core.shipped_data_paths()
+    assert {"posture/joint_ranges.csv", "strength/anderson2007.csv", "thickness/ansur2.csv"} <= set(paths)
+    for path in paths:
+        text = (resources.files("manikin") / "data" / path).read_text(encoding="utf-8")
+        assert _core.shipped_data_text(path) == text, path
+    with pytest.raises(ValueError, match="no shipped data file 'x.csv'; the library ships anthropometry/"):
+        _core.shipped_data_text("x.csv")
+
+
+def test_the_python_pieces_read_the_native_ones():
+    body = mp.thesis_body()
+    ranges = mp.MeasuredRanges(sex="female", age="45-69")
+    native = _core.measured_joint_ranges(_core.MeasuredRanges(sex="female", age="45-69"))
+    assert ranges.ranges_deg()["knee_r"] == pytest.approx((0.0, np.degrees(native[2].upper)))
+    assert [c.name for c in ranges.couplings()] == ["ankle_knee_r", "ankle_knee_l"]
+    assert ranges.couplings()[0].weights == {"ankle_r": -1.0, "knee_r": pytest.approx(-0.65)}
+    assert mp.MeasuredRanges(ankle="passive").couplings() == []
+    spheres = mp.BodyShape().spheres(body)
+    assert spheres["thigh_r"][2] == _core.body_spheres(body._native())[2].radius
+    assert me.LowBack().model(body) == _core.low_back_model(body._native())
+    assert me.AssessmentOptions().model(body) == _core.assessment_model(body._native())
+    with pytest.raises(ValueError, match=r"MeasuredRanges.sex is 'males'; expected one of \['male', 'female'\]"):
+        mp.MeasuredRanges(sex="males")
+    with pytest.raises(TypeError, match="MeasuredRanges.age must be a string"):
+        mp.MeasuredRanges(age=20)
+
+
+def test_native_options_take_the_keywords_of_their_field_list():
+    r = _core.MeasuredRanges(sex="female", ankle="passive")
+    assert (r.sex, r.age, r.ankle) == ("female", "20-44", "passive")
+    assert pickle.loads(pickle.dumps(r)) == r
+    assert _core.SolverOptions(starts=7, seed=3).starts == 7
+    with pytest.raises(TypeError, match="MeasuredRanges has no field colour; its fields are sex, age, ankle"):
+        _core.MeasuredRanges(colour="red")
+    with pytest.raises(TypeError, match=r"SolverOptions.starts cannot be str \('many'\)"):
+        _core.SolverOptions(starts="many")
+    with pytest.raises(ValueError, match="LowBackOptions.muscle_arm is 0.7 m"):
+        _core.low_back_model(mp.thesis_body()._native(), _core.LowBackOptions(muscle_arm=0.7))
+
+
+def test_the_old_assessment_name_warns_and_gives_the_options():
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        old = me.Assessment
+    assert old is me.AssessmentOptions
+    assert any(issubclass(w.category, DeprecationWarning) and "AssessmentOptions" in str(w.message) for w in caught)
