@@ -70,6 +70,7 @@ add_library(manikin
   cpp/src/kinematics/trajectory.cpp
   cpp/src/dynamics/newton_euler.cpp
   cpp/src/dynamics/segmentwise.cpp
+  cpp/src/dynamics/segment_contribution.cpp
   cpp/src/ergonomics/assessment.cpp
   cpp/src/ergonomics/force_polygon.cpp
   cpp/src/ergonomics/lifting_equation.cpp

@@ -99,6 +99,37 @@ def test_segment_contribution_removes_one_relative_motion():
     assert len(df) == 3 * 20 * 3 and set(df["removed"]) == {"a", "b", "c"}
 
 
+def test_segment_contribution_of_a_branched_tree_with_loads_is_the_n_plus_1_passes():
+    # The native call (dynamics/segment_contribution.hpp) against the passes it replaces, on a tree with two
+    # branches, a moving base and an external load: removing k's relative motion removes it from k and every
+    # segment k carries, and from nothing else.
+    s = [manikin.Segment(n, 0.5, 1.0, 0.45, 0.3) for n in ("trunk", "head", "arm_r", "hand_r", "arm_l")]
+    tree = manikin.PlanarTree(s, [None, 0, 0, 2, 0], base=(0.0, 1.0))
+    q, w, a = random_motion(7, 5)
+    load = [manikin.ExternalForce("hand_r", point=(0.3, 1.1), force=(5.0, -20.0), moment=0.4)]
+    base = np.column_stack([np.linspace(0, 1, 7), np.zeros(7)])
+    c = manikin.segment_contribution(tree, q, w, a, external=load, base_acceleration=base)
+    full = manikin.inverse_dynamics(tree, q, w, a, external=load, base_acceleration=base)
+    np.testing.assert_array_equal(c.base.moment, full.moment)
+    parents = [-1, 0, 0, 2, 0]
+    for k in range(5):
+        carried = [i for i in range(5) if k in tree.path(i)]
+        assert (k == 2) == (carried == [2, 3])
+        dw = w[:, k] - (w[:, parents[k]] if parents[k] >= 0 else 0.0)
+        da = a[:, k] - (a[:, parents[k]] if parents[k] >= 0 else 0.0)
+        wk, ak = w.copy(), a.copy()
+        wk[:, carried] -= dw[:, None]
+        ak[:, carried] -= da[:, None]
+        expected = manikin.inverse_dynamics(tree, q, wk, ak, external=load, base_acceleration=base)
+        np.testing.assert_allclose(c.moment[k], expected.moment, rtol=1e-13, atol=1e-12)
+        np.testing.assert_allclose(c.force[k], expected.force, rtol=1e-13, atol=1e-12)
+    one = manikin.segment_contribution(tree, q[3], w[3], a[3], external=[
+        manikin.ExternalForce("hand_r", point=(0.3, 1.1), force=(5.0, -20.0), moment=0.4)])
+    assert one.force.shape == (5, 5, 2) and one.base.moment.shape == (5,)
+    with pytest.raises(ValueError, match="omega"):
+        manikin.segment_contribution(tree, q, w[:, :4], a)
+
+
 def test_segment_contribution_flags_near_zero_totals():
     chain = manikin.PlanarChain([manikin.Segment("a", 1.0, 2.0, 0.5, 0.3)])
     # hanging still: Fx = 0 and M = 0 exactly; only Fy is non-zero

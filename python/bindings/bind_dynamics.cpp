@@ -1,5 +1,6 @@
 #include "manikin/dynamics/decomposition.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
+#include "manikin/dynamics/segment_contribution.hpp"
 #include "manikin/dynamics/segmentwise.hpp"
 #include "pybind.hpp"
 
@@ -59,6 +60,51 @@ void bind_dynamics(py::module_& m) {
 
   m.attr("force_term_names") =
       py::cast(std::vector<std::string>(force_term_names().begin(), force_term_names().end()));
+  m.def(
+      "trajectory_segment_contributions",
+      [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta,
+         Eigen::Ref<const RowMatrixXd> omega, Eigen::Ref<const RowMatrixXd> alpha, double gravity,
+         Eigen::Ref<const RowMatrixXd> base_acceleration, Eigen::Ref<const RowMatrixXd> base_position,
+         const std::vector<TrajectoryLoad>& loads, double threshold) {
+        SegmentContributions out;
+        {
+          py::gil_scoped_release release;  // as trajectory_inverse_dynamics: only C++ buffers are read
+          out = segment_contributions(tree, theta, omega, alpha, gravity, base_acceleration, base_position,
+                                      loads, threshold);
+        }
+        // (K, T, 2N) forces, (K, T, N) moments and (K, T, 3N) percentages with segment k's relative motion
+        // removed, the (T, 3N) near-zero totals, then the full pass
+        const Index k = static_cast<Index>(out.without.size()), t = theta.rows(), n = tree.size();
+        py::array_t<double> force({k, t, 2 * n}), moment({k, t, n}), percent({k, t, 3 * n});
+        py::array_t<bool> near_zero({t, 3 * n});
+        auto f = force.mutable_unchecked<3>();
+        auto m = moment.mutable_unchecked<3>();
+        auto p = percent.mutable_unchecked<3>();
+        auto z = near_zero.mutable_unchecked<2>();
+        for (Index s = 0; s < k; ++s) {
+          const auto& without = out.without[static_cast<std::size_t>(s)];
+          const auto& pct = out.percent[static_cast<std::size_t>(s)];
+          for (Index i = 0; i < t; ++i) {
+            for (Index j = 0; j < 2 * n; ++j) f(s, i, j) = without.force(i, j);
+            for (Index j = 0; j < n; ++j) m(s, i, j) = without.moment(i, j);
+            for (Index j = 0; j < 3 * n; ++j) p(s, i, j) = pct(i, j);
+          }
+        }
+        for (Index i = 0; i < t; ++i)
+          for (Index j = 0; j < 3 * n; ++j) z(i, j) = out.near_zero(i, j);
+        py::dict d;
+        d["force"] = force;
+        d["moment"] = moment;
+        d["percent"] = percent;
+        d["near_zero"] = near_zero;
+        d["full_force"] = py::cast(std::move(out.full.force));
+        d["full_moment"] = py::cast(std::move(out.full.moment));
+        d["full_com_total"] = py::cast(std::move(out.full.com_total));
+        return d;
+      },
+      py::arg("tree"), py::arg("theta"), py::arg("omega"), py::arg("alpha"), py::arg("gravity"),
+      py::arg("base_acceleration"), py::arg("base_position"), py::arg("loads"), py::arg("threshold"));
+
   m.def(
       "trajectory_relative_motion",
       [](const kinematics::PlanarTree& tree, Eigen::Ref<const RowMatrixXd> theta,

@@ -273,42 +273,27 @@ def segment_contribution(
     Totals with ``|value| <= threshold`` (N or N·m) get NaN percentages and are flagged in ``near_zero``.
     Arguments as :func:`inverse_dynamics`; angles (rad), rad/s, rad/s².
     """
-    threshold = real_number(threshold, "threshold")
-    if not (math.isfinite(threshold) and threshold >= 0):
-        raise ValueError(f"threshold is {threshold}; it must be finite and >= 0")
-    full = inverse_dynamics(
-        tree, theta, omega, alpha, external=external, gravity=gravity, base_acceleration=base_acceleration
-    )
+    threshold = real_number(threshold, "threshold")  # (its range is checked natively)
+    if not isinstance(tree, PlanarTree):
+        raise TypeError(f"tree must be a manikin.PlanarTree, not {type(tree).__name__}")
     n = len(tree)
-    # One frame or T, the recomputations run on (T, N) arrays: inverse_dynamics broadcasts (2,) points,
-    # forces and base accelerations and scalar moments over the frames of a (1, N) theta.
     q, batched = frames(theta, "theta", n)
-    w, _ = frames(omega, "omega", n)
-    a, _ = frames(alpha, "alpha", n)
-    parents = np.array(tree.parents)
-    has_parent = parents >= 0
-    w_rel = w - np.where(has_parent, w[:, np.maximum(parents, 0)], 0.0)
-    a_rel = a - np.where(has_parent, a[:, np.maximum(parents, 0)], 0.0)
-    forces, moments = [], []
-    for k in range(n):
-        beyond = np.array([k in tree.path(i) for i in range(n)])  # k and the segments carried by it
-        wk = w - np.outer(w_rel[:, k], beyond)
-        ak = a - np.outer(a_rel[:, k], beyond)
-        r = inverse_dynamics(
-            tree, q, wk, ak, external=external, gravity=gravity, base_acceleration=base_acceleration
-        )
-        forces.append(r.force)
-        moments.append(r.moment)
-    force, moment = np.stack(forces), np.stack(moments)
-    base_force = full.force if batched else full.force[np.newaxis]
-    base_moment = full.moment if batched else full.moment[np.newaxis]
-    total = np.concatenate([base_force, base_moment[..., np.newaxis]], axis=-1)  # (T, N, 3)
-    changed = np.concatenate([force, moment[..., np.newaxis]], axis=-1)  # (K, T, N, 3)
-    near_zero = np.abs(total) <= threshold
-    with np.errstate(divide="ignore", invalid="ignore"):
-        percent = np.where(near_zero, np.nan, 100.0 * (changed - total) / np.where(near_zero, 1.0, total))
+    t = q.shape[0]
+    w, a = frames_like(omega, "omega", q, batched, theta), frames_like(alpha, "alpha", q, batched, theta)
+    ba = (np.empty((0, 2)) if base_acceleration is None
+          else _per_frame(base_acceleration, "base_acceleration", t, 2))
+    loads = _trajectory_loads(external, t, lambda segment, k: tree.index(segment))
+    # One native call (dynamics/segment_contribution.hpp): the full pass and the N passes without each
+    # segment's relative motion, with the GIL released.
+    raw = _core.trajectory_segment_contributions(tree._native, q, w, a, real_number(gravity, "gravity"), ba,
+                                                 np.empty((0, 2)), loads, threshold)
+    force, moment = raw["force"].reshape(n, t, n, 2), raw["moment"]
+    percent, near_zero = raw["percent"].reshape(n, t, n, 3), raw["near_zero"].reshape(t, n, 3)
+    full = InverseDynamicsResult(tuple(tree.names), raw["full_force"].reshape(t, n, 2), raw["full_moment"],
+                                 raw["full_com_total"], None)
     if not batched:
         force, moment, percent, near_zero = force[:, 0], moment[:, 0], percent[:, 0], near_zero[0]
+        full = InverseDynamicsResult(full.names, full.force[0], full.moment[0], full.com[0], None)
     return ContributionResult(tuple(tree.names), full, force, moment, percent, near_zero)
 
 

@@ -14,6 +14,7 @@
 #include "manikin/core/shipped_data.hpp"
 #include "manikin/dynamics/decomposition.hpp"
 #include "manikin/dynamics/newton_euler.hpp"
+#include "manikin/dynamics/segment_contribution.hpp"
 #include "manikin/dynamics/segmentwise.hpp"
 #include "manikin/dynamics/statics_derivatives.hpp"
 #include "manikin/ergonomics/assessment.hpp"
