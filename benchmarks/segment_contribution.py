@@ -44,7 +44,10 @@ def main():
         moment, percent = python_passes(tree, q, w, a)
         np.testing.assert_allclose(c.moment, moment, rtol=1e-12, atol=1e-12)
         np.testing.assert_allclose(c.percent, percent, rtol=1e-9, atol=1e-9)
-        native = min(timeit.repeat(lambda q=q, w=w, a=a: manikin.segment_contribution(tree, q, w, a), number=number, repeat=5))
+        def native_call(q=q, w=w, a=a):
+            return manikin.segment_contribution(tree, q, w, a)
+
+        native = min(timeit.repeat(native_call, number=number, repeat=5))
         loop = min(timeit.repeat(lambda q=q, w=w, a=a: python_passes(tree, q, w, a), number=number, repeat=5))
         print(f"T = {frames:4d}: native {native / number * 1e3:.3f} ms, Python passes {loop / number * 1e3:.3f} ms")
 

@@ -7,7 +7,6 @@ positive) exerted on it: the force and moment "on the distal segment". Gravity a
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Optional, Union
