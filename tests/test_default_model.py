@@ -101,3 +101,24 @@ def test_the_old_assessment_name_warns_and_gives_the_options():
         old = me.Assessment
     assert old is me.AssessmentOptions
     assert any(issubclass(w.category, DeprecationWarning) and "AssessmentOptions" in str(w.message) for w in caught)
+
+
+def test_predicts_options_come_in_groups_and_their_fields_by_name():
+    body, task = mp.thesis_body(), mp.Task(1.0, (0.0, -49.05))
+    grouped = mp.predict(body, [task, task], solver=mp.Solver(starts=3, seed=2), run=mp.Run(threads=2))
+    by_name = mp.predict(body, [task, task], starts=3, seed=2, threads=2)
+    assert grouped == by_name and grouped[0].starts == 3
+    # a name on top of a group: the group's other fields stay
+    on_top = mp.predict(body, task, solver=mp.Solver(starts=3, seed=2), seed=0)
+    assert on_top == mp.predict(body, task, starts=3, seed=0)
+    with pytest.raises(TypeError, match=r"unexpected keyword arguments \['start'\].*Solver \['starts'"):
+        mp.predict(body, task, start=1)
+    with pytest.raises(TypeError, match="solver must be a manikin.posture.Solver, not dict"):
+        mp.predict(body, task, solver={"starts": 1})
+    with pytest.raises(TypeError, match="run must be a manikin.posture.Run, not int"):
+        mp.predict(body, task, run=2)
+    with pytest.raises(ValueError, match="threads is 0"):
+        mp.predict(body, task, run=mp.Run(threads=0))
+    # the solver's defaults are the native struct's, the adaptive multistart the C++ default model's
+    assert mp.Solver().max_evaluations == _core.SolverOptions().max_evaluations
+    assert mp.predict(body, task).starts >= _core.default_solver_options().min_starts

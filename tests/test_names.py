@@ -27,9 +27,11 @@ def _public_names() -> dict:
         names[f"_core.{cls.__name__}.fields"] = [f[0] for f in cls.fields]
     for cls in (mp.PostureResult, mw.WorkerStatics, mr.ReachResult):
         names[cls.__qualname__] = [n for n in dir(cls) if not n.startswith("_")]
-    for f in (mp.predict, mp.statics, mp.evaluate, mr.predict, me.assess, me.lifting_task, mp.max_acceptable_load,
+    for f in (mp.predict, mp.Solver, mp.Run, mp.statics, mp.evaluate, mr.predict, me.assess, me.lifting_task,
+              mp.max_acceptable_load,
               me.force_polygon, me.largest_hand_force, mp.Task, mw.WorkerBody.from_anthropometry):
-        names[f.__qualname__] = [n for n in inspect.signature(f).parameters if n not in ("self", "predict_options")]
+        names[f.__qualname__] = [n for n in inspect.signature(f).parameters
+                                 if n not in ("self", "predict_options", "solver_and_run")]
     return names
 
 
@@ -65,7 +67,7 @@ def test_keyword_defaults_are_the_native_structs():
     """The solver and reach keywords' defaults are read from the native options (declared once, in C++), not
     written again in Python: a planted change of the native default would show here."""
     solver, reach = _core.SolverOptions(), _core.ReachOptions()
-    posture_kw = inspect.signature(mp.predict).parameters
+    posture_kw = inspect.signature(mp.Solver).parameters
     for name in ("max_evaluations", "max_time", "project_starts", "tie_arms", "defer_ranges", "closure_steps"):
         assert posture_kw[name].default == getattr(solver, name), name
     prepare_kw = inspect.signature(mp.predict.__globals__["_prepare"]).parameters

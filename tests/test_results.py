@@ -55,6 +55,11 @@ def made():
         "Strength": me.Strength(sex="female"),
         "LowBack": me.LowBack(),
         "MeasuredRanges": mp.MeasuredRanges(),
+        "BodyShape": mp.BodyShape(sex="female"),
+        "Solver": mp.Solver(starts=3, seed=2),
+        "Run": mp.Run(threads=2),
+        "native DefaultModel": _core.DefaultModel(ranges=_core.MeasuredRanges(sex="female")),
+        "native AssessmentOptions": _core.AssessmentOptions(design_percent=90.0),
         "ReachBody": reach_body,
     }
 
@@ -63,7 +68,8 @@ RESULTS = ["PostureResult", "PostureResult (infeasible)", "native PostureResult"
            "PostureAssessment", "LowBackLoad", "HandForce", "ForcePolygon", "AcceptableLoad", "PostureEvaluation",
            "LiftingResult", "CompositeLifting", "InverseDynamicsResult", "ContributionResult", "ReachResult"]
 OPTIONS = ["LiftingTask", "Task", "WorkerBody", "Constraints", "Criteria", "AssessmentOptions", "Strength", "LowBack",
-           "MeasuredRanges", "ReachBody"]
+           "MeasuredRanges", "BodyShape", "Solver", "Run", "native DefaultModel", "native AssessmentOptions",
+           "ReachBody"]
 
 
 @pytest.mark.parametrize("kind", RESULTS + OPTIONS)

@@ -142,8 +142,16 @@ class WorkerBody:
         return type(self), tuple(getattr(self, f.name) for f in fields(self))
 
     def __hash__(self):  # the fields (the foot as its values): equal bodies hash alike
-        return hash(tuple(tuple(sorted(v.items())) if isinstance(v, dict) else v
-                          for v in (getattr(self, f.name) for f in fields(self))))
+        # computed once per foot (the segments are frozen; the foot is a dict, so its values key the cache, as
+        # for the native model): predict() hashes the body on every call to find its prepared options
+        foot_values = tuple(self.foot.values())
+        cached = self.__dict__.get("_hash")
+        if cached is not None and cached[0] == foot_values:
+            return cached[1]
+        h = hash(tuple(tuple(sorted(v.items())) if isinstance(v, dict) else v
+                       for v in (getattr(self, f.name) for f in fields(self))))
+        object.__setattr__(self, "_hash", (foot_values, h))
+        return h
 
     @property
     def standing_height(self) -> float:

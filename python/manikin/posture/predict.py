@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from typing import Callable, Optional, Union
 
 import numpy as np
@@ -32,6 +32,8 @@ __all__ = [
     "PostureEvaluation",
     "PostureResult",
     "PythonConstraint",
+    "Run",
+    "Solver",
     "Task",
     "evaluate",
     "predict",
@@ -568,76 +570,124 @@ _ALGORITHMS = {"slsqp": _core.PostureAlgorithm.slsqp, "auglag_lbfgs": _core.Post
 _SOLVER_DEFAULTS = _core.SolverOptions()
 
 
+@dataclass(frozen=True)
+class Solver:
+    """How each task is solved (the native ``SolverOptions``, ``posture/predict_posture.hpp``; the defaults are
+    read from it, and the adaptive multistart is the C++ default model's, ``default_solver_options``).
+
+    ``starts``: local solves per task: the initial posture, then seeded uniform draws in the bounds. None (the
+    default): adaptive, the global answer: at least 20 and at most 200 starts, stopping once 5 starts have
+    reached the best objective (within 0.1 %) — measured to return the 200-start optimum in all 720 runs of
+    the thesis's 24 tasks under 30 seeds, at 20.5 starts and 3.5 ms per task on average (docs/benchmarks.md).
+    An int: exactly that many starts (``starts=1``: the initial posture alone, a local answer).
+    ``stop_at_best``: with ``starts`` as the most that run, stop once this many starts reached the best (after
+    at least min(20, starts)); default 5 when ``starts`` is None, else 0 (run them all). ``seed``: the same
+    seed gives the same answer, bit for bit. ``initial``: the first start: a mapping segment → engine angle
+    (rad; the others keep the thesis's INIT posture), or the full variable vector x (rad); default the
+    thesis's INIT posture. ``algorithm``: ``"slsqp"`` (NLopt LD_SLSQP) or ``"auglag_lbfgs"`` (NLopt AUGLAG +
+    LD_LBFGS). ``max_evaluations``: per start; ``max_time``: s per task over all starts (no solve hangs).
+    ``project_starts``: put each random start on the hand and feet closures (two-link inverse kinematics of
+    the arms and the left leg) before its solve: 2.6 times faster multistart, the same optima; only with the
+    hands and feet constraints on. ``tie_arms``, ``defer_ranges``: exact reductions of what NLopt is handed
+    (the answer is checked on the whole problem): the left arm's angles are the right arm's when the hands
+    coincide and both elbows bend the same way; range-of-motion rows are handed to NLopt only once they are
+    near or past their limits. ``closure_steps``: minimum-norm Gauss–Newton steps toward the hand and feet
+    closures before a local solve (not for random starts already put on them), each kept only if it brings
+    them closer."""
+
+    starts: Optional[int] = None
+    stop_at_best: Optional[int] = None
+    seed: int = 0
+    initial: object = None
+    algorithm: str = "slsqp"
+    max_evaluations: int = _SOLVER_DEFAULTS.max_evaluations
+    max_time: float = _SOLVER_DEFAULTS.max_time
+    project_starts: bool = _SOLVER_DEFAULTS.project_starts
+    tie_arms: bool = _SOLVER_DEFAULTS.tie_arms
+    defer_ranges: bool = _SOLVER_DEFAULTS.defer_ranges
+    closure_steps: int = _SOLVER_DEFAULTS.closure_steps
+
+
+@dataclass(frozen=True)
+class Run:
+    """How a sequence of tasks runs: ``threads`` (solved in C++ with the GIL released) and ``warm_start``
+    (start each task from the previous task's answer, in blocks of 16, so that the answers do not depend on
+    ``threads``)."""
+
+    threads: int = 1
+    warm_start: bool = False
+
+
+_SOLVER_FIELDS = tuple(f.name for f in fields(Solver))
+_RUN_FIELDS = tuple(f.name for f in fields(Run))
+
+
+def _grouped(solver, run, shortcuts) -> tuple:
+    """The Solver and Run of predict's ``solver=``, ``run=`` and the shortcuts (their fields by name, on top)."""
+    solver = Solver() if solver is None else solver
+    run = Run() if run is None else run
+    if not isinstance(solver, Solver):
+        raise TypeError(f"solver must be a manikin.posture.Solver, not {type(solver).__name__}")
+    if not isinstance(run, Run):
+        raise TypeError(f"run must be a manikin.posture.Run, not {type(run).__name__}")
+    unknown = [k for k in shortcuts if k not in _SOLVER_FIELDS and k not in _RUN_FIELDS]
+    if unknown:
+        raise TypeError(f"predict() got unexpected keyword arguments {unknown}; its keywords are the model's "
+                        f"(criteria, constraints, assessment, split, optimize_split, extra_variables, gravity, "
+                        f"heel_raise_deg), solver= and run=, and the fields of Solver {list(_SOLVER_FIELDS)} and "
+                        f"Run {list(_RUN_FIELDS)} by name")
+    solver_changes = {k: v for k, v in shortcuts.items() if k in _SOLVER_FIELDS}
+    run_changes = {k: v for k, v in shortcuts.items() if k in _RUN_FIELDS}
+    return (replace(solver, **solver_changes) if solver_changes else solver,
+            replace(run, **run_changes) if run_changes else run)
+
+
 def predict(
     body: WorkerBody,
     tasks: Union[Task, Sequence[Task]],
     *,
     criteria: Union[Term, Criteria, None] = None,
     constraints: Optional[Constraints] = None,
+    assessment=_DEFAULT_ASSESSMENT,
+    solver: Optional[Solver] = None,
+    run: Optional[Run] = None,
     split: float = 0.5,
     optimize_split: bool = False,
     extra_variables: Sequence[ExtraVariable] = (),
-    starts: Optional[int] = None,
-    stop_at_best: Optional[int] = None,
-    seed: int = 0,
-    threads: int = 1,
-    warm_start: bool = False,
-    initial=None,
-    algorithm: str = "slsqp",
-    max_evaluations: int = _SOLVER_DEFAULTS.max_evaluations,
-    max_time: float = _SOLVER_DEFAULTS.max_time,
     gravity: float = GRAVITY,
-    project_starts: bool = _SOLVER_DEFAULTS.project_starts,
-    tie_arms: bool = _SOLVER_DEFAULTS.tie_arms,
-    defer_ranges: bool = _SOLVER_DEFAULTS.defer_ranges,
-    closure_steps: int = _SOLVER_DEFAULTS.closure_steps,
     heel_raise_deg=None,
-    assessment=_DEFAULT_ASSESSMENT,
+    **solver_and_run,
 ):
     """Predict the posture for one task (returns a :class:`PostureResult`) or a sequence of tasks (a list,
-    solved in C++ on ``threads`` threads with the GIL released).
+    solved in C++ on ``run.threads`` threads with the GIL released). With no options, the default model
+    (the C++ ``default_posture_options`` and ``default_solver_options``, ``posture/default_model.hpp``: a C++
+    program gets the same answer).
+
+    The options come in three groups; the common case is one call (``predict(body, task)``,
+    ``predict(body, tasks, starts=1, threads=2)``):
+
+    - **the model**: ``criteria``: objective terms (default the thesis's: ``SquaredMoments() + Balance()``);
+      ``constraints``: :class:`Constraints` (default: the thesis's on a body with measured ranges, a volume
+      and eyes); ``assessment``: the ergonomic assessment each result carries
+      (:class:`manikin.ergonomics.AssessmentOptions`: the L5/S1 load against the NIOSH limits, each joint's
+      percent capable, a verdict; the fields of the group "assessment"; None: none, those fields NaN);
+      ``split``: the right leg's share of the upper-body load, ``optimize_split``: make it a variable;
+      ``extra_variables``: :class:`ExtraVariable` s for Python terms and constraints; ``gravity``, m/s²;
+      ``heel_raise_deg``: None (each task's own ``heel_raise_deg``), or a sequence of heel raises, degrees (0:
+      flat): each task is solved standing at each, and the answer is the feasible one of the lowest objective
+      (the infeasible one nearest to feasible when none is) — the base of support jumps from heel–ball to
+      ball–toe when the heels leave the floor; the result's ``task.heel_raise_deg`` says which;
+    - **the solver**: ``solver``, a :class:`Solver` (starts, seed, evaluations, time, ...);
+    - **the run**: ``run``, a :class:`Run` (threads, warm start).
+
+    ``**solver_and_run``: any field of :class:`Solver` or :class:`Run` by name (``starts=1``, ``seed=3``,
+    ``threads=2``), on top of ``solver`` and ``run``. The result says how global its answer is: ``starts``,
+    ``n_starts_at_best``, ``n_local_optima``.
 
     Args:
         body: the worker (:class:`WorkerBody`; the thesis's: :func:`thesis_body`), first as the model of
             every algorithm (``reach.predict(body, ...)``, ``dynamics.statics(tree, ...)``).
         tasks: a :class:`Task` or a sequence of them.
-        criteria: objective terms (default the thesis's: ``SquaredMoments() + Balance()``).
-        constraints: :class:`Constraints` (default: the thesis's).
-        split: the right leg's share of the upper-body load; ``optimize_split``: make it a variable.
-        extra_variables: :class:`ExtraVariable` s for Python terms and constraints.
-        starts: local solves per task: the initial posture, then seeded uniform draws in the bounds. None
-            (the default): adaptive, the global answer: at least 20 and at most 200 starts, stopping once 5
-            starts have reached the best objective (within 0.1 %) — measured to return the 200-start optimum
-            in all 720 runs of the thesis's 24 tasks under 30 seeds, at 20.5 starts and 3.5 ms per task
-            on average (docs/benchmarks.md). An int: exactly that many starts (``starts=1``: the initial
-            posture alone, a local answer). ``seed``: the same seed gives the same answer, bit for bit.
-        stop_at_best: with ``starts`` as the most that run, stop once this many starts reached the best
-            (after at least min(20, starts)); default 5 when ``starts`` is None, else 0 (run them all).
-            The result says how global its answer is: ``starts``, ``n_starts_at_best``, ``n_local_optima``.
-        warm_start: for a sequence, start each task from the previous task's answer (in blocks of 16, so
-            the answers do not depend on ``threads``).
-        initial: the first start: a mapping segment → engine angle (rad; the others keep the thesis's INIT
-            posture), or the full variable vector x (rad); default the thesis's INIT posture.
-        algorithm: ``"slsqp"`` (NLopt LD_SLSQP) or ``"auglag_lbfgs"`` (NLopt AUGLAG + LD_LBFGS).
-        max_evaluations: per start; ``max_time``: s per task over all starts (no solve hangs).
-        project_starts: put each random start on the hand and feet closures (two-link inverse kinematics
-            of the arms and the left leg) before its solve: 2.6 times faster multistart, the same optima
-            (docs/benchmarks.md); only with the hands and feet constraints on.
-        tie_arms, defer_ranges: exact reductions of what NLopt is handed (the answer is checked on the
-            whole problem): the left arm's angles are the right arm's when the hands coincide and both
-            elbows bend the same way (every feasible posture then has equal arms; a start's left arm is
-            replaced by its right arm); range-of-motion rows are handed to NLopt only once they are near
-            or past their limits.
-        closure_steps: minimum-norm Gauss–Newton steps toward the hand and feet closures before a local
-            solve (not for random starts already put on them), each kept only if it brings them closer.
-        heel_raise_deg: None (each task's own ``heel_raise_deg``), or a sequence of heel raises, degrees (0:
-            flat): each task is solved standing at each, and the answer is the feasible one of the lowest
-            objective (the infeasible one nearest to feasible when none is). The optimiser chooses between
-            feet flat and on the balls of the feet this way because the base of support jumps from heel–ball
-            to ball–toe when the heels leave the floor. The result's ``task.heel_raise_deg`` says which.
-        assessment: the ergonomic assessment each result carries (:class:`manikin.ergonomics.AssessmentOptions`:
-            the L5/S1 load against the NIOSH limits, each joint's percent capable, a verdict; the fields of
-            the group "assessment"); None: none (those fields NaN).
     """
     body = check_body(body, "predict")
     single = isinstance(tasks, Task)
@@ -647,8 +697,9 @@ def predict(
     for i, t in enumerate(task_list):
         if not isinstance(t, Task):
             raise TypeError(f"tasks[{i}] is {type(t).__name__}; expected manikin.posture.Task")
-    threads = integer(threads, "threads", 1, _core.max_threads)
-    warm_start = flag(warm_start, "warm_start")
+    solver_choice, run = _grouped(solver, run, solver_and_run)
+    threads = integer(run.threads, "threads", 1, _core.max_threads)
+    warm_start = flag(run.warm_start, "warm_start")
     choices = None
     if heel_raise_deg is not None:
         if isinstance(heel_raise_deg, (str, bytes)) or not isinstance(heel_raise_deg, Sequence):
@@ -664,13 +715,11 @@ def predict(
         task_list = [t.with_heel_raise(c) for t in task_list for c in choices]
     options, solver, extra_names = _prepared(
         body=body, criteria=criteria, constraints=constraints, split=split, optimize_split=optimize_split,
-        extra_variables=extra_variables, starts=starts, stop_at_best=stop_at_best, seed=seed, initial=initial,
-        algorithm=algorithm,
-        max_evaluations=max_evaluations, max_time=max_time, gravity=gravity, project_starts=project_starts,
-        tie_arms=tie_arms, defer_ranges=defer_ranges, closure_steps=closure_steps, assessment=assessment,
+        extra_variables=extra_variables, gravity=gravity, assessment=assessment,
+        **{name: getattr(solver_choice, name) for name in _SOLVER_FIELDS},
     )
     model, foot = body._native(), body.foot
-    spheres = [(v.name, v.segment, v.fraction, v.radius) for v in options.constraints.spheres]
+    spheres = _spheres_of(options)
     if single and choices is None:
         native = _core.predict_posture(model, task_list[0]._native(), options, solver)
         return PostureResult(native, task_list[0], extra_names, foot, spheres)
@@ -683,6 +732,22 @@ def predict(
         results = [min(results[i:i + k], key=lambda r: (not r.success, r.objective if r.success else r.max_violation))
                    for i in range(0, len(results), k)]
     return results[0] if single else results
+
+
+_SPHERES: dict = {}  # id of prepared options → their spheres (name, segment, fraction, radius), read once
+
+
+def _spheres_of(options) -> tuple:
+    """The body's spheres of prepared native options, for the results' ``spheres`` (read from the native
+    options once per prepared options object: the cached ones are immutable)."""
+    key = id(options)
+    hit = _SPHERES.get(key)
+    if hit is None or hit[0] is not options:
+        if len(_SPHERES) >= 64:
+            _SPHERES.clear()
+        hit = (options, tuple((v.name, v.segment, v.fraction, v.radius) for v in options.constraints.spheres))
+        _SPHERES[key] = hit
+    return hit[1]
 
 
 _WARM_BLOCK = 16  # tasks per warm-started block: the answers do not depend on threads
