@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from manikin import _core, reach
+from manikin import reach as mr
 
 
 @pytest.fixture(scope="module")
@@ -382,3 +383,33 @@ def test_trunk_comparison_as_the_paper_made_it(body):
         reach.trunk_comparison(body, one_segment_length="upright")
     with pytest.raises(ValueError, match="one_segment_length"):
         reach.trunk_comparison(body, one_segment_length=-0.5)
+
+
+def test_the_native_tables_lay_out_the_presented_fields():
+    # reach_result_table (C++) against the Python presentation of the same result: the points and target
+    # mirrored for the left hand, the angles in degrees, trunk_share from the points; per step and at the last
+    # step (a row per reach, as study tables).
+    body = mr.ReachBody.from_anthropometry("deleva_male", stature=1.80)
+    results = [mr.predict(body, (0.25, 0.75, 0.35)), mr.predict(body, (-0.3, 0.6, 0.2), hand="left")]
+    for r in results:
+        df = r.to_dataframe()
+        np.testing.assert_array_equal(df["step"], np.arange(r.theta.shape[0]))
+        for i, dof in enumerate(mr.DOFS):
+            np.testing.assert_array_equal(df[f"{dof}_deg"], np.degrees(r.theta[:, i]))
+        for point, xyz in r.points.items():
+            for c, axis in enumerate("xyz"):
+                np.testing.assert_array_equal(df[f"{point}_{axis}"], xyz[:, c])
+        np.testing.assert_array_equal(df["trunk_share"], r.trunk_share)
+        np.testing.assert_array_equal(df["residual_eq10_deg"], r.trunk_residuals_deg[:, 3])
+        assert "success" not in df and "target_x" not in df  # per-reach values: the last-step table's
+    table = mr.results_table(results, ("result", "points", "trunk"))
+    assert table["hand_tip_x"][1] < 0 and table["target_x"][1] == -0.3  # the left hand, mirrored
+    assert list(table["success"]) == [r.success for r in results] and table["reason"] == [r.reason for r in results]
+    for k, r in enumerate(results):
+        assert table["trunk_share"][k] == r.trunk_share[-1]
+        assert table["sternum_z"][k] == r.points["sternum"][-1, 2]
+    assert "hand_error" not in table and "SF_deg" not in table  # groups not asked for
+    with pytest.raises(ValueError, match=r"groups has \['paths'\]"):
+        mr.results_table(results, ("paths",))
+    with pytest.raises(TypeError, match=r"results\[0\] is int"):
+        mr.results_table([1])

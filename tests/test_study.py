@@ -239,8 +239,8 @@ def test_reach_tables_come_from_the_native_field_list():
         elif layout == "step_angle":
             np.testing.assert_allclose(df[f"{name}_deg"].to_numpy(), np.degrees(getattr(r._native, name)))
     assert len(df.columns) == 1 + 10 + 3 * len(mr.POINTS) + 2 + 1 + 4 + 2  # step, dofs, points, trunk, path
-    row = mr._columns(r, mr.GROUPS, last=True)
-    assert row["solve_time_s"] == r.solve_time_s and row["target_y"] == pytest.approx(0.6)
+    row = mr.results_table([r], mr.GROUPS)
+    assert row["solve_time_s"][0] == r.solve_time_s and row["target_y"][0] == pytest.approx(0.6)
 
 
 @pytest.mark.parametrize(

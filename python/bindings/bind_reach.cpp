@@ -1,5 +1,7 @@
 // Reach prediction (Jung & Lim): the body and model, options, kinematics and the reach calls (GIL
 // released around the pure C++ work).
+#include <algorithm>
+
 #include "manikin/reach/predict_reach.hpp"
 #include "pybind.hpp"
 #include "result_fields.hpp"
@@ -85,6 +87,137 @@ void bind_reach(py::module_& m) {
                                  "The native answer for one reach (manikin.reach.ReachResult wraps it).");
   // its table is manikin.reach.ReachResult.to_dataframe (a row per step), not a one-row native one
   bind_result_fields<false>(result, [](auto&& visit) { for_each_reach_result_field(visit); });
+  // The tables of reaches, laid out from the one field list (for_each_reach_result_field): a row per step of
+  // one reach (last = false: the per-reach values left out), or a row per reach at its last step with the
+  // per-reach values (last = true). `mirrors`: per result, the (3,) factors of its presented coordinates
+  // (−1 in x for a left hand). The trunk group adds trunk_share, the share of the hand's displacement from
+  // the start that the trunk's motion causes: |Δsternum| / (|Δsternum| + |Δhand − Δsternum|) (0: arm only).
+  m.def(
+      "reach_result_table",
+      [](const std::vector<const ReachResult*>& results, const std::vector<Eigen::Vector3d>& mirrors,
+         const std::vector<std::string>& groups, bool last) {
+        if (mirrors.size() != results.size())
+          throw InvalidArgument("reach_result_table: " + std::to_string(mirrors.size()) + " mirrors for " +
+                                std::to_string(results.size()) + " results");
+        if (!last && results.size() != 1)
+          throw InvalidArgument("reach_result_table: the per-step table is of one reach, not " +
+                                std::to_string(results.size()));
+        for (const ReachResult* r : results)
+          if (r->theta.rows() == 0) throw InvalidArgument("reach_result_table: a result without steps");
+        auto wanted = [&](const char* group) {
+          return std::find(groups.begin(), groups.end(), group) != groups.end();
+        };
+        // rows: (result, step)
+        std::vector<std::pair<std::size_t, Eigen::Index>> rows;
+        for (std::size_t i = 0; i < results.size(); ++i)
+          if (last) {
+            rows.emplace_back(i, results[i]->theta.rows() - 1);
+          } else {
+            for (Eigen::Index k = 0; k < results[i]->theta.rows(); ++k) rows.emplace_back(i, k);
+          }
+        const auto n = static_cast<py::ssize_t>(rows.size());
+        py::dict out;
+        auto column = [&](const std::string& name, auto value) {  // value(result, step) → double
+          py::array_t<double> a(n);
+          auto w = a.mutable_unchecked<1>();
+          for (py::ssize_t r = 0; r < n; ++r)
+            w(r) = value(*results[rows[static_cast<std::size_t>(r)].first],
+                         rows[static_cast<std::size_t>(r)].second,
+                         mirrors[rows[static_cast<std::size_t>(r)].first]);
+          out[py::str(name)] = a;
+        };
+        const auto& dofs = reach_joint_names();
+        const auto& points = reach_point_names();
+        const char* xyz[] = {"x", "y", "z"};
+        for_each_reach_result_field(
+            [&](const char* name, auto member, ReachFieldLayout layout, const char* group, const char*) {
+              if (!wanted(group)) return;
+              using T = std::decay_t<decltype(std::declval<ReachResult>().*member)>;
+              const std::string base = name;
+              switch (layout) {
+                case ReachFieldLayout::value:
+                  if (!last) break;
+                  if constexpr (std::is_same_v<T, std::string>) {
+                    py::list l;
+                    for (const ReachResult* r : results) l.append(r->*member);
+                    out[py::str(base)] = l;
+                  } else if constexpr (std::is_same_v<T, bool>) {
+                    py::array_t<bool> a(n);
+                    auto w = a.mutable_unchecked<1>();
+                    for (py::ssize_t r = 0; r < n; ++r) w(r) = results[static_cast<std::size_t>(r)]->*member;
+                    out[py::str(base)] = a;
+                  } else if constexpr (std::is_arithmetic_v<T>) {
+                    column(base, [&](const ReachResult& r, Eigen::Index, const Eigen::Vector3d&) {
+                      return static_cast<double>(r.*member);
+                    });
+                  }
+                  break;
+                case ReachFieldLayout::vector3:
+                  if constexpr (std::is_same_v<T, Eigen::Vector3d>)
+                    if (last)
+                      for (int c = 0; c < 3; ++c)
+                        column(base + "_" + xyz[c],
+                               [&](const ReachResult& r, Eigen::Index, const Eigen::Vector3d& m) {
+                                 return (r.*member)[c] * m[c];
+                               });
+                  break;
+                case ReachFieldLayout::per_dof:
+                  if constexpr (std::is_same_v<T, Eigen::MatrixXd>)
+                    for (int j = 0; j < reach_dof; ++j)
+                      column(std::string(dofs[static_cast<std::size_t>(j)]) + "_deg",
+                             [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d&) {
+                               return (r.*member)(k, j) * (180.0 / pi);  // as numpy.degrees
+                             });
+                  break;
+                case ReachFieldLayout::per_point:
+                  if constexpr (std::is_same_v<T, Eigen::MatrixXd>)
+                    for (int p = 0; p < reach_point_count; ++p)
+                      for (int c = 0; c < 3; ++c)
+                        column(std::string(points[static_cast<std::size_t>(p)]) + "_" + xyz[c],
+                               [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d& m) {
+                                 return (r.*member)(k, 3 * p + c) * m[c];
+                               });
+                  break;
+                case ReachFieldLayout::per_step:
+                  if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+                    column(base, [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d&) {
+                      return (r.*member)[k];
+                    });
+                  break;
+                case ReachFieldLayout::step_angle:
+                  if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+                    column(base + "_deg", [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d&) {
+                      return (r.*member)[k] * (180.0 / pi);  // as numpy.degrees
+                    });
+                  break;
+                case ReachFieldLayout::per_trunk_equation:
+                  if constexpr (std::is_same_v<T, Eigen::MatrixXd>) {
+                    const char* equations[] = {"eq7", "eq9", "eq8", "eq10"};  // trunk_residuals' column order
+                    for (int e = 0; e < 4; ++e)
+                      column(std::string("residual_") + equations[e] + "_deg",
+                             [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d&) {
+                               return (r.*member)(k, e) * (180.0 / pi);  // as numpy.degrees
+                             });
+                  }
+                  break;
+              }
+              if (base == "trunk_bending")
+                column("trunk_share", [&](const ReachResult& r, Eigen::Index k, const Eigen::Vector3d&) {
+                  const Eigen::Vector3d sternum =
+                      (r.points.row(k).segment<3>(3 * static_cast<int>(manikin::reach::sternum)) -
+                       r.points.row(0).segment<3>(3 * static_cast<int>(manikin::reach::sternum)))
+                          .transpose();
+                  const Eigen::Vector3d hand =
+                      (r.points.row(k).segment<3>(3 * static_cast<int>(manikin::reach::hand_tip)) -
+                       r.points.row(0).segment<3>(3 * static_cast<int>(manikin::reach::hand_tip)))
+                          .transpose();
+                  const double a = sternum.norm(), b = (hand - sternum).norm();
+                  return a + b > 0 ? a / (a + b) : 0.0;
+                });
+            });
+        return out;
+      },
+      py::arg("results"), py::arg("mirrors"), py::arg("groups"), py::arg("last"));
   m.def(
       "predict_reach",
       [](const ReachModel& model, const Eigen::Vector3d& target, const ReachOptions& options) {

@@ -36,6 +36,7 @@ __all__ = [
     "default_ranges_deg",
     "envelope",
     "predict",
+    "results_table",
     "trunk_comparison",
     "trunk_relations",
 ]
@@ -172,43 +173,24 @@ def trunk_relations(trunk_flexion_deg, trunk_bending_deg=0.0) -> dict:
 _NATIVE_FIELDS = {name: doc for name, _layout, _group, doc in _core.ReachResult.fields}
 #: The column groups of a reach's tables (a study's ``outputs`` picks among them), from the field list.
 GROUPS = tuple(dict.fromkeys(group for _name, _layout, group, _doc in _core.ReachResult.fields))
-_EQUATIONS = ("eq7", "eq9", "eq8", "eq10")  # the order of trunk_residuals' columns
 
 
-def _columns(result, groups, *, last: bool) -> dict:
-    """Column → values of ``result``, each native field laid out as the field list says (one place for
-    :meth:`ReachResult.to_dataframe` and study tables): per step (``last=False``; the per-reach values are
-    left out), or at the last step with the per-reach values (``last=True``, one value per column). The
-    trunk group adds ``trunk_share`` (computed from the points)."""
-    pick = (lambda a: a[-1]) if last else (lambda a: a)
-    out = {}
-    for name, layout, group, _doc in _core.ReachResult.fields:
-        if group not in groups:
-            continue
-        if layout == "value":
-            if last:
-                out[name] = getattr(result, name)
-        elif layout == "vector3":
-            if last:
-                out.update({f"{name}_{c}": v for c, v in zip("xyz", getattr(result, name).tolist())})
-        elif layout == "per_dof":
-            deg = np.degrees(getattr(result, name))
-            out.update({f"{j}_deg": pick(deg[:, i]) for i, j in enumerate(DOFS)})
-        elif layout == "per_point":
-            for p, xyz in getattr(result, name).items():
-                out.update({f"{p}_{c}": pick(xyz[:, i]) for i, c in enumerate("xyz")})
-        elif layout == "per_step":
-            out[name] = pick(np.asarray(getattr(result, name)))
-        elif layout == "step_angle":
-            out[f"{name}_deg"] = pick(getattr(result, f"{name}_deg"))
-        elif layout == "per_trunk_equation":
-            deg = getattr(result, f"{name}_deg")
-            out.update({f"residual_{eq}_deg": pick(deg[:, k]) for k, eq in enumerate(_EQUATIONS)})
-        else:  # a layout added in C++ must be laid out here
-            raise NotImplementedError(f"ReachResult field {name!r} has the layout {layout!r}, unknown to manikin.reach")
-        if name == "trunk_bending":
-            out["trunk_share"] = pick(result.trunk_share)
-    return out
+def results_table(results, groups=GROUPS) -> dict:
+    """Columns (name → array or list) of a table with one row per reach, at its last step: the fields of
+    ``groups`` (:data:`GROUPS`; a study's ``outputs``) as the native field list lays them out
+    (``_core.reach_result_table``, in C++): the per-reach values, ``target_x`` ... (m), ``<dof>_deg``,
+    ``<point>_x`` ... (m, mirrored for the left hand), the trunk angles, ``trunk_share`` and the residuals (deg),
+    the hand error (m), the cost. Names: docs/names.md."""
+    results = list(results)
+    for i, r in enumerate(results):
+        if not isinstance(r, ReachResult):
+            raise TypeError(f"results[{i}] is {type(r).__name__}; expected manikin.reach.ReachResult")
+    unknown = [g for g in groups if g not in GROUPS]
+    if unknown:
+        raise ValueError(f"groups has {unknown}; a reach's groups are {list(GROUPS)}")
+    return _core.reach_result_table([r._native for r in results], [r._mirror for r in results], list(groups), True)
+
+
 # Native fields presented otherwise here: in degrees, by point name, or mirrored for the left hand.
 _PRESENTED = {"points", "target", "trunk_residuals", "trunk_flexion", "trunk_bending"}
 
@@ -303,7 +285,8 @@ class ReachResult(NativeView):
         ``_y``, ``_z``, m), the trunk angles, their share and residuals (deg), the hand error (m), the cost."""
         import pandas as pd
 
-        return pd.DataFrame({"step": np.arange(self._native.theta.shape[0]), **_columns(self, GROUPS, last=False)})
+        columns = _core.reach_result_table([self._native], [self._mirror], list(GROUPS), False)
+        return pd.DataFrame({"step": np.arange(self._native.theta.shape[0]), **columns})
 
     def plot(self, ax=None, *, steps=None, **line):
         """3-D stick figures of the reach (every step by default; ``steps`` picks some) and the target.

@@ -61,7 +61,7 @@ def _reach_rows(study: Study, subject: Subject, tasks, threads: int):
     results = mr.predict(body, np.array(targets), threads=threads, **study.options)
     # the columns of the last step, laid out by the native field list (as ReachResult.to_dataframe)
     groups = ("result", *(study.outputs or _DEFAULT_OUTPUTS["reach"]))
-    return [mr._columns(r, groups, last=True) for r in results]
+    return mr.results_table(results, groups)
 
 
 def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
