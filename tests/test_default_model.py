@@ -122,3 +122,26 @@ def test_predicts_options_come_in_groups_and_their_fields_by_name():
     # the solver's defaults are the native struct's, the adaptive multistart the C++ default model's
     assert mp.Solver().max_evaluations == _core.SolverOptions().max_evaluations
     assert mp.predict(body, task).starts >= _core.default_solver_options().min_starts
+
+
+def test_the_python_options_defaults_and_checks_are_the_native_structs():
+    import dataclasses
+
+    pairs = [(mp.MeasuredRanges, _core.MeasuredRanges()), (mp.BodyShape, _core.BodyShape()),
+             (me.LowBack, _core.LowBackOptions()), (me.Strength, _core.StrengthOptions()),
+             (me.AssessmentOptions, _core.AssessmentOptions())]
+    for cls, native in pairs:
+        for f in dataclasses.fields(cls):
+            if hasattr(native, f.name) and f.name not in ("contacts", "low_back", "strength"):
+                assert f.default == getattr(native, f.name), (cls.__name__, f.name)
+    assert mp.BodyShape().contacts == tuple((mp.volume.SPHERES[c.a], mp.volume.SPHERES[c.b])
+                                            for c in _core.BodyShape().contacts)
+    # the checks are C++'s, naming the Python class
+    for make, message in [(lambda: me.LowBack(sex="x"), r"LowBack.sex is 'x'; expected one of \['male', 'female'\]"),
+                          (lambda: me.LowBack(muscle_arm=0.5), r"LowBack.muscle_arm is 0.5 m; expected a moment arm"),
+                          (lambda: me.Strength(age="30"), r"Strength.age is '30'; expected one of \['18-25'"),
+                          (lambda: mp.BodyShape(statistic="p99"), r"BodyShape.statistic is 'p99'")]:
+        with pytest.raises(ValueError, match=message):
+            make()
+    with pytest.raises(TypeError, match=r"Strength.sex must be a string, not int \(1\)"):
+        me.Strength(sex=1)

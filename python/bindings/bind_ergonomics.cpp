@@ -49,6 +49,8 @@ void bind_ergonomics(py::module_& m) {
   // the default model's assessment (low_back.hpp, assessment.hpp)
   py::class_<LowBackOptions>(m, "LowBackOptions", "where the default model places the low back");
   bind_option_fields_of<LowBackOptions>(m, "LowBackOptions");
+  m.def("check_low_back_options", &check_low_back_options, py::arg("options"),
+        py::arg("name") = "LowBackOptions");
   m.def(
       "low_back_model",
       [](const worker::WorkerModel& model, const LowBackOptions& options) {
@@ -57,6 +59,8 @@ void bind_ergonomics(py::module_& m) {
       py::arg("model"), py::arg("options") = LowBackOptions{});
   py::class_<StrengthOptions>(m, "StrengthOptions", "whose strength (Anderson et al. 2007's groups)");
   bind_option_fields_of<StrengthOptions>(m, "StrengthOptions");
+  m.def("check_strength_options", &check_strength_options, py::arg("options"),
+        py::arg("name") = "StrengthOptions");
   m.def("anderson2007_curve", &anderson2007_curve, py::arg("joint"), py::arg("direction"),
         py::arg("options") = StrengthOptions{});
   m.def("anderson2007_joint_strengths", &anderson2007_joint_strengths,

@@ -153,7 +153,8 @@ void bind_posture(py::module_& m) {
   // the default model (measured_ranges.hpp, body_shape.hpp, default_model.hpp)
   py::class_<MeasuredRanges>(m, "MeasuredRanges", "whose measured ranges of motion (measured_ranges.hpp)");
   bind_option_fields_of<MeasuredRanges>(m, "MeasuredRanges");
-  m.def("check_measured_ranges", &check_measured_ranges, py::arg("ranges"));
+  m.def("check_measured_ranges", &check_measured_ranges, py::arg("ranges"),
+        py::arg("name") = "MeasuredRanges");
   m.def("measured_joint_ranges", &measured_joint_ranges, py::arg("ranges") = MeasuredRanges{});
   m.def("measured_couplings", &measured_couplings, py::arg("ranges") = MeasuredRanges{});
   m.def("measured_sight_cone", &measured_sight_cone);
@@ -162,6 +163,7 @@ void bind_posture(py::module_& m) {
   m.def("default_body_contacts", &default_body_contacts);
   py::class_<BodyShape>(m, "BodyShape", "whose body volume and eyes (body_shape.hpp)");
   bind_option_fields_of<BodyShape>(m, "BodyShape");
+  m.def("check_body_shape", &check_body_shape, py::arg("shape"), py::arg("name") = "BodyShape");
   m.def(
       "body_spheres",
       [](const WorkerModel& model, const BodyShape& shape) { return body_spheres(model.body(), shape); },

@@ -141,3 +141,12 @@ def by_name(value, names, argument: str, what: str) -> list:
             raise ValueError(f"{argument} names an unknown {what} {key!r}; they are {list(names)}")
         out.append((i, key, entry))
     return out
+
+
+def strings(obj, owner: str, names) -> None:
+    """TypeError unless each field ``names`` of ``obj`` is a string (``owner.name must be a string``): the
+    choices themselves are checked natively, where the options are declared."""
+    for name in names:
+        value = getattr(obj, name)
+        if not isinstance(value, str):
+            raise TypeError(f"{owner}.{name} must be a string, not {type(value).__name__} ({value!r})")

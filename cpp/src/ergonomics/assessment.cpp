@@ -97,12 +97,16 @@ PostureAssessment assess_posture(const worker::WorkerModel& worker, const worker
   return a;
 }
 
+void check_strength_options(const StrengthOptions& options, std::string_view name) {
+  check_choice(options.sex, std::string(name) + ".sex", {"male", "female"});
+  check_choice(options.age, std::string(name) + ".age", {"18-25", "55-65", "65+"});
+}
+
 StrengthCurve anderson2007_curve(std::string_view joint, std::string_view direction,
                                  const StrengthOptions& options) {
   check_choice(joint, "joint", {"hip", "knee", "ankle"});
   check_choice(direction, "direction", {"extension", "flexion"});
-  check_choice(options.sex, "StrengthOptions.sex", {"male", "female"});
-  check_choice(options.age, "StrengthOptions.age", {"18-25", "55-65", "65+"});
+  check_strength_options(options);
   const CsvTable& t = shipped_table("strength/anderson2007.csv");
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     if (t.cell(i, "joint") == joint && t.cell(i, "direction") == direction &&

@@ -42,12 +42,17 @@ LowBackLoad low_back_load(const worker::WorkerModel& model, const worker::Worker
   return out;
 }
 
-LowBackModel low_back_model(const worker::WorkerBody& body, const LowBackOptions& options) {
-  check_choice(options.sex, "LowBackOptions.sex", {"male", "female"});
-  check_choice(options.statistic, "LowBackOptions.statistic", {"mean", "p5", "p50", "p95"});
+void check_low_back_options(const LowBackOptions& options, std::string_view name) {
+  const std::string n(name);
+  check_choice(options.sex, n + ".sex", {"male", "female"});
+  check_choice(options.statistic, n + ".statistic", {"mean", "p5", "p50", "p95"});
   if (!(std::isfinite(options.muscle_arm) && options.muscle_arm > 0.0 && options.muscle_arm < 0.5))
-    throw InvalidArgument("LowBackOptions.muscle_arm is " + format_number(options.muscle_arm) +
+    throw InvalidArgument(n + ".muscle_arm is " + format_number(options.muscle_arm) +
                           " m; expected a moment arm in (0, 0.5) m");
+}
+
+LowBackModel low_back_model(const worker::WorkerBody& body, const LowBackOptions& options) {
+  check_low_back_options(options);
   const double crest = body::ansur2_length("iliac_crest_above_hip", options.sex,
                                            worker::standing_height(body), options.statistic);
   const double l5s1 = crest - l5s1_below_iliac_crest;

@@ -12,14 +12,13 @@ std::vector<SphereContact> default_body_contacts() {
           {neck_head, shank_l}};
 }
 
-namespace {
-
-void check_shape(const BodyShape& shape) {
-  check_choice(shape.sex, "BodyShape.sex", {"male", "female"});
-  check_choice(shape.statistic, "BodyShape.statistic", {"mean", "p5", "p50", "p95"});
+void check_body_shape(const BodyShape& shape, std::string_view name) {
+  const std::string n(name);
+  check_choice(shape.sex, n + ".sex", {"male", "female"});
+  check_choice(shape.statistic, n + ".statistic", {"mean", "p5", "p50", "p95"});
   for (std::size_t i = 0; i < shape.contacts.size(); ++i) {
     const auto& c = shape.contacts[i];
-    const std::string where = "BodyShape.contacts[" + std::to_string(i) + "]";
+    const std::string where = n + ".contacts[" + std::to_string(i) + "]";
     check_count(c.a, 0, worker_segment_count - 1, where + ".a");
     check_count(c.b, 0, worker_segment_count - 1, where + ".b");
     if (c.a == c.b)
@@ -28,10 +27,8 @@ void check_shape(const BodyShape& shape) {
   }
 }
 
-}  // namespace
-
 std::vector<BodySphere> body_spheres(const WorkerBody& body, const BodyShape& shape) {
-  check_shape(shape);
+  check_body_shape(shape);
   const auto t = body::ansur2_thicknesses(shape.sex, standing_height(body), shape.statistic);
   const body::Segment* segment[worker_segment_count] = {
       &body.shank,     &body.shank,     &body.thigh,   &body.thigh,   &body.torso,
@@ -69,7 +66,7 @@ std::vector<BodySphere> body_spheres(const WorkerBody& body, const BodyShape& sh
 }
 
 EyePlacement eye_placement(const WorkerBody& body, const BodyShape& shape) {
-  check_shape(shape);
+  check_body_shape(shape);
   const double h = standing_height(body);
   const double below = body::ansur2_length("eye_below_vertex", shape.sex, h, shape.statistic);
   const double forward = 0.5 * body::ansur2_thicknesses(shape.sex, h, shape.statistic).at("head");

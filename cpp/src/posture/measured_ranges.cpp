@@ -5,10 +5,11 @@
 
 namespace manikin::posture {
 
-void check_measured_ranges(const MeasuredRanges& r) {
-  check_choice(r.sex, "MeasuredRanges.sex", {"male", "female"});
-  check_choice(r.age, "MeasuredRanges.age", {"20-44", "45-69"});
-  check_choice(r.ankle, "MeasuredRanges.ankle", {"weight_bearing", "passive"});
+void check_measured_ranges(const MeasuredRanges& r, std::string_view name) {
+  const std::string n(name);
+  check_choice(r.sex, n + ".sex", {"male", "female"});
+  check_choice(r.age, n + ".age", {"20-44", "45-69"});
+  check_choice(r.ankle, n + ".ankle", {"weight_bearing", "passive"});
 }
 
 double joint_range_mean_deg(std::string_view source, std::string_view motion, std::string_view sex,

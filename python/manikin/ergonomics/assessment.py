@@ -11,7 +11,7 @@ import numpy as np
 from .. import _core
 from .._validation import real_number
 from ..worker import JOINTS, HeldPosture, statics_of
-from .low_back import NIOSH_ACTION_LIMIT, NIOSH_MAXIMUM_PERMISSIBLE_LIMIT, LowBack
+from .low_back import LowBack
 from .strength import Strength, _curve_angle_deg, _direction_names, _joint_strengths
 
 
@@ -27,9 +27,10 @@ class AssessmentOptions:
 
     low_back: LowBack = LowBack()
     strength: Strength = Strength()
-    design_percent: float = 50.0
-    action_limit: float = NIOSH_ACTION_LIMIT
-    maximum_limit: float = NIOSH_MAXIMUM_PERMISSIBLE_LIMIT
+    # the defaults are the C++ struct's (AssessmentOptions, ergonomics/assessment.hpp)
+    design_percent: float = _core.AssessmentOptions().design_percent
+    action_limit: float = _core.AssessmentOptions().action_limit
+    maximum_limit: float = _core.AssessmentOptions().maximum_limit
 
     def __post_init__(self):
         if not isinstance(self.low_back, LowBack):

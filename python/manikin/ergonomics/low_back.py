@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 
 from .. import _core
-from .._validation import choice, real_number
+from .._validation import real_number, strings
 from ..worker import statics_of
 
 #: NIOSH (1981) limits of L5/S1 disc compression, N (Work Practices Guide for Manual Lifting, DHHS (NIOSH)
@@ -23,16 +23,15 @@ class LowBack:
     """Where the low back is on the worker's torso: ``sex`` and ``statistic`` of the ANSUR II iliac-crest
     height (as :class:`manikin.posture.BodyShape`), ``muscle_arm`` (m) of the single equivalent muscle."""
 
-    sex: str = "male"
-    statistic: str = "p50"
-    muscle_arm: float = 0.05
+    # the defaults and the checks are the C++ struct's (LowBackOptions, ergonomics/low_back.hpp)
+    sex: str = _core.LowBackOptions().sex
+    statistic: str = _core.LowBackOptions().statistic
+    muscle_arm: float = _core.LowBackOptions().muscle_arm
 
     def __post_init__(self):
-        choice(self.sex, "LowBack.sex", ("male", "female"))
-        choice(self.statistic, "LowBack.statistic", ("mean", "p5", "p50", "p95"))
-        arm = real_number(self.muscle_arm, "LowBack.muscle_arm")
-        if not (math.isfinite(arm) and 0 < arm < 0.5):
-            raise ValueError(f"LowBack.muscle_arm is {arm} m; expected a moment arm in (0, 0.5) m")
+        strings(self, "LowBack", ("sex", "statistic"))
+        real_number(self.muscle_arm, "LowBack.muscle_arm")
+        _core.check_low_back_options(self._native(), "LowBack")
 
     def _native(self) -> _core.LowBackOptions:
         """The options as the C++ default model's (``LowBackOptions``, ergonomics/low_back.hpp)."""

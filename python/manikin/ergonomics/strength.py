@@ -7,7 +7,7 @@ import math
 from dataclasses import dataclass
 
 from .. import _core
-from .._validation import choice, real_number
+from .._validation import choice, real_number, strings
 from ..worker import JOINTS
 
 
@@ -43,13 +43,14 @@ class Strength:
 
     Joints in neither say "no strength data"; no strength is invented."""
 
-    sex: str = "male"
-    age: str = "18-25"
+    # the defaults and the choices are the C++ struct's (StrengthOptions, ergonomics/assessment.hpp)
+    sex: str = _core.StrengthOptions().sex
+    age: str = _core.StrengthOptions().age
     table: object = None
 
     def __post_init__(self):
-        choice(self.sex, "Strength.sex", ("male", "female"))
-        choice(self.age, "Strength.age", ("18-25", "55-65", "65+"))
+        strings(self, "Strength", ("sex", "age"))
+        _core.check_strength_options(self._native(), "Strength")
         if self.table is not None and not isinstance(self.table, tuple):
             object.__setattr__(self, "table", _user_strength(self.table))
 

@@ -61,7 +61,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 from .. import _core
-from .._validation import by_name, real_number
+from .._validation import by_name, real_number, strings
 
 __all__ = ["JointCoupling", "MeasuredRanges", "joint_range_table"]
 
@@ -132,17 +132,16 @@ class MeasuredRanges:
     Give it to :class:`~manikin.posture.Constraints` (``measured_ranges=``); ``Constraints(ranges_deg=)``
     overrides single joints on top of it."""
 
-    sex: str = "male"
-    age: str = "20-44"
-    ankle: str = "weight_bearing"
+    # the defaults and the choices are the C++ struct's (measured_ranges.hpp)
+    sex: str = _core.MeasuredRanges().sex
+    age: str = _core.MeasuredRanges().age
+    ankle: str = _core.MeasuredRanges().ankle
 
     def __post_init__(self):
-        _core.check_measured_ranges(self._native())  # the choices are the C++ struct's (measured_ranges.hpp)
+        strings(self, "MeasuredRanges", ("sex", "age", "ankle"))
+        _core.check_measured_ranges(self._native())
 
     def _native(self) -> _core.MeasuredRanges:
-        for name in ("sex", "age", "ankle"):
-            if not isinstance(getattr(self, name), str):
-                raise TypeError(f"MeasuredRanges.{name} must be a string, not {type(getattr(self, name)).__name__}")
         return _core.MeasuredRanges(sex=self.sex, age=self.age, ankle=self.ankle)
 
     @property

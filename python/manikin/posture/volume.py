@@ -24,7 +24,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from .. import _core, anthropometry
-from .._validation import choice
+from .._validation import choice, strings
 from ..worker import SEGMENTS, WorkerBody
 
 __all__ = ["CONTACTS", "SPHERES", "BodyShape"]
@@ -47,13 +47,13 @@ class BodyShape:
     (:data:`SPHERES`) kept apart (default :data:`CONTACTS`). Computed in C++ (``posture/body_shape.hpp``:
     the default model's)."""
 
-    sex: str = "male"
-    statistic: str = "p50"
+    # the defaults and the choices are the C++ struct's (body_shape.hpp)
+    sex: str = _core.BodyShape().sex
+    statistic: str = _core.BodyShape().statistic
     contacts: Sequence = CONTACTS
 
     def __post_init__(self):
-        choice(self.sex, "BodyShape.sex", ("male", "female"))
-        choice(self.statistic, "BodyShape.statistic", ("mean", "p5", "p50", "p95"))
+        strings(self, "BodyShape", ("sex", "statistic"))
         if isinstance(self.contacts, (str, bytes)) or not isinstance(self.contacts, Sequence):
             raise TypeError(f"BodyShape.contacts must be a sequence of (sphere, sphere) pairs, not "
                             f"{type(self.contacts).__name__}")
@@ -67,6 +67,7 @@ class BodyShape:
                 raise ValueError(f"BodyShape.contacts[{i}] pairs {pair[0]!r} with itself")
             pairs.append((pair[0], pair[1]))
         object.__setattr__(self, "contacts", tuple(pairs))
+        _core.check_body_shape(self._native())
 
     def _native(self) -> _core.BodyShape:
         contacts = [_core.SphereContact(SPHERES.index(a), SPHERES.index(b)) for a, b in self.contacts]

@@ -139,6 +139,10 @@ void for_each_strength_options_field(Visit&& visit) {
   visit("age", &T::age, "and age: 18-25, 55-65, 65+");
 }
 
+/// Throws InvalidArgument naming a field of `options` that is not one of its choices (`name`: what the
+/// message calls the options, e.g. Python's "Strength").
+void check_strength_options(const StrengthOptions& options, std::string_view name = "StrengthOptions");
+
 /// Anderson et al.'s (2007, Table 3) curve of `joint` ("hip", "knee", "ankle") in `direction`
 /// ("extension", "flexion") for the group `options`; throws InvalidArgument naming a bad argument.
 StrengthCurve anderson2007_curve(std::string_view joint, std::string_view direction,

@@ -14,6 +14,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
 
 #include "manikin/core/fields.hpp"
 #include "manikin/worker/worker.hpp"
@@ -65,6 +66,10 @@ void for_each_low_back_options_field(Visit&& visit) {
 
 /// m: L5/S1 below the iliac crest (which lies at the L4/L5 disc): Snyder et al. (1972).
 inline constexpr double l5s1_below_iliac_crest = 0.0366;
+
+/// Throws InvalidArgument naming a field of `options` that is not one of its choices or out of range (`name`:
+/// what the message calls the options, e.g. Python's "LowBack").
+void check_low_back_options(const LowBackOptions& options, std::string_view name = "LowBackOptions");
 
 /// The low back of `body` placed by `options`; throws InvalidArgument naming a bad option, or when L5/S1
 /// falls outside the torso (the body's proportions do not fit the survey's).

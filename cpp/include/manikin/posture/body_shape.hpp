@@ -42,6 +42,10 @@ void for_each_body_shape_field(Visit&& visit) {
   visit("contacts", &T::contacts, "the pairs of spheres kept apart (SphereContact)");
 }
 
+/// Throws InvalidArgument naming a field that is not one of its choices, or a contact that names no sphere or
+/// pairs one with itself (`name`: what the message calls the shape).
+void check_body_shape(const BodyShape& shape, std::string_view name = "BodyShape");
+
 /// The body's spheres (one per segment, WorkerSegment order), m; throws InvalidArgument for a bad shape.
 std::vector<BodySphere> body_spheres(const WorkerBody& body, const BodyShape& shape = {});
 

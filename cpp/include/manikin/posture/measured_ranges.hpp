@@ -43,8 +43,9 @@ void for_each_measured_ranges_field(Visit&& visit) {
   visit("ankle", &T::ankle, "the ankle's dorsiflexion: weight_bearing (with the knee coupling) or passive");
 }
 
-/// Throws InvalidArgument naming a field that is not one of its choices.
-void check_measured_ranges(const MeasuredRanges& ranges);
+/// Throws InvalidArgument naming a field that is not one of its choices (`name`: what the message calls the
+/// options).
+void check_measured_ranges(const MeasuredRanges& ranges, std::string_view name = "MeasuredRanges");
 
 /// The ranges of motion of every worker joint angle, rad (in worker_joint_angles order).
 std::vector<JointRange> measured_joint_ranges(const MeasuredRanges& ranges = {});
