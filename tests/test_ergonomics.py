@@ -2,6 +2,7 @@
 at L5/S1 written here independently of the native pass."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -230,8 +231,10 @@ def test_the_largest_hand_force_is_where_its_limit_binds():
         me.largest_hand_force(body, r, 0.0, joint_limits={"wrist": (-1.0, 1.0)})
     with pytest.raises(ValueError, match="direction_deg"):
         me.largest_hand_force(body, r, float("inf"))
+    on_toes = mp.predict(body, mp.Task(1.4, (0.0, -20.0), heel_raise_deg=15.0))
+    assert on_toes.success
     with pytest.raises(ValueError, match="raised heels"):
-        me.largest_hand_force(body, mp.predict(body, mp.Task(0.2, (0.0, 50.0), heel_raise_deg=20.0)), 0.0)
+        me.largest_hand_force(body, on_toes, 0.0)
 
 
 def _anderson_percent(body, joint_angle_deg, moment, row):
@@ -626,3 +629,38 @@ def test_the_native_half_plane_intersection_agrees_with_scipy():
         for k, row in enumerate(poly.edge_limits):  # each edge lies on its limit's boundary line
             for p in (v[k], v[(k + 1) % len(v)]):
                 assert abs(a[row] + g[row] @ p) < 1e-6, (trial, k)
+
+
+def test_no_assessment_of_a_posture_that_does_not_exist_or_of_another_body():
+    # issue 30: predict says infeasible for hands at 5 m; every function a result can be passed to refuses it
+    body = mp.thesis_body()
+    infeasible = mp.predict(body, mp.Task(5.0, (0.0, -49.05)), starts=1)
+    assert not infeasible.success and infeasible.verdict == "infeasible"
+    calls = {
+        "assess": lambda: me.assess(body, infeasible),
+        "strength_capability": lambda: me.strength_capability(body, infeasible),
+        "largest_hand_force": lambda: me.largest_hand_force(body, infeasible, 90.0),
+        "force_polygon": lambda: me.force_polygon(body, infeasible),
+        "low_back": lambda: me.low_back(body, infeasible),
+        "lifting_task_from_posture": lambda: me.lifting_task_from_posture(infeasible),
+    }
+    for name, call in calls.items():
+        try:
+            call()
+        except ValueError as e:
+            assert re.search(r"is infeasible \(.+\): predict found no posture", str(e)), (name, str(e))
+        else:
+            pytest.fail(f"{name} accepted a posture that predict found infeasible")
+    # a posture of one body assessed with another's
+    woman = mp.WorkerBody.from_anthropometry("deleva_female", mass=55.0, stature=1.55, foot="scaled")
+    held = mp.predict(body, mp.Task(1.0, (0.0, -49.05)), starts=1)
+    assert held.success
+    for call in (lambda: me.assess(woman, held), lambda: me.force_polygon(woman, held),
+                 lambda: me.strength_capability(woman, held), lambda: me.low_back(woman, held)):
+        with pytest.raises(ValueError, match=r"was predicted for another body \(standing height 1.732 m"):
+            call()
+    # the same body, equal but not the same object (a copy, an unpickled result) is its own
+    import pickle
+
+    again = pickle.loads(pickle.dumps(held))
+    assert me.assess(mp.thesis_body(), again).l5s1_compression == held.l5s1_compression

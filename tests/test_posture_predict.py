@@ -624,3 +624,29 @@ def test_heels_raised_on_the_balls_of_the_feet(body):
     import pickle
 
     assert pickle.loads(pickle.dumps(raised.task)) == raised.task
+
+
+def test_options_are_checked_when_made_so_the_cache_never_lets_an_invalid_one_pass():
+    # issue 30: validation once depended on what ran before (the prepared options are cached by equality)
+    body, task = mp.thesis_body(), mp.Task(1.0, (0.0, -49.05))
+    mp.predict(body, task, starts=1, constraints=mp.Constraints(feet_on_floor=True),
+               criteria=mp.criteria.SquaredMoments(weight=1.0))
+    for _ in range(2):
+        with pytest.raises(TypeError, match=r"Constraints.feet_on_floor must be True or False, not int \(1\)"):
+            mp.Constraints(feet_on_floor=1)
+        with pytest.raises(TypeError, match=r"SquaredMoments.weight must be a real number, not bool"):
+            mp.criteria.SquaredMoments(weight=True)
+    with pytest.raises(ValueError, match=r"Balance.weight is -1.0"):
+        mp.criteria.Balance(weight=-1.0)
+    with pytest.raises(TypeError, match=r"ExtraVariable\('a'\).lower must be a real number, not bool"):
+        mp.ExtraVariable("a", lower=True)
+    with pytest.raises(ValueError, match="without NUL"):
+        mp.ExtraVariable("a\0b")
+    with pytest.raises(ValueError, match="names 'a' twice"):
+        mp.predict(body, task, starts=1, extra_variables=[mp.ExtraVariable("a"), mp.ExtraVariable("a")])
+    c = mp.JointCoupling("c", {"knee_r": 1.0}, 100.0)
+    with pytest.raises(TypeError):
+        c.weights["knee_r"] = 2.0  # read-only once validated
+    import pickle
+
+    assert pickle.loads(pickle.dumps(c)) == c and hash(pickle.loads(pickle.dumps(c))) == hash(c)

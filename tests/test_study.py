@@ -568,11 +568,27 @@ def test_a_population_of_real_survey_subjects_and_the_assessment_summary(tmp_pat
     summary = ms.assessment_summary(df).set_index("hand_height")
     for h, g in df.groupby("hand_height"):
         row = summary.loc[h]
-        assert row.subjects == 6
+        ok = g[g.success]
+        assert row.subjects == 6 and row.feasible_subjects == len(ok)
         assert row.acceptable == pytest.approx(100 * (g.verdict == "acceptable").mean())
-        assert row.compression_p95 == pytest.approx(g.l5s1_compression.quantile(0.95))
-        assert row.percent_capable_min == pytest.approx(g.population_percent_capable.min())
-        assert row.above_action_limit == pytest.approx(100 * (g.l5s1_compression > 3400).mean())
+        assert row.compression_p95 == pytest.approx(ok.l5s1_compression.quantile(0.95))
+        assert row.percent_capable_min == pytest.approx(ok.population_percent_capable.min())
+        assert row.above_action_limit == pytest.approx(100 * (ok.l5s1_compression > 3400).mean())
+    # issue 30: the statistics are the feasible workers' only: an infeasible row's numbers never enter them
+    tampered = df.copy()
+    first = tampered.index[tampered.success][0]
+    h = tampered.loc[first, "hand_height"]
+    before = summary.loc[h]
+    tampered.loc[first, ["success", "verdict", "l5s1_compression", "population_percent_capable"]] = (
+        False, "infeasible", 99999.0, 0.0)
+    after = ms.assessment_summary(tampered).set_index("hand_height").loc[h]
+    assert after.feasible_subjects == before.feasible_subjects - 1 and after.feasible < before.feasible
+    assert after.compression_max < 99999.0 and after.percent_capable_min > 0.0
+    nobody = tampered.assign(success=False, verdict="infeasible")
+    empty = ms.assessment_summary(nobody).iloc[0]
+    assert empty.feasible == 0 and np.isnan(empty.compression_max) and empty.limiting_joint == ""
+    with pytest.raises(ValueError, match="no rows"):
+        ms.assessment_summary(df.iloc[:0])
     # a female subject is assessed with women's strength: the same task and body with men's differs
     import manikin.ergonomics as me
     import manikin.posture as mp
@@ -617,3 +633,27 @@ def test_the_shipped_survey_subjects_are_derived_from_the_public_files():
     assert len(rows) == len(shipped) == 6068
     assert [list(r) for r in shipped.itertuples(index=False)] == rows
     assert (shipped.sex == "male").sum() == 4082
+
+
+def test_a_study_refuses_options_it_would_ignore(tmp_path):
+    # issue 30: a reach study silently ignored starts, and outputs = [] meant every output
+    reach = """
+        [study]
+        kind = "reach"
+        starts = 4
+        [tasks]
+        distance_arm = [0.8]
+        height = [0.3]
+        [[population.subjects]]
+        id = "a"
+        sex = "male"
+        stature = 1.80
+        mass = 80.0
+        """
+    with pytest.raises(ms.ConfigError, match=r"study.toml \(line 4\): starts is a posture study.s"):
+        ms.load(write(tmp_path, reach))
+    with pytest.raises(ms.ConfigError, match="starts is a posture study's"):
+        ms.load(write(tmp_path, reach.replace("starts = 4", "[options]\n        starts = 4"), name="o.toml"))
+    empty = reach.replace("starts = 4", "outputs = []")
+    with pytest.raises(ms.ConfigError, match="outputs is empty"):
+        ms.load(write(tmp_path, empty, name="e.toml"))

@@ -27,7 +27,8 @@ from .body import Segment
 from .constants import GRAVITY
 from .plot import posture as _plot_posture
 
-__all__ = ["JOINTS", "SEGMENTS", "HeldPosture", "WorkerBody", "WorkerStatics", "statics", "statics_of", "thesis_body"]
+__all__ = ["JOINTS", "SEGMENTS", "HeldPosture", "WorkerBody", "WorkerStatics", "held_posture", "statics", "statics_of",
+           "thesis_body"]
 
 #: The ten segments, in the engine's order.
 SEGMENTS = tuple(_core.worker_segment_names)
@@ -394,12 +395,32 @@ class HeldPosture(abc.ABC):  # noqa: B024 (an interface by registration: its mem
     fields (``percent_capable``, ``strength``, …; ``manikin._core.PostureAssessment.fields``) it carries."""
 
 
+def held_posture(posture, body=None, what: str = "posture") -> HeldPosture:
+    """``posture`` when it is a :class:`HeldPosture` that exists and, given ``body``, belongs to it: a posture
+    that ``predict`` found infeasible is not held, so nothing can be assessed on it (ValueError with its
+    reason), and a posture predicted for another body is not this body's (ValueError); TypeError for anything
+    but a HeldPosture."""
+    if not isinstance(posture, HeldPosture):
+        raise TypeError(f"{what} must be a manikin.posture.PostureResult, not {type(posture).__name__}")
+    if not posture.success:
+        raise ValueError(f"{what} is infeasible ({posture.reason or 'no posture found'}): predict found no posture "
+                         "that meets the task's constraints, so there is none to assess")
+    own = getattr(posture, "_body", None)
+    if body is not None and own is not None and own is not body and own != body:
+        raise ValueError(f"{what} was predicted for another body (standing height {own.standing_height:.4g} m, "
+                         f"{own.total_mass:.4g} kg) than the one given ({body.standing_height:.4g} m, "
+                         f"{body.total_mass:.4g} kg); give the body it was predicted for")
+    return posture
+
+
 def statics_of(body, posture) -> WorkerStatics:
     """The :class:`WorkerStatics` of a posture of ``body``: a :class:`HeldPosture`'s (its angles, split and the
-    task's hand loads), or a WorkerStatics as given; TypeError for anything else."""
+    task's hand loads; it must exist and be this body's, :func:`held_posture`), or a WorkerStatics as given;
+    TypeError for anything else."""
     if not isinstance(body, WorkerBody):
         raise TypeError(f"body must be a manikin.worker.WorkerBody, not {type(body).__name__}")
     if isinstance(posture, HeldPosture):
+        held_posture(posture, body)
         t = posture.task
         return statics(body, posture.theta, load=(t.load_r, t.load_l), split=posture.split)
     if not isinstance(posture, WorkerStatics):

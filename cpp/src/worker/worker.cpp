@@ -168,8 +168,9 @@ void worker_statics(const WorkerModel& model, WorkerStatics& out,
     if (!std::isfinite(theta[i]))
       throw InvalidArgument(std::string("theta[") + std::to_string(i) + "] (" + worker_segment_names()[i] +
                             ") is " + format_number(theta[i]) + "; it must be finite");
-  check_finite(right_ankle.x(), "right_ankle[0]");
-  check_finite(right_ankle.y(), "right_ankle[1]");
+  // A workplace's coordinates: beyond max_coordinate the positions' rounding would change the moments.
+  check_in_range(right_ankle.x(), -max_coordinate, max_coordinate, "right_ankle[0] (m)");
+  check_in_range(right_ankle.y(), -max_coordinate, max_coordinate, "right_ankle[1] (m)");
   check_finite(loads.hand_r.x(), "hand_r[0]");
   check_finite(loads.hand_r.y(), "hand_r[1]");
   check_finite(loads.hand_l.x(), "hand_l[0]");

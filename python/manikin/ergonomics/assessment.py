@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import _core
 from .._validation import real_number
-from ..worker import JOINTS, HeldPosture, statics_of
+from ..worker import JOINTS, HeldPosture, held_posture, statics_of
 from .low_back import LowBack
 from .strength import Strength, _curve_angle_deg, _direction_names, _joint_strengths
 
@@ -93,8 +93,7 @@ def strength_capability(body, posture, *, model: Strength = Strength()):
     and ``["limiting_joint"]``: the smallest share and its joint."""
     import pandas as pd
 
-    if not isinstance(posture, HeldPosture):
-        raise TypeError(f"posture must be a manikin.posture.PostureResult, not {type(posture).__name__}")
+    held_posture(posture, body)  # a posture that exists, of this body
     if not isinstance(model, Strength):
         raise TypeError(f"model must be a manikin.ergonomics.Strength, not {type(model).__name__}")
     if posture.task.heel_raise_deg == 0 or model != Strength():

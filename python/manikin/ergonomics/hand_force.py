@@ -12,7 +12,7 @@ from .. import _core
 from .._native_view import ValueResult
 from .._validation import real_number
 from ..constants import GRAVITY
-from ..worker import JOINTS, HeldPosture, WorkerBody, statics
+from ..worker import JOINTS, WorkerBody, held_posture, statics
 from .strength import Strength, _direction_names, _joint_strengths
 
 
@@ -44,8 +44,7 @@ def _hand_force_rows(body, posture, capable_percent, friction, joint_limits, mod
 
     if not isinstance(body, WorkerBody):
         raise TypeError(f"body must be a manikin.worker.WorkerBody, not {type(body).__name__}")
-    if not isinstance(posture, HeldPosture):
-        raise TypeError(f"posture must be a manikin.posture.PostureResult, not {type(posture).__name__}")
+    held_posture(posture, body)  # a posture that exists, of this body
     if posture.task.heel_raise_deg:
         raise ValueError("the hand forces need the feet flat; this posture stands on raised heels")
     if not isinstance(model, Strength):

@@ -9,7 +9,7 @@ import numpy as np
 from .. import _core
 from .._validation import choice, flag, real_number
 from ..constants import GRAVITY
-from ..worker import HeldPosture
+from ..worker import held_posture
 
 _DURATIONS = {"short": _core.LiftingDuration.short, "moderate": _core.LiftingDuration.moderate,
               "long": _core.LiftingDuration.long}
@@ -86,8 +86,7 @@ def lifting_task_from_posture(result, *, mass=None, travel=0.0, asymmetry_deg=0.
     horizontal in the sagittal plane; ``mass`` kg (default: the object whose weight the task's downward
     hand loads hold, −(Fy_r + Fy_l) / g, :data:`manikin.GRAVITY`; a task without a downward load needs it
     given)."""
-    if not isinstance(result, HeldPosture):
-        raise TypeError(f"result must be a manikin.posture.PostureResult, not {type(result).__name__}")
+    held_posture(result, what="result")  # a posture that exists
     _renamed_load(load, "lifting_task_from_posture")
     t = result.task
     if mass is None:

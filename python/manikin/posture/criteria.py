@@ -121,6 +121,15 @@ class Term:
 
     weight: float = 1.0
 
+    def __post_init__(self):  # checked when made, so that an equal but invalid term (weight=True) never passes
+        kind = type(self).__name__
+        w = real_number(self.weight, f"{kind}.weight")
+        if not (math.isfinite(w) and w >= 0):
+            raise ValueError(f"{kind}.weight is {w}; weights must be finite and >= 0")
+        for name in ("smoothing", "temperature", "floor"):
+            if hasattr(self, name):
+                real_number(getattr(self, name), f"{kind}.{name}")
+
     def __add__(self, other):
         return Criteria((self,)) + other
 

@@ -59,6 +59,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from types import MappingProxyType
 
 from .. import _core
 from .._validation import by_name, real_number, strings
@@ -100,11 +101,18 @@ class JointCoupling:
         weights = {name: _finite(w, f"JointCoupling.weights[{name!r}]") for _i, name, w in entries}
         if all(w == 0.0 for w in weights.values()):
             raise ValueError(f"JointCoupling {self.name!r} has only zero weights")
-        object.__setattr__(self, "weights", weights)
+        object.__setattr__(self, "weights", MappingProxyType(weights))  # read-only: validated once
         object.__setattr__(self, "upper_deg", _finite(self.upper_deg, "JointCoupling.upper_deg"))
 
-    def __hash__(self):  # the weights are a dict: hash their items, so that Constraints stay hashable
+    def __hash__(self):  # the weights are a mapping: hash their items, so that Constraints stay hashable
         return hash((self.name, tuple(self.weights.items()), self.upper_deg))
+
+    def __eq__(self, other):
+        return (isinstance(other, JointCoupling) and (self.name, dict(self.weights), self.upper_deg)
+                == (other.name, dict(other.weights), other.upper_deg))
+
+    def __reduce__(self):  # the read-only weights as a dict (a mapping proxy does not pickle)
+        return JointCoupling, (self.name, dict(self.weights), self.upper_deg)
 
     def _native(self) -> _core.JointCoupling:
         angles = [_core.CoupledAngle(*JOINT_ANGLE_DEFS[name], w) for name, w in self.weights.items() if w != 0.0]

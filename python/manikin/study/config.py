@@ -174,6 +174,9 @@ def _validate(study: Study, ctx):
         if not isinstance(study.outputs, (list, tuple)):
             _fail(f"outputs must be a list of names, not {type(study.outputs).__name__}", text, "outputs", "study",
                   path, ConfigTypeError)
+        if not study.outputs:
+            _fail(f"outputs is empty; name the outputs wanted (a {kind} study offers {list(_OUTPUTS[kind])}), or "
+                  "leave it out for the default ones", text, "outputs", "study", path)
         for o in study.outputs:
             if not isinstance(o, str) or o not in _OUTPUTS[kind]:
                 _fail(f"outputs has {o!r}; a {kind} study offers {list(_OUTPUTS[kind])}", text, "outputs", "study",
@@ -443,6 +446,9 @@ def load(path) -> Study:
         if "starts" in options:
             _int(options["starts"], "starts", 1, 10**6, text, "study", path)
     else:
+        if "starts" in st or "starts" in options:
+            _fail("starts is a posture study's (its multistart); a reach study has none: leave it out", text,
+                  "starts", "study" if "starts" in st else "options", path)
         for key in ("hand", "trunk", "steps"):
             if key in st:
                 options[key] = st[key]

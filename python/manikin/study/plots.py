@@ -16,20 +16,23 @@ from ._common import _POSTURE_AXES
 
 def assessment_summary(df, by=None):
     """Per task of a posture study's results (``by``: the columns that name a task; default the task grid's
-    axes present), over its subjects: ``subjects``, ``feasible`` and ``acceptable`` (% of the subjects),
-    the L5/S1 compression's ``compression_mean``, ``compression_p50``, ``compression_p95`` and
-    ``compression_max`` (N) and ``above_action_limit`` (% of the subjects above 3400 N), the population
-    percent capable's mean and smallest over the subjects (``percent_capable_mean``, ``percent_capable_min``,
-    %), and the ``limiting_joint`` most often named. Percent capable is itself the share of each subject's
-    sex (and age group) strong enough for that subject's moments, so its mean over the subjects is the share
-    of the sampled population's workers strong enough, body sizes included."""
+    axes present), over its subjects: ``subjects``, ``feasible`` (% of the subjects for whom a posture
+    exists) and ``feasible_subjects``, ``acceptable`` (% of all the subjects: an infeasible posture is not
+    acceptable); then over the feasible subjects only (a posture that does not exist has no load): the L5/S1
+    compression's ``compression_mean``, ``compression_p50``, ``compression_p95`` and ``compression_max`` (N)
+    and ``above_action_limit`` (% of the feasible subjects above 3400 N), the population percent capable's
+    mean and smallest (``percent_capable_mean``, ``percent_capable_min``, %), and the ``limiting_joint`` most
+    often named; NaN (and "") where no subject is feasible. Percent capable is itself the share of each
+    subject's sex (and age group) strong enough for that subject's moments, so its mean over the subjects is
+    the share of the sampled population's workers strong enough, body sizes included."""
     import pandas as pd
-
 
     for col in ("subject", "success", "verdict", "l5s1_compression", "population_percent_capable", "limiting_joint"):
         if col not in df:
             raise ValueError(f"{col!r} is not a column of the results; a posture study with the 'assessment' "
                              "outputs has it")
+    if len(df) == 0:
+        raise ValueError("the results have no rows: there is nothing to summarise")
     if by is None:
         by = [c for c in df.columns if c in _POSTURE_AXES]
     by = [by] if isinstance(by, str) else list(by)
@@ -40,16 +43,20 @@ def assessment_summary(df, by=None):
         raise ValueError("by names no column: give the columns that name a task")
 
     def one(g):
-        c = g["l5s1_compression"].astype(float)
-        joints = g.loc[g["limiting_joint"] != "", "limiting_joint"]
+        ok = g[g["success"].astype(bool)]
+        c = ok["l5s1_compression"].astype(float)
+        capable = ok["population_percent_capable"].astype(float)
+        joints = ok.loc[ok["limiting_joint"] != "", "limiting_joint"]
+        nan = float("nan")
         return pd.Series({
             "subjects": g["subject"].nunique(),
-            "feasible": 100.0 * g["success"].mean(),
+            "feasible": 100.0 * g["success"].astype(bool).mean(),
+            "feasible_subjects": ok["subject"].nunique(),
             "acceptable": 100.0 * (g["verdict"] == "acceptable").mean(),
-            "compression_mean": c.mean(), "compression_p50": c.quantile(0.5), "compression_p95": c.quantile(0.95),
-            "compression_max": c.max(), "above_action_limit": 100.0 * (c > NIOSH_ACTION_LIMIT).mean(),
-            "percent_capable_mean": g["population_percent_capable"].astype(float).mean(),
-            "percent_capable_min": g["population_percent_capable"].astype(float).min(),
+            "compression_mean": c.mean(), "compression_p50": c.quantile(0.5) if len(c) else nan,
+            "compression_p95": c.quantile(0.95) if len(c) else nan, "compression_max": c.max(),
+            "above_action_limit": 100.0 * (c > NIOSH_ACTION_LIMIT).mean() if len(c) else nan,
+            "percent_capable_mean": capable.mean(), "percent_capable_min": capable.min(),
             "limiting_joint": joints.mode().iloc[0] if len(joints) else "",
         })
 

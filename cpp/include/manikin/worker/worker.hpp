@@ -206,6 +206,10 @@ void for_each_worker_statics_field(Visit&& visit) {
   visit("gravity", &S::gravity, L::value, "loads", "gravitational acceleration, m/s²");
 }
 
+/// m: the largest coordinate of a point the worker's statics take (the right ankle): a workplace's size,
+/// far inside the range where the positions' rounding (1e-16 of them) would reach the moments' arms.
+inline constexpr double max_coordinate = 1e4;
+
 /// Statics of a posture: theta (10 absolute angles, rad, order of WorkerSegment), the right ankle's
 /// position (m). Throws InvalidArgument for bad sizes or values (split outside [0, 1]).
 void worker_statics(const WorkerModel& model, WorkerStatics& out,
