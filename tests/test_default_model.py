@@ -9,6 +9,7 @@ from importlib import resources
 import numpy as np
 import pytest
 
+import manikin
 import manikin.ergonomics as me
 import manikin.posture as mp
 from manikin import _core
@@ -26,7 +27,7 @@ def test_predicts_default_options_are_the_cpp_default_models(name):
     options, solver, _ = _prepare(body=body, assessment=_DEFAULT_ASSESSMENT)
     assert options == _core.default_posture_options(body._native())
     assert solver == _core.default_solver_options()
-    assert (solver.starts, solver.min_starts, solver.stop_at_best) == mp.predict.__globals__["ADAPTIVE_STARTS"]
+    assert (solver.starts, solver.min_starts, solver.stop_at_best) == (200, 20, 5)  # measured, docs/benchmarks.md
     # not vacuous: another choice differs
     other = _core.DefaultModel(ranges=_core.MeasuredRanges(sex="female"))
     assert options != _core.default_posture_options(body._native(), other)
@@ -67,15 +68,24 @@ def test_the_data_compiled_into_the_library_is_the_packages_copy():
 def test_the_python_pieces_read_the_native_ones():
     body = mp.thesis_body()
     ranges = mp.MeasuredRanges(sex="female", age="45-69")
-    native = _core.measured_joint_ranges(_core.MeasuredRanges(sex="female", age="45-69"))
-    assert ranges.ranges_deg()["knee_r"] == pytest.approx((0.0, np.degrees(native[2].upper)))
+    table = mp.joint_range_table()
+    knee = table[(table.motion == "knee_flexion") & (table.sex == "female") & (table.age_group == "45-69")]
+    assert ranges.ranges_deg()["knee_r"] == pytest.approx((0.0, float(knee.mean_deg.iloc[0])), rel=1e-14)
     assert [c.name for c in ranges.couplings()] == ["ankle_knee_r", "ankle_knee_l"]
     assert ranges.couplings()[0].weights == {"ankle_r": -1.0, "knee_r": pytest.approx(-0.65)}
     assert mp.MeasuredRanges(ankle="passive").couplings() == []
     spheres = mp.BodyShape().spheres(body)
     assert spheres["thigh_r"][2] == _core.body_spheres(body._native())[2].radius
-    assert me.LowBack().model(body) == _core.low_back_model(body._native())
-    assert me.AssessmentOptions().model(body) == _core.assessment_model(body._native())
+    # the low back from the survey's table by hand: the iliac crest's p50 ratio × standing height − 36.6 mm
+    ratios = manikin.anthropometry.length_ratios()
+    crest = ratios[(ratios.dimension == "iliac_crest_above_hip") & (ratios.sex == "male")].p50.iloc[0]
+    low_back = me.LowBack().model(body)
+    assert low_back.l5s1 == pytest.approx(crest * body.standing_height - 0.0366, rel=1e-14)
+    assert low_back.pelvis_mass == pytest.approx(body.torso.mass * 0.142 / 0.497, rel=1e-14)
+    model = me.AssessmentOptions().model(body)
+    assert model.weight_height == pytest.approx(body.total_mass * 9.81 * body.standing_height, rel=1e-14)
+    assert [manikin.worker.JOINTS[j.joint] for j in model.strength] == ["ankle_r", "ankle_l", "knee_r", "knee_l",
+                                                                       "hip_r", "hip_l"]
     with pytest.raises(ValueError, match=r"MeasuredRanges.sex is 'males'; expected one of \['male', 'female'\]"):
         mp.MeasuredRanges(sex="males")
     with pytest.raises(TypeError, match="MeasuredRanges.age must be a string"):
@@ -125,17 +135,20 @@ def test_predicts_options_come_in_groups_and_their_fields_by_name():
 
 
 def test_the_python_options_defaults_and_checks_are_the_native_structs():
-    import dataclasses
-
-    pairs = [(mp.MeasuredRanges, _core.MeasuredRanges()), (mp.BodyShape, _core.BodyShape()),
-             (me.LowBack, _core.LowBackOptions()), (me.Strength, _core.StrengthOptions()),
-             (me.AssessmentOptions, _core.AssessmentOptions())]
-    for cls, native in pairs:
-        for f in dataclasses.fields(cls):
-            if hasattr(native, f.name) and f.name not in ("contacts", "low_back", "strength"):
-                assert f.default == getattr(native, f.name), (cls.__name__, f.name)
-    assert mp.BodyShape().contacts == tuple((mp.volume.SPHERES[c.a], mp.volume.SPHERES[c.b])
-                                            for c in _core.BodyShape().contacts)
+    # the defaults, pinned (as they were in Python before they moved to C++), on both sides
+    pinned = {mp.MeasuredRanges: {"sex": "male", "age": "20-44", "ankle": "weight_bearing"},
+              mp.BodyShape: {"sex": "male", "statistic": "p50"},
+              me.LowBack: {"sex": "male", "statistic": "p50", "muscle_arm": 0.05},
+              me.Strength: {"sex": "male", "age": "18-25"},
+              me.AssessmentOptions: {"design_percent": 50.0, "action_limit": 3400.0, "maximum_limit": 6400.0}}
+    natives = {mp.MeasuredRanges: _core.MeasuredRanges(), mp.BodyShape: _core.BodyShape(),
+               me.LowBack: _core.LowBackOptions(), me.Strength: _core.StrengthOptions(),
+               me.AssessmentOptions: _core.AssessmentOptions()}
+    for cls, values in pinned.items():
+        made = cls()
+        for name, value in values.items():
+            assert getattr(made, name) == value == getattr(natives[cls], name), (cls.__name__, name)
+    assert len(mp.BodyShape().contacts) == 13 and ("torso", "thigh_r") in mp.BodyShape().contacts
     # the checks are C++'s, naming the Python class
     for make, message in [(lambda: me.LowBack(sex="x"), r"LowBack.sex is 'x'; expected one of \['male', 'female'\]"),
                           (lambda: me.LowBack(muscle_arm=0.5), r"LowBack.muscle_arm is 0.5 m; expected a moment arm"),

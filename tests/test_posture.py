@@ -132,3 +132,16 @@ def test_statics_wraps_the_native_struct_and_tabulates_from_its_field_list():
 
     matplotlib.use("Agg")
     assert s.plot() is not None
+
+
+def test_the_statics_refuse_a_right_ankle_outside_a_workplace():
+    # issue 30: at 1e15 m the positions' rounding changed a posture's compression from 1186 N to 842 N
+    body = posture.thesis_body()
+    theta = posture.predict(body, posture.Task(1.0, (0.0, -49.05)), starts=1).theta
+    near = posture.statics(body, theta, right_ankle=(1e4, 0.0694), load=(0.0, -49.05))
+    here = posture.statics(body, theta, load=(0.0, -49.05))
+    np.testing.assert_allclose(list(near.joint_moments.values()), list(here.joint_moments.values()), rtol=1e-9,
+                               atol=1e-9)  # the moments do not move with the worker
+    for ankle in ((1e15, 0.0), (0.0, -2e4)):
+        with pytest.raises(ValueError, match=r"right_ankle\[[01]\] \(m\) is .*; it must be in \[-10000, 10000\]"):
+            posture.statics(body, theta, right_ankle=ankle)

@@ -405,6 +405,11 @@ def test_the_native_tables_lay_out_the_presented_fields():
     table = mr.results_table(results, ("result", "points", "trunk"))
     assert table["hand_tip_x"][1] < 0 and table["target_x"][1] == -0.3  # the left hand, mirrored
     assert list(table["success"]) == [r.success for r in results] and table["reason"] == [r.reason for r in results]
+    assert table["success"].dtype == bool
+    solver = mr.results_table(results, ("solver",))
+    assert solver["iterations"].dtype == np.int64 and list(solver["iterations"]) == [r.iterations for r in results]
+    with pytest.raises(ValueError, match=r"results\[0\] is None"):
+        _core.reach_result_table([None], [(1.0, 1.0, 1.0)], ["result"], True)
     for k, r in enumerate(results):
         assert table["trunk_share"][k] == r.trunk_share[-1]
         assert table["sternum_z"][k] == r.points["sternum"][-1, 2]

@@ -1,6 +1,7 @@
 // Reach prediction (Jung & Lim): the body and model, options, kinematics and the reach calls (GIL
 // released around the pure C++ work).
 #include <algorithm>
+#include <cstdint>
 
 #include "manikin/reach/predict_reach.hpp"
 #include "pybind.hpp"
@@ -102,8 +103,12 @@ void bind_reach(py::module_& m) {
         if (!last && results.size() != 1)
           throw InvalidArgument("reach_result_table: the per-step table is of one reach, not " +
                                 std::to_string(results.size()));
-        for (const ReachResult* r : results)
-          if (r->theta.rows() == 0) throw InvalidArgument("reach_result_table: a result without steps");
+        for (std::size_t i = 0; i < results.size(); ++i) {
+          if (results[i] == nullptr)
+            throw InvalidArgument("reach_result_table: results[" + std::to_string(i) + "] is None");
+          if (results[i]->theta.rows() == 0)
+            throw InvalidArgument("reach_result_table: results[" + std::to_string(i) + "] has no steps");
+        }
         auto wanted = [&](const char* group) {
           return std::find(groups.begin(), groups.end(), group) != groups.end();
         };
@@ -143,6 +148,11 @@ void bind_reach(py::module_& m) {
                     out[py::str(base)] = l;
                   } else if constexpr (std::is_same_v<T, bool>) {
                     py::array_t<bool> a(n);
+                    auto w = a.mutable_unchecked<1>();
+                    for (py::ssize_t r = 0; r < n; ++r) w(r) = results[static_cast<std::size_t>(r)]->*member;
+                    out[py::str(base)] = a;
+                  } else if constexpr (std::is_integral_v<T>) {  // counts stay integers (int64), as NumPy's
+                    py::array_t<std::int64_t> a(n);
                     auto w = a.mutable_unchecked<1>();
                     for (py::ssize_t r = 0; r < n; ++r) w(r) = results[static_cast<std::size_t>(r)]->*member;
                     out[py::str(base)] = a;

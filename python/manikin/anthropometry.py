@@ -355,4 +355,5 @@ def thicknesses(sex: str, stature: float, *, statistic: str = "p50") -> dict[str
     ratio, so p95 is a thick subject for their stature) times the stature (:func:`thickness_ratios`)."""
     choice(sex, "sex", ("male", "female"))
     choice(statistic, "statistic", _STATISTICS)
-    return dict(_core.ansur2_thicknesses(sex, _stature(stature), statistic))  # body/ansur2.hpp
+    t = _core.ansur2_thicknesses(sex, _stature(stature), statistic)  # body/ansur2.hpp
+    return {name: t[name] for name in THICKNESSES}  # in the table's order

@@ -1,8 +1,8 @@
 #include "manikin/core/csv.hpp"
 
-#include <cerrno>
+#include <charconv>
 #include <cmath>
-#include <cstdlib>
+#include <system_error>
 
 #include "manikin/core/error.hpp"
 
@@ -65,10 +65,12 @@ double CsvTable::number(std::size_t row, std::string_view name) const {
   const std::string& text = cell(row, name);
   const std::string where = origin + ":" + std::to_string(lines.at(row)) + ": " + std::string(name);
   if (text.empty()) throw ParseError(where + " is empty; a number is needed");
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(value))
+  // std::from_chars: the C locale's decimal point whatever the process's locale (strtod reads LC_NUMERIC)
+  const char* first = text.data();
+  if (*first == '+') ++first;  // from_chars takes no plus sign
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(first, text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
     throw ParseError(where + " is '" + text + "', not a finite number");
   return value;
 }

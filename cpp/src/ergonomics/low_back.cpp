@@ -53,6 +53,8 @@ void check_low_back_options(const LowBackOptions& options, std::string_view name
 
 LowBackModel low_back_model(const worker::WorkerBody& body, const LowBackOptions& options) {
   check_low_back_options(options);
+  check_positive(body.torso.mass, "torso.mass");
+  check_positive(body.torso.length, "torso.length");
   const double crest = body::ansur2_length("iliac_crest_above_hip", options.sex,
                                            worker::standing_height(body), options.statistic);
   const double l5s1 = crest - l5s1_below_iliac_crest;

@@ -36,6 +36,7 @@ std::vector<BodySphere> body_spheres(const WorkerBody& body, const BodyShape& sh
   std::vector<BodySphere> out;
   for (int s = 0; s < worker_segment_count; ++s) {
     const body::Segment& seg = *segment[s];
+    check_in_range(seg.com, 0.0, 1.0, seg.name + ".com");
     double diameter = 0.0;
     switch (s) {
       case shank_r:

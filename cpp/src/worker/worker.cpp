@@ -107,7 +107,7 @@ double standing_height(const WorkerBody& b) {
 
 WorkerBody thesis_body() {
   // As manikin.worker.WorkerBody.from_anthropometry("dendamrongvit2002"): the table's reference subject,
-  // its foot geometry (Table 4.3) unscaled, the foot's mass from the table's foot row.
+  // its foot geometry (Table 4.3) unscaled (the factor 1), the foot's mass from the table's foot row.
   static const WorkerBody b = [] {
     const auto table = body::parse_table_csv(shipped_data_text("anthropometry/dendamrongvit2002.csv"),
                                              "anthropometry/dendamrongvit2002.csv");
@@ -127,11 +127,11 @@ WorkerBody thesis_body() {
     out.upper_arm = s[3];
     out.forearm = s[4];
     out.neck_head = s[5];
-    out.foot.heel_x = -value("foot_length_back_x") * 1.0;
-    out.foot.ball_x = (value("foot_length_front_x") - value("toe_to_ball")) * 1.0;
-    out.foot.toe_x = value("foot_length_front_x") * 1.0;
-    out.foot.sole_y = -value("foot_height_y") * 1.0;
-    out.foot.com_x = value("ankle_to_com_x") * 1.0;
+    out.foot.heel_x = -value("foot_length_back_x");
+    out.foot.ball_x = (value("foot_length_front_x") - value("toe_to_ball"));
+    out.foot.toe_x = value("foot_length_front_x");
+    out.foot.sole_y = -value("foot_height_y");
+    out.foot.com_x = value("ankle_to_com_x");
     out.foot.com_y = 0.0;
     out.foot.mass = s[6].mass;
     return out;

@@ -123,3 +123,12 @@ def strength_capability(body, posture, *, model: Strength = Strength()):
     df.attrs["limiting_joint"] = str(a.limiting_joint)
     return df
 
+
+def __getattr__(name):  # the old name, kept for a release with a warning (as manikin.ergonomics.Assessment)
+    if name == "Assessment":
+        import warnings
+
+        warnings.warn("manikin.ergonomics.assessment.Assessment is now AssessmentOptions", DeprecationWarning,
+                      stacklevel=2)
+        return AssessmentOptions
+    raise AttributeError(f"module 'manikin.ergonomics.assessment' has no attribute {name!r}")

@@ -69,7 +69,7 @@ def _chunk(study: Study, subject: Subject, tasks, threads: int = 1):
     import pandas as pd
 
     compute = _posture_rows if study.kind == "posture" else _reach_rows
-    rows = compute(study, subject, tasks, threads)  # column → values (posture) or a list of row dicts (reach)
+    rows = compute(study, subject, tasks, threads)  # column → values
     out = tasks.reset_index(drop=True).copy()
     out.insert(0, "subject", subject.id)
     out.insert(1, "sex", subject.sex)
