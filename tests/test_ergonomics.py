@@ -5,6 +5,7 @@ import math
 import re
 
 import numpy as np
+import pandas as pd
 import pytest
 
 import manikin.anthropometry as anthropometry
@@ -664,3 +665,30 @@ def test_no_assessment_of_a_posture_that_does_not_exist_or_of_another_body():
 
     again = pickle.loads(pickle.dumps(held))
     assert me.assess(mp.thesis_body(), again).l5s1_compression == held.l5s1_compression
+
+
+def test_ergonomics_errors_name_what_was_wrong(tmp_path):
+    # issue 30: these said nothing of the argument (StatisticsError, "'float' object is not iterable", pandas)
+    body = mp.thesis_body()
+    r = mp.predict(body, mp.Task(1.0, (0.0, -49.05)), starts=1)
+    with pytest.raises(ValueError, match=r"capable_percent is 5e-324; it must lie in \(0, 100\)"):
+        me.largest_hand_force(body, r, 90.0, capable_percent=5e-324)
+    with pytest.raises(ValueError, match=r"joint_limits\['elbow_r'\] must be a pair"):
+        me.largest_hand_force(body, r, 90.0, joint_limits={"elbow_r": 5.0})
+    with pytest.raises(TypeError, match="joint_limits must be a mapping"):
+        me.largest_hand_force(body, r, 90.0, joint_limits=[("elbow_r", (-1.0, 1.0))])
+    # a tuple is read as a table, not taken as validated rows
+    with pytest.raises(TypeError, match="Strength.table must be a DataFrame or a CSV path, not tuple"):
+        me.Strength(table=(("elbow_r", "positive", "constant", (-5.0, 1.0)),))
+    empty = tmp_path / "empty.csv"
+    empty.write_text("")
+    latin = tmp_path / "latin.csv"
+    latin.write_bytes("joint,direction,mean,sd\nelbow_r,positive,50,10 \xb5\n".encode("latin-1"))
+    for path in (empty, latin, tmp_path / "missing.csv"):
+        with pytest.raises(ValueError, match=rf"Strength.table '.*{path.name}' cannot be read as a UTF-8 CSV table"):
+            me.Strength(table=path)
+    import pickle
+
+    ok = me.Strength(table=pd.DataFrame({"joint": ["elbow_r"] * 2, "direction": ["positive", "negative"],
+                                         "mean": [50.0, 40.0], "sd": [10.0, 8.0]}))
+    assert pickle.loads(pickle.dumps(ok)) == ok

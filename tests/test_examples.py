@@ -109,3 +109,21 @@ def test_cli_demo_prints_the_postures_and_writes_a_figure(tmp_path):
 def test_cli_demo_rejects_bad_options():
     result = run_cli("demo", "--heights", "1.0,nan")
     assert result.returncode == 2 and "hand_height" in result.stderr
+
+
+def test_cli_names_the_bad_flag_before_any_work(tmp_path):
+    # issue 30: these failed late (after every prediction), silently changed a table, or named nothing
+    cases = [
+        (["demo", "--heights", ""], "--heights is ''; expected hand heights in m separated by commas"),
+        (["demo", "--starts", "0"], "--starts is 0; give at least 1 start"),
+        (["demo", "--png", "x.unknownext", "--output-dir", str(tmp_path)], "--png 'x.unknownext' has the format"),
+    ]
+    for args, message in cases:
+        result = run_cli(*args)
+        assert result.returncode == 2 and message in result.stderr, (args, result.stderr)
+        assert "adaptive multistart" not in result.stdout and "Traceback" not in result.stderr
+    # a table given is the table used, whatever the sex
+    result = run_cli("assess", "--hand-height", "1.0", "--sex", "female", "--table", "deleva_male")
+    assert "table deleva_male" in result.stdout, result.stdout + result.stderr
+    result = run_cli("assess", "--hand-height", "1.0", "--sex", "female")
+    assert "table deleva_female" in result.stdout, result.stdout + result.stderr

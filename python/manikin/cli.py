@@ -67,6 +67,20 @@ def _check_writable_file(path: str, what: str) -> None:
         raise _UsageError(f"{what} {path!r}: the directory {str(parent)!r} is not writable")
 
 
+def _check_figure_format(path: str) -> None:
+    """A --png whose format matplotlib cannot write is refused before any work (it failed after every
+    prediction); without matplotlib there is no figure, which _demo says."""
+    try:
+        from matplotlib.figure import Figure
+    except ImportError:
+        return
+    extension = os.path.splitext(path)[1].lstrip(".").lower()
+    formats = Figure().canvas.get_supported_filetypes()
+    if extension not in formats:
+        raise _UsageError(f"--png {os.path.basename(path)!r} has the format {extension!r}, which matplotlib cannot "
+                          f"write; use one of {sorted(formats)}")
+
+
 def _demo(args) -> int:
     png = None
     if args.png:
@@ -74,6 +88,9 @@ def _demo(args) -> int:
             raise _UsageError(f"--output-dir {args.output_dir!r} is not an existing directory")
         png = os.path.join(args.output_dir, args.png)
         _check_writable_file(png, "--png")
+        _check_figure_format(png)
+    if args.starts is not None and args.starts < 1:
+        raise _UsageError(f"--starts is {args.starts}; give at least 1 start (or leave it out: the adaptive multistart)")
     table = args.table
     if table is None:
         # The thesis's table has one subject's absolute lengths: a stature can only scale a table with
@@ -87,7 +104,11 @@ def _demo(args) -> int:
         def tqdm(x, **_):
             return x
 
-    heights = [float(h) for h in args.heights.split(",")]
+    try:
+        heights = [float(h) for h in args.heights.split(",")]
+    except ValueError:
+        raise _UsageError(f"--heights is {args.heights!r}; expected hand heights in m separated by commas, e.g. "
+                          "1.5,1.0,0.5") from None
     # The thesis's foot (Table 4.3) in proportion to the shank: the only published foot geometry we ship.
     body = mp.WorkerBody.from_anthropometry(table, mass=args.mass, stature=args.stature, foot="scaled")
     directions = [(math.cos(math.radians(a)), math.sin(math.radians(a))) for a in range(0, 360, 45)]
@@ -151,7 +172,7 @@ def _demo(args) -> int:
 
 
 def _assess(args) -> int:
-    table = "deleva_female" if args.sex == "female" and args.table == "deleva_male" else args.table
+    table = f"deleva_{args.sex}" if args.table is None else args.table  # a table given is the one used
     try:
         fx, fy = (float(v) for v in args.load.split(","))
     except ValueError:
@@ -257,8 +278,8 @@ def main(argv=None) -> int:
     assess.add_argument("--hand-height", type=float, required=True, help="height of the hands above the floor, m")
     assess.add_argument("--load", default="0,0", help="force on each hand Fx,Fy, N (x forward, y up; default 0,0)")
     assess.add_argument("--hand-distance", type=float, help="horizontal distance of the hands from the right ankle, m")
-    assess.add_argument("--table", default="deleva_male",
-                        help="anthropometric table or CSV file (default deleva_male; deleva_female for --sex female)")
+    assess.add_argument("--table", default=None,
+                        help="anthropometric table or CSV file (default de Leva's of --sex: deleva_male, deleva_female)")
     assess.add_argument("--stature", type=float, help="stature, m (default: the table's reference)")
     assess.add_argument("--mass", type=float, help="body mass, kg (default: the table's reference)")
     assess.add_argument("--sex", default="male", choices=("male", "female"),

@@ -10,7 +10,7 @@ import numpy as np
 
 from .. import _core
 from .._native_view import ValueResult
-from .._validation import real_number
+from .._validation import mapping, pair, real_number
 from ..constants import GRAVITY
 from ..worker import JOINTS, WorkerBody, held_posture, statics
 from .strength import Strength, _direction_names, _joint_strengths
@@ -50,16 +50,16 @@ def _hand_force_rows(body, posture, capable_percent, friction, joint_limits, mod
     if not isinstance(model, Strength):
         raise TypeError(f"model must be a manikin.ergonomics.Strength, not {type(model).__name__}")
     p = real_number(capable_percent, "capable_percent")
-    if not 0.0 < p < 100.0:
-        raise ValueError(f"capable_percent is {p}; it must lie in (0, 100)")
+    if not (0.0 < p / 100.0 < 1.0):  # the share itself (5e-324 % is 0 as a fraction: the normal tail has none)
+        raise ValueError(f"capable_percent is {p}; it must lie in (0, 100), a share the normal distribution has")
     mu = None if friction is None else real_number(friction, "friction")
     if mu is not None and not (math.isfinite(mu) and 0 <= mu <= 10):
         raise ValueError(f"friction is {mu}; it must be a coefficient of friction in [0, 10]")
     limits = {}
-    for joint, pair in dict(joint_limits or {}).items():
+    for joint, limit in dict(mapping(joint_limits, "joint_limits", "joint to (lower, upper) N·m") or {}).items():
         if joint not in JOINTS:
             raise ValueError(f"joint_limits has the unknown joint {joint!r}; the joints are {list(JOINTS)}")
-        lo, hi = (real_number(v, f"joint_limits[{joint!r}]") for v in pair)
+        lo, hi = pair(limit, f"joint_limits[{joint!r}]")
         if not lo <= 0 <= hi:
             raise ValueError(f"joint_limits[{joint!r}] is ({lo}, {hi}) N·m; it must hold 0 (lower <= 0 <= upper)")
         limits[joint] = (lo, hi)

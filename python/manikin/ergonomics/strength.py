@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass
 
 from .. import _core
@@ -51,7 +52,7 @@ class Strength:
     def __post_init__(self):
         strings(self, "Strength", ("sex", "age"))
         _core.check_strength_options(self._native(), "Strength")
-        if self.table is not None and not isinstance(self.table, tuple):
+        if self.table is not None and not isinstance(self.table, _StrengthRows):
             object.__setattr__(self, "table", _user_strength(self.table))
 
     def curve(self, joint: str, direction: str) -> _core.StrengthCurve:
@@ -65,13 +66,24 @@ class Strength:
         return _core.StrengthOptions(sex=self.sex, age=self.age)
 
 
+class _StrengthRows(tuple):
+    """A user's strength table once validated (rows of joint, direction, form, values): only this form skips
+    the validation (a plain tuple given as a table is read as a table, and refused)."""
+
+    __slots__ = ()
+
+
 def _user_strength(table) -> tuple:
     """A user's strength table as validated rows (joint, direction, form, values): hashable, so a Strength
     stays a value."""
     import pandas as pd
 
     if isinstance(table, (str, bytes)) or hasattr(table, "__fspath__"):
-        df = pd.read_csv(table)
+        try:
+            df = pd.read_csv(table, encoding="utf-8")
+        except (OSError, ValueError, pd.errors.ParserError) as exc:  # empty, not UTF-8, malformed, missing
+            raise ValueError(f"Strength.table {os.fsdecode(table)!r} cannot be read as a UTF-8 CSV table: "
+                             f"{exc}") from None
     elif isinstance(table, pd.DataFrame):
         df = table
     else:
@@ -112,7 +124,7 @@ def _user_strength(table) -> tuple:
     for joint in {j for j, _, _, _ in rows}:
         if {d for j, d, _, _ in rows if j == joint} != {"positive", "negative"}:
             raise ValueError(f"Strength.table gives {joint} in one direction only; give both (positive and negative)")
-    return tuple(rows)
+    return _StrengthRows(rows)
 
 
 # The worker's joints that Anderson et al. measured: worker joint → (their joint, the direction of a positive
