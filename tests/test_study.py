@@ -657,3 +657,84 @@ def test_a_study_refuses_options_it_would_ignore(tmp_path):
     empty = reach.replace("starts = 4", "outputs = []")
     with pytest.raises(ms.ConfigError, match="outputs is empty"):
         ms.load(write(tmp_path, empty, name="e.toml"))
+
+
+TERM_MODULE = '''
+import manikin.posture as mp
+import manikin.study as ms
+
+
+def lean(state):
+    return float(state.theta[4] ** 2)
+
+
+def study():
+    s = ms.load({config!r})
+    import dataclasses
+
+    criteria = mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=lean, weight=1e-3)
+    return dataclasses.replace(s, options={{**s.options, "criteria": criteria}})
+'''
+
+
+def test_a_study_with_a_python_term_resumes_in_another_process(posture_study, tmp_path):
+    # issue 30: the fingerprint held the callable's address, so a second process refused its own directory
+    import subprocess
+    import sys
+
+    cfg = write(tmp_path, POSTURE_TOML)
+    (tmp_path / "with_term.py").write_text(TERM_MODULE.format(config=str(cfg)))
+    out = tmp_path / "out"
+    script = ("import sys; sys.path.insert(0, {d!r}); import with_term, manikin.study as ms; "
+              "df = ms.run(with_term.study(), output={o!r}, progress=False); print(len(df))")
+    for _ in range(2):  # the second run reads every part back (resumes), in a new process
+        done = subprocess.run([sys.executable, "-c", script.format(d=str(tmp_path), o=str(out))],
+                              capture_output=True, text=True, timeout=300)
+        assert done.returncode == 0, done.stderr[-2000:]
+    manifest = json.loads((out / "study.json").read_text())
+    assert "with_term.lean sha256:" in manifest["fingerprint"] and " at 0x" not in manifest["fingerprint"]
+    # a callable without a source (typed at a prompt) is refused before any work
+    namespace = {}
+    exec("def typed(state):\n    return 0.0", namespace)
+    import dataclasses
+
+    import manikin.posture as mp
+
+    criteria = mp.criteria.thesis_criteria() + mp.criteria.PythonTerm(fn=namespace["typed"])
+    bad = dataclasses.replace(posture_study, options={**posture_study.options, "criteria": criteria})
+    with pytest.raises(ms.OutputError, match="whose source cannot be read"):
+        ms.run(bad, output=tmp_path / "prompt", progress=False)
+    assert not list((tmp_path / "prompt").glob("part-*"))
+
+
+@pytest.mark.parametrize("tamper", ["fifo", "nested", "no checksum", "outside", "absolute", "lock fifo", "rows"])
+def test_a_tampered_manifest_is_refused_not_followed(posture_study, tmp_path, tamper):
+    # issue 30: a FIFO blocked the run forever, deep nesting gave a RecursionError, a part without sha256 a
+    # KeyError, and part names with ../ or an absolute path were read from outside the directory
+    out = tmp_path / "out"
+    ms.run(posture_study, output=out, progress=False)
+    manifest_path = out / "study.json"
+    manifest = json.loads(manifest_path.read_text())
+    name = sorted(manifest["parts"])[0]
+    if tamper == "fifo":
+        manifest_path.unlink()
+        os.mkfifo(manifest_path)
+    elif tamper == "lock fifo":
+        (out / "study.lock").unlink()
+        os.mkfifo(out / "study.lock")
+    elif tamper == "nested":
+        manifest_path.write_text("[" * 100000 + "]" * 100000)
+    else:
+        entry = manifest["parts"].pop(name)
+        if tamper == "no checksum":
+            del entry["sha256"]
+            manifest["parts"][name] = entry
+        elif tamper == "rows":
+            manifest["parts"][name] = {**entry, "rows": "12"}
+        else:
+            (tmp_path / "secret.csv").write_text("a\n1\n")
+            manifest["parts"]["../secret.csv" if tamper == "outside" else str(tmp_path / "secret.csv")] = entry
+        manifest_path.write_text(json.dumps(manifest))
+    match = "not a regular file" if "fifo" in tamper else "is not a manikin study manifest"
+    with pytest.raises(ms.OutputError, match=match):
+        ms.run(posture_study, output=out, progress=False)

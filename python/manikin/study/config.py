@@ -446,7 +446,7 @@ def load(path) -> Study:
         if "starts" in options:
             _int(options["starts"], "starts", 1, 10**6, text, "study", path)
     else:
-        if "starts" in st or "starts" in options:
+        if kind == "reach" and ("starts" in st or "starts" in options):
             _fail("starts is a posture study's (its multistart); a reach study has none: leave it out", text,
                   "starts", "study" if "starts" in st else "options", path)
         for key in ("hand", "trunk", "steps"):

@@ -9,7 +9,39 @@ from .. import _core
 from .._validation import choice, integer
 from . import compute
 from .config import Study, _check_bodies, load
-from .store import _Output
+from .store import OutputError, _Output
+
+
+def _fingerprint(value) -> str:
+    """What the study is, as text that is the same in every process: its repr, but a Python callable (a
+    PythonTerm's or PythonConstraint's function) by its qualified name and the SHA-256 of its source, not its
+    memory address (so a study with one resumes in a second process). A callable whose source cannot be read
+    is refused before any work: a resumed run could not tell it from another."""
+    import hashlib
+    import inspect
+    from collections.abc import Mapping
+
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        inner = ", ".join(f"{f.name}={_fingerprint(getattr(value, f.name))}" for f in dataclasses.fields(value))
+        return f"{type(value).__qualname__}({inner})"
+    if isinstance(value, Mapping):
+        return "{" + ", ".join(f"{_fingerprint(k)}: {_fingerprint(v)}" for k, v in value.items()) + "}"
+    if isinstance(value, (list, tuple)):
+        return type(value).__name__ + "(" + ", ".join(_fingerprint(v) for v in value) + ")"
+    if callable(value) and not isinstance(value, type):
+        name = f"{getattr(value, '__module__', '?')}.{getattr(value, '__qualname__', type(value).__qualname__)}"
+        try:
+            source = inspect.getsource(value)
+        except (OSError, TypeError):
+            raise OutputError(f"the study holds the Python callable {name}, whose source cannot be read, so a "
+                              "resumed run could not tell it from another: define it in a file (not at a prompt), "
+                              "or run without output=") from None
+        return f"<callable {name} sha256:{hashlib.sha256(source.encode()).hexdigest()}>"
+    text = repr(value)
+    if " at 0x" in text:  # an object without a value repr: its address differs in every process
+        raise OutputError(f"the study holds {text}, which has no stable description, so a resumed run could not "
+                          "tell it from another; give values the study can write down, or run without output=")
+    return text
 
 
 def run(
@@ -43,7 +75,7 @@ def run(
     _check_bodies(study, subjects)
     out = None
     if output is not None:
-        fingerprint = repr((study, [dataclasses.astuple(s) for s in subjects]))
+        fingerprint = _fingerprint((study, [dataclasses.astuple(s) for s in subjects]))
         out = _Output(Path(output), fingerprint)
     try:
         done = out.done() if out is not None else set()

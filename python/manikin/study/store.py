@@ -4,6 +4,8 @@ and the lock that keeps a second writer out, so that an interrupted run resumes 
 from __future__ import annotations
 
 import os
+import re
+import stat
 from pathlib import Path
 
 # study.json (the manifest): the study's fingerprint and hash, the columns and their dtypes, and each part's
@@ -31,6 +33,34 @@ def _parquet():
 
 def _part_name(chunk, ext):
     return f"part-s{chunk[0]:05d}-b{chunk[1]:05d}.{ext}"
+
+
+_PART_NAME = re.compile(r"part-s(\d{5,})-b(\d{5,})\.(parquet|csv)")
+_SHA256 = re.compile(r"[0-9a-f]{64}")
+
+
+def _valid_manifest(m) -> bool:
+    """Every field of a manifest as this version writes it: a part's name is a part's (no path: nothing is read
+    from outside the directory) and matches its chunk, its rows a count, its checksum a SHA-256; the columns a
+    list of [name, dtype]."""
+    if not (isinstance(m, dict) and m.get("format") == _FORMAT and isinstance(m.get("parts"), dict)
+            and isinstance(m.get("study_hash"), str) and isinstance(m.get("fingerprint", ""), str)):
+        return False
+    columns = m.get("columns")
+    if columns is not None and not (isinstance(columns, list) and all(
+            isinstance(c, list) and len(c) == 2 and all(isinstance(x, str) for x in c) for c in columns)):
+        return False
+    for name, e in m["parts"].items():
+        match = _PART_NAME.fullmatch(name) if isinstance(name, str) else None
+        if match is None or not isinstance(e, dict):
+            return False
+        chunk, rows, digest = e.get("chunk"), e.get("rows"), e.get("sha256")
+        if not (isinstance(chunk, list) and len(chunk) == 2 and all(type(x) is int and x >= 0 for x in chunk)
+                and [int(match.group(1)), int(match.group(2))] == chunk):
+            return False
+        if type(rows) is not int or rows < 0 or not (isinstance(digest, str) and _SHA256.fullmatch(digest)):
+            return False
+    return True
 
 
 def _sha256(path: Path) -> str:
@@ -76,10 +106,12 @@ class _Output:
             if path.is_symlink():
                 raise OutputError(f"{path} is a symbolic link; refusing it")
             if path.exists():
+                if not path.is_file():  # a FIFO would block the read forever, a device would not end
+                    raise OutputError(f"{path} is not a regular file; refusing it: choose another directory")
                 try:
                     m = json.loads(path.read_text(encoding="utf-8"))
-                    ok = isinstance(m, dict) and m.get("format") == _FORMAT and isinstance(m.get("parts"), dict)
-                except (OSError, ValueError):
+                    ok = _valid_manifest(m)
+                except (OSError, ValueError, RecursionError):  # unreadable, not JSON, nested too deep
                     ok = False
                 if not ok:
                     raise OutputError(f"{path} is not a manikin study manifest; choose another directory")
@@ -102,7 +134,15 @@ class _Output:
             raise
 
     def _acquire(self):
-        fd = os.open(self.directory / _LOCK, os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0), 0o644)
+        flags = os.O_RDWR | os.O_CREAT | getattr(os, "O_NOFOLLOW", 0) | getattr(os, "O_NONBLOCK", 0)
+        try:
+            fd = os.open(self.directory / _LOCK, flags, 0o644)
+        except OSError as exc:  # a symbolic link (O_NOFOLLOW), a directory, no permission
+            raise OutputError(f"the lock {self.directory / _LOCK} cannot be opened ({exc.strerror}); choose "
+                              "another directory") from None
+        if not stat.S_ISREG(os.fstat(fd).st_mode):  # a FIFO or a device is no lock
+            os.close(fd)
+            raise OutputError(f"the lock {self.directory / _LOCK} is not a regular file; refusing it")
         try:
             import fcntl
 
