@@ -9,6 +9,7 @@ import pandas as pd
 import pytest
 
 import manikin
+from manikin import _core
 
 DATA = pathlib.Path(__file__).resolve().parent / "data"  # reference data with its provenance (data/README.md)
 ISB = DATA / "validation" / "isb_2d_inverse_dynamics"
@@ -145,14 +146,37 @@ def test_segment_contribution_flags_near_zero_totals():
 def test_lowpass_matches_scipy_filtfilt(order, cutoff, dt):
     signal = pytest.importorskip("scipy.signal")
     x = rng.normal(size=(700, 3)).cumsum(axis=0)
-    b, a = signal.butter(order, cutoff / (0.5 / dt))
-    expected = signal.filtfilt(b, a, x, axis=0)
+    sos = signal.butter(order, cutoff / (0.5 / dt), output="sos")
+    mine = _core.butterworth_lowpass_sections(order, cutoff, 1 / dt)
+    # the same filter: the sections' product is scipy's (an odd order's lone zero may sit in another section)
+    np.testing.assert_allclose(signal.sos2tf(mine)[0], signal.sos2tf(sos)[0], rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(signal.sos2tf(mine)[1], signal.sos2tf(sos)[1], rtol=1e-10, atol=1e-15)
+    expected = signal.sosfiltfilt(sos, x, axis=0)
+    b, a = signal.butter(order, cutoff / (0.5 / dt))  # the transfer function's: the same filter at these cutoffs
+    np.testing.assert_allclose(signal.filtfilt(b, a, x, axis=0), expected, atol=1e-9 * np.abs(x).max())
     np.testing.assert_allclose(
         manikin.lowpass(x, dt, cutoff, order=order), expected, rtol=0, atol=1e-9 * np.abs(x).max()
     )
     np.testing.assert_allclose(
         manikin.lowpass(x[:, 0], dt, cutoff, order=order), expected[:, 0], atol=1e-9 * np.abs(x).max()
     )
+
+
+def test_lowpass_keeps_its_gain_over_the_whole_allowed_range_of_cutoffs():
+    # issue 30: in transfer-function form a constant 1.0 came back as 0.925 at cutoff/Nyquist = 1e-4 and 5e-6
+    # at 1e-5; in sections the gain at 0 Hz stays 1 within 1e-6 down to the documented bound, which is enforced
+    lowest = _core.min_normalized_cutoff
+    assert lowest == 1e-4
+    rate = 1000.0  # Hz
+    for order in range(1, 11):
+        for wn in np.geomspace(lowest, 0.99, 25):
+            y = manikin.lowpass(np.ones(200), 1 / rate, wn * rate / 2, order=order)
+            assert np.abs(y - 1.0).max() < 1e-6, (order, wn, np.abs(y - 1.0).max())
+    # the old form, for the record: it fails where the sections do not
+    b, a = _core.butterworth_lowpass(4, lowest * rate / 2, rate)
+    assert abs(_core.filtfilt(b, a, np.ones((200, 1)))[100, 0] - 1.0) > 1e-3
+    with pytest.raises(ValueError, match=r"9.9e-05 of the Nyquist frequency 500 Hz; it must be at least 1e-04"):
+        manikin.lowpass(np.ones(200), 1 / rate, 0.99e-4 * rate / 2)
 
 
 def test_derivatives_match_numpy_gradient_and_polynomials():

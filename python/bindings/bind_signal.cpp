@@ -20,6 +20,13 @@ void bind_signal(py::module_& m) {
         return filtfilt(FilterCoefficients{std::move(b), std::move(a)}, x);
       },
       py::arg("b"), py::arg("a"), py::arg("x"), py::call_guard<py::gil_scoped_release>());
+  m.attr("min_normalized_cutoff") = min_normalized_cutoff;
+  m.def("butterworth_lowpass_sections", &butterworth_lowpass_sections, py::arg("order"), py::arg("cutoff_hz"),
+        py::arg("sample_rate_hz"));
+  m.def(
+      "sosfiltfilt",
+      [](const SecondOrderSections& sos, Eigen::Ref<const RowMatrixXd> x) { return sosfiltfilt(sos, x); },
+      py::arg("sections"), py::arg("x"), py::call_guard<py::gil_scoped_release>());
   m.def("differentiate", &differentiate, py::arg("x"), py::arg("dt"), py::arg("derivative"),
         py::call_guard<py::gil_scoped_release>());
 }

@@ -26,17 +26,20 @@ def _samples(x):
 
 def lowpass(x, dt: float, cutoff_hz: float, *, order: int = 4) -> np.ndarray:
     """Zero-lag low-pass Butterworth filter along axis 0 (time) of ``x`` (T,) or (T, ...), sampled every
-    ``dt`` s: the same design and edge handling as ``scipy.signal.filtfilt(*butter(order, cutoff_hz /
-    (0.5 / dt)), x, axis=0)`` (odd extension of 3·(order + 1) samples at each end, steady-state initial
-    conditions). ``order`` is that of the design; the forward-backward pass doubles it."""
+    ``dt`` s, in second-order sections: the same design and edge handling as
+    ``scipy.signal.sosfiltfilt(butter(order, cutoff_hz / (0.5 / dt), output="sos"), x, axis=0)`` (odd
+    extension of 3·(order + 1) samples at each end, steady-state initial conditions). ``order`` is that of
+    the design; the forward-backward pass doubles it. The cutoff must be at least
+    ``_core.min_normalized_cutoff`` (1e-4) of the Nyquist frequency: below it the filter's gain at 0 Hz
+    drifts from 1 by more than 1e-6 (sample at a lower rate first)."""
     if isinstance(order, bool) or not isinstance(order, (int, np.integer)):
         raise TypeError(f"order must be an int, not {type(order).__name__}")
     dt = real_number(dt, "dt")
     if not dt > 0 or not np.isfinite(dt):
         raise ValueError(f"dt is {dt}; it must be > 0")
-    b, a = _core.butterworth_lowpass(int(order), real_number(cutoff_hz, "cutoff_hz"), 1.0 / dt)
+    sections = _core.butterworth_lowpass_sections(int(order), real_number(cutoff_hz, "cutoff_hz"), 1.0 / dt)
     arr, flat = _samples(x)
-    return _core.filtfilt(b, a, flat).reshape(arr.shape)
+    return _core.sosfiltfilt(sections, flat).reshape(arr.shape)
 
 
 def derivative(x, dt: float, *, order: int = 1) -> np.ndarray:

@@ -115,6 +115,116 @@ RowMatrixXd filtfilt(const FilterCoefficients& f, const Eigen::Ref<const RowMatr
   return out;
 }
 
+SecondOrderSections butterworth_lowpass_sections(int order, double cutoff_hz, double sample_rate_hz) {
+  if (order < 1 || order > 10)
+    throw InvalidArgument("order is " + std::to_string(order) + "; it must be 1 to 10");
+  check_positive(sample_rate_hz, "sample rate");
+  check_positive(cutoff_hz, "cutoff_hz");
+  const double nyquist = sample_rate_hz / 2.0;
+  if (!(cutoff_hz < nyquist))
+    throw InvalidArgument("cutoff_hz is " + format_number(cutoff_hz) +
+                          "; it must be below the Nyquist frequency " + format_number(nyquist) +
+                          " Hz of a signal sampled at " + format_number(sample_rate_hz) + " Hz");
+  const double wn = cutoff_hz / nyquist;
+  if (!(wn >= min_normalized_cutoff))
+    throw InvalidArgument("cutoff_hz is " + format_number(cutoff_hz) + ", " + format_number(wn) +
+                          " of the Nyquist frequency " + format_number(nyquist) +
+                          " Hz; it must be at least " + format_number(min_normalized_cutoff) +
+                          " of it (below, the filter loses its gain to rounding): sample the signal at a "
+                          "lower rate first");
+  const double pi = std::acos(-1.0);
+  // The digital poles of the pre-warped bilinear transform (as butterworth_lowpass), the zeros all at z = −1:
+  // a section per conjugate pair (the poles nearest the unit circle last, as scipy.signal.zpk2sos pairs
+  // them), the real pole of an odd order in a first-order section first.
+  const double warped = 4.0 * std::tan(pi * wn / 2.0);
+  std::vector<Complex> upper;  // one pole of each conjugate pair (imaginary part > 0)
+  Complex gain = std::pow(warped, order), denominator = 1.0;
+  double real_pole = 0.0;
+  for (int m = -order + 1; m < order; m += 2) {
+    const Complex p = -std::exp(Complex(0.0, pi * m / (2.0 * order))) * warped;
+    const Complex z = (4.0 + p) / (4.0 - p);
+    denominator *= (4.0 - p);
+    if (m == 0) {
+      real_pole = z.real();
+    } else if (z.imag() > 0) {
+      upper.push_back(z);
+    }
+  }
+  gain /= denominator;
+  std::sort(upper.begin(), upper.end(),
+            [](const Complex& a, const Complex& b) { return std::abs(a) < std::abs(b); });
+  const int sections = (order + 1) / 2;
+  SecondOrderSections sos(sections, 6);
+  int row = 0;
+  if (order % 2 == 1) sos.row(row++) << 1.0, 1.0, 0.0, 1.0, -real_pole, 0.0;
+  for (const Complex& z : upper) sos.row(row++) << 1.0, 2.0, 1.0, 1.0, -2.0 * z.real(), std::norm(z);
+  sos.row(0).head<3>() *= gain.real();
+  return sos;
+}
+
+RowMatrixXd sosfiltfilt(const SecondOrderSections& sos, const Eigen::Ref<const RowMatrixXd>& x) {
+  const Eigen::Index n = sos.rows();
+  if (n < 1) throw InvalidArgument("the filter has no sections");
+  check_all_finite(sos, "sections");
+  for (Eigen::Index s = 0; s < n; ++s)
+    if (sos(s, 3) != 1.0)
+      throw InvalidArgument("section " + std::to_string(s) + " has a0 = " + format_number(sos(s, 3)) +
+                            "; the sections must be normalised (a0 = 1)");
+  check_all_finite(x, "signal");
+  Eigen::Index zero_b2 = 0, zero_a2 = 0;
+  for (Eigen::Index s = 0; s < n; ++s) {
+    zero_b2 += sos(s, 2) == 0.0;
+    zero_a2 += sos(s, 5) == 0.0;
+  }
+  const Eigen::Index edge = 3 * (2 * n + 1 - std::min(zero_b2, zero_a2)), frames = x.rows();
+  if (frames <= edge)
+    throw InvalidArgument("the signal has " + std::to_string(frames) + " samples; a zero-lag filter of " +
+                          std::to_string(n) + " sections needs more than " + std::to_string(edge) +
+                          " (it extends each end by that many)");
+  // Steady-state initial conditions (scipy.signal.sosfilt_zi): each section's lfilter_zi, scaled by the DC
+  // gain of the sections before it.
+  Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor> zi(n, 2);
+  double scale = 1.0;
+  for (Eigen::Index s = 0; s < n; ++s) {
+    const double b0 = sos(s, 0), b1 = sos(s, 1), b2 = sos(s, 2), a1 = sos(s, 4), a2 = sos(s, 5);
+    // (I − companion(a)ᵀ) zi = b[1:] − a[1:] b0 for a = [1, a1, a2]
+    Eigen::Matrix2d m;
+    m << 1.0 + a1, -1.0, a2, 1.0;
+    const Eigen::Vector2d z = m.partialPivLu().solve(Eigen::Vector2d(b1 - a1 * b0, b2 - a2 * b0));
+    zi.row(s) = scale * z.transpose();
+    scale *= (b0 + b1 + b2) / (1.0 + a1 + a2);
+  }
+  auto pass = [&](std::vector<double>& y) {  // the cascade, in place, each section from its scaled state
+    const double x0 = y.front();
+    for (Eigen::Index s = 0; s < n; ++s) {
+      const double b0 = sos(s, 0), b1 = sos(s, 1), b2 = sos(s, 2), a1 = sos(s, 4), a2 = sos(s, 5);
+      double z0 = zi(s, 0) * x0, z1 = zi(s, 1) * x0;
+      for (double& v : y) {  // direct form II transposed
+        const double in = v, out = b0 * in + z0;
+        z0 = b1 * in - a1 * out + z1;
+        z1 = b2 * in - a2 * out;
+        v = out;
+      }
+    }
+  };
+  RowMatrixXd out(frames, x.cols());
+  std::vector<double> ext(static_cast<std::size_t>(frames + 2 * edge));
+  for (Eigen::Index c = 0; c < x.cols(); ++c) {
+    const double first = x(0, c), last = x(frames - 1, c);
+    for (Eigen::Index i = 0; i < edge; ++i) ext[static_cast<std::size_t>(i)] = 2.0 * first - x(edge - i, c);
+    for (Eigen::Index i = 0; i < frames; ++i) ext[static_cast<std::size_t>(edge + i)] = x(i, c);
+    for (Eigen::Index i = 0; i < edge; ++i)
+      ext[static_cast<std::size_t>(edge + frames + i)] = 2.0 * last - x(frames - 2 - i, c);
+    pass(ext);
+    std::reverse(ext.begin(), ext.end());
+    pass(ext);
+    std::reverse(ext.begin(), ext.end());
+    for (Eigen::Index i = 0; i < frames; ++i) out(i, c) = ext[static_cast<std::size_t>(edge + i)];
+  }
+  check_result_finite(out, "filtered signal");
+  return out;
+}
+
 RowMatrixXd differentiate(const Eigen::Ref<const RowMatrixXd>& x, double dt, int derivative) {
   check_positive(dt, "dt");
   check_all_finite(x, "signal");
