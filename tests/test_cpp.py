@@ -87,11 +87,16 @@ def test_external_consumer_links_an_installed_copy(root, tmp_path, preset):
         python = mp.predict(mp.thesis_body(), mp.Task(height, (fx, fy)))
         values = dict(zip(words[4:12:2], words[5:12:2]))
         assert values["success"] == "1" and python.success
-        # %.17g round-trips: the same solve in both languages, bit for bit
-        assert float(values["objective"]) == python.objective
-        assert float(values["compression"]) == python.l5s1_compression
         assert values["verdict"] == python.verdict
-        np.testing.assert_array_equal([float(v) for v in words[13:]], python.theta)
+        theta = [float(v) for v in words[13:]]
+        if preset == "release":  # the NLopt the Python module links: the same solve, bit for bit (%.17g round-trips)
+            assert float(values["objective"]) == python.objective
+            assert float(values["compression"]) == python.l5s1_compression
+            np.testing.assert_array_equal(theta, python.theta)
+        else:  # NLopt compiled from third_party/ (another version than the system's): the same optimum
+            assert float(values["objective"]) == pytest.approx(python.objective, rel=1e-6)
+            assert float(values["compression"]) == pytest.approx(python.l5s1_compression, rel=1e-6)
+            np.testing.assert_allclose(theta, python.theta, rtol=0, atol=1e-5)
 
 
 SANITIZED_PYTHON_SCRIPT = """
